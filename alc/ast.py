@@ -1,0 +1,221 @@
+"""The abstract syntax of AL files, as the parser produces it.
+
+Nodes are frozen, slotted dataclasses with the span first; change one with
+``dataclasses.replace``. The grammar of the tree:
+
+    Document      -> path, items: Item*
+    Item          -> SortDecl | RangeSort | ObjectDecl | SignatureDecl
+                   | CausalLaw | StateConstraint | Impossible
+                   | InitialFact | Observation | Happening | Goal
+    SortDecl      -> names: Ident+, parents: Ident*       (no parents: root sorts)
+    RangeSort     -> name: Ident, low: int, high: int
+    ObjectDecl    -> names: Ident+, sort: Ident
+    SignatureDecl -> kind: static|basic|defined|agent|exogenous, name: Ident, args: Ident*
+    CausalLaw     -> action: Atom, head: Literal, body: Condition*
+    StateConstraint -> head: Literal, body: Condition*    (also static facts and rules)
+    Impossible    -> actions: Atom+, body: Condition*
+    InitialFact   -> literal: Literal
+    Observation   -> atom: Atom, value: bool, step: int
+    Happening     -> atom: Atom, step: int
+    Goal          -> body: Condition+
+    Condition     -> Literal | Comparison
+    Literal       -> atom: Atom, negated: bool
+    Comparison    -> op, left: Term, right: Term
+    Atom          -> name, args: Term*
+    Term          -> Variable | Constant | Integer | BinaryOp
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Union
+
+
+@dataclass(frozen=True, slots=True)
+class Span:
+    """A region of a source file: 1-based lines and columns, end exclusive."""
+
+    path: str
+    line: int
+    column: int
+    end_line: int
+    end_column: int
+
+    def __str__(self) -> str:
+        return f"{self.path}:{self.line}:{self.column}"
+
+
+@dataclass(frozen=True, slots=True)
+class Ident:
+    span: Span
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Variable:
+    span: Span
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Constant:
+    span: Span
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Integer:
+    span: Span
+    value: int
+
+
+@dataclass(frozen=True, slots=True)
+class BinaryOp:
+    span: Span
+    op: str
+    left: Term
+    right: Term
+
+
+Term = Union[Variable, Constant, Integer, BinaryOp]
+
+
+@dataclass(frozen=True, slots=True)
+class Atom:
+    span: Span
+    name: str
+    args: tuple[Term, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Literal:
+    span: Span
+    atom: Atom
+    negated: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Comparison:
+    span: Span
+    op: str
+    left: Term
+    right: Term
+
+
+Condition = Union[Literal, Comparison]
+
+
+@dataclass(frozen=True, slots=True)
+class SortDecl:
+    span: Span
+    names: tuple[Ident, ...]
+    parents: tuple[Ident, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class RangeSort:
+    span: Span
+    name: Ident
+    low: int
+    high: int
+
+
+@dataclass(frozen=True, slots=True)
+class ObjectDecl:
+    span: Span
+    names: tuple[Ident, ...]
+    sort: Ident
+
+
+@dataclass(frozen=True, slots=True)
+class SignatureDecl:
+    span: Span
+    kind: str
+    name: Ident
+    args: tuple[Ident, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class CausalLaw:
+    span: Span
+    action: Atom
+    head: Literal
+    body: tuple[Condition, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class StateConstraint:
+    span: Span
+    head: Literal
+    body: tuple[Condition, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Impossible:
+    span: Span
+    actions: tuple[Atom, ...]
+    body: tuple[Condition, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class InitialFact:
+    span: Span
+    literal: Literal
+
+
+@dataclass(frozen=True, slots=True)
+class Observation:
+    span: Span
+    atom: Atom
+    value: bool
+    step: int
+
+
+@dataclass(frozen=True, slots=True)
+class Happening:
+    span: Span
+    atom: Atom
+    step: int
+
+
+@dataclass(frozen=True, slots=True)
+class Goal:
+    span: Span
+    body: tuple[Condition, ...]
+
+
+Law = Union[CausalLaw, StateConstraint, Impossible]
+Item = Union[
+    SortDecl, RangeSort, ObjectDecl, SignatureDecl, CausalLaw, StateConstraint,
+    Impossible, InitialFact, Observation, Happening, Goal,
+]
+
+SCENARIO_ITEMS = (InitialFact, Observation, Happening, Goal)
+
+
+@dataclass(frozen=True, slots=True)
+class Document:
+    """One parsed file; ``text`` is kept so diagnostics can quote it."""
+
+    path: str
+    text: str
+    items: tuple[Item, ...]
+
+
+def variables(node) -> list[Variable]:
+    """Every variable occurrence below a term, atom, literal or comparison, in order."""
+    if isinstance(node, Variable):
+        return [node]
+    if isinstance(node, BinaryOp):
+        return variables(node.left) + variables(node.right)
+    if isinstance(node, Atom):
+        return [v for arg in node.args for v in variables(arg)]
+    if isinstance(node, Literal):
+        return variables(node.atom)
+    if isinstance(node, Comparison):
+        return variables(node.left) + variables(node.right)
+    return []
+
+
+def is_ground(node) -> bool:
+    return not variables(node)

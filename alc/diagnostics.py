@@ -1,0 +1,187 @@
+"""One diagnostic type, one registry of codes, one collector and one renderer.
+
+Every problem alc reports, from a syntax error to an unsatisfiable scenario, is a
+``Diagnostic``. Codes are a letter per stage and three digits, each with a
+kebab-case name; a retired code is never reused.
+
+    S  syntax (the parser)        C  checks on names, sorts and laws
+    H  scenarios and histories    P  planning and solving
+    W  lint warnings
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+from dataclasses import dataclass, field
+from typing import Iterable
+
+from alc.ast import Span
+
+ERROR = "error"
+WARNING = "warning"
+
+
+@dataclass(frozen=True, slots=True)
+class Rule:
+    code: str
+    name: str
+    severity: str
+    summary: str
+
+
+_RULES = [
+    Rule("S101", "syntax-error", ERROR, "the text does not follow the grammar"),
+    Rule("S102", "missing-period", ERROR, "a statement does not end with a period"),
+    Rule("S103", "neck-instead-of-if", ERROR, "`:-` written where AL uses `if`"),
+    Rule("S104", "unexpected-character", ERROR, "a character that no token starts with"),
+    Rule("S105", "unexpected-end", ERROR, "the file ends in the middle of a statement"),
+    Rule("S106", "reserved-word", ERROR, "a keyword used as a name"),
+    Rule("C101", "undeclared-sort", ERROR, "a sort that is not declared"),
+    Rule("C102", "undeclared-action", ERROR, "an action that is not declared"),
+    Rule("C103", "undeclared-fluent", ERROR, "a fluent that is not declared"),
+    Rule("C104", "undeclared-predicate", ERROR, "a name that is neither a fluent nor a static"),
+    Rule("C105", "undeclared-constant", ERROR, "an object constant that is not declared"),
+    Rule("C110", "wrong-arity", ERROR, "a name used with the wrong number of arguments"),
+    Rule("C111", "wrong-sort", ERROR, "a constant of the wrong sort in an argument"),
+    Rule("C112", "uninferable-variable", ERROR, "a variable whose sort cannot be inferred"),
+    Rule("C113", "conflicting-variable-sorts", ERROR, "a variable used at positions of incompatible sorts"),
+    Rule("C114", "arithmetic-on-symbols", ERROR, "arithmetic on a term that is not an integer"),
+    Rule("C120", "causal-head-not-basic", ERROR, "the head of a causal law is not a basic fluent"),
+    Rule("C121", "static-depends-on-fluent", ERROR, "a static in the head of a law whose body has fluents"),
+    Rule("C122", "negated-defined-head", ERROR, "a defined fluent negated in a head"),
+    Rule("C123", "action-in-condition", ERROR, "an action where a fluent or static belongs"),
+    Rule("C124", "not-an-action", ERROR, "a fluent or static where an action belongs"),
+    Rule("C125", "not-a-fluent", ERROR, "a static or action where a fluent belongs"),
+    Rule("C130", "sort-cycle", ERROR, "a cycle in the sort hierarchy"),
+    Rule("C131", "duplicate-declaration", ERROR, "a name declared twice"),
+    Rule("C132", "reserved-name", ERROR, "a name that clashes with clingo or the compiler"),
+    Rule("C133", "empty-range", ERROR, "an integer range sort with no values"),
+    Rule("C134", "misplaced-statement", ERROR, "a scenario statement in a domain, or a declaration in a scenario"),
+    Rule("C135", "non-ground", ERROR, "a variable where only constants may stand"),
+    Rule("H101", "negative-step", ERROR, "a step before the initial state"),
+    Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
+    Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
+    Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),
+]
+
+RULES: dict[str, Rule] = {rule.name: rule for rule in _RULES}
+CODES: dict[str, Rule] = {rule.code: rule for rule in _RULES}
+
+
+def register(rule: Rule) -> None:
+    """Add a rule from a later stage (lint); codes and names stay unique."""
+    if rule.name in RULES or rule.code in CODES:
+        raise ValueError(f"diagnostic {rule.code} {rule.name} registered twice")
+    RULES[rule.name] = rule
+    CODES[rule.code] = rule
+
+
+@dataclass(frozen=True, slots=True)
+class Diagnostic:
+    span: Span | None
+    severity: str
+    code: str
+    name: str
+    message: str
+    help: str | None = None
+
+    def sort_key(self):
+        if self.span is None:
+            return ("", 0, 0, self.code)
+        return (self.span.path, self.span.line, self.span.column, self.code)
+
+
+@dataclass
+class Diagnostics:
+    """The collector: every stage reports into one of these."""
+
+    items: list[Diagnostic] = field(default_factory=list)
+
+    def report(self, name: str, span: Span | None, message: str, help: str | None = None,
+               severity: str | None = None) -> Diagnostic:
+        rule = RULES[name]
+        diagnostic = Diagnostic(span, severity or rule.severity, rule.code, rule.name, message, help)
+        self.items.append(diagnostic)
+        return diagnostic
+
+    def extend(self, other: Iterable[Diagnostic]) -> None:
+        self.items.extend(other)
+
+    @property
+    def has_errors(self) -> bool:
+        return any(d.severity == ERROR for d in self.items)
+
+    def sorted(self) -> list[Diagnostic]:
+        unique = dict.fromkeys(self.items)
+        return sorted(unique, key=Diagnostic.sort_key)
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __iter__(self):
+        return iter(self.items)
+
+
+class CompileFailed(Exception):
+    """Raised by a pipeline stage that cannot go on; carries what was found."""
+
+    def __init__(self, diagnostics: Diagnostics):
+        super().__init__(f"{len(diagnostics)} diagnostic(s)")
+        self.diagnostics = diagnostics
+
+
+def suggest(name: str, candidates: Iterable[str]) -> str | None:
+    """A `help:` text naming the closest declared name, if one is close."""
+    matches = difflib.get_close_matches(name, sorted(set(candidates)), n=1, cutoff=0.6)
+    return f"did you mean `{matches[0]}`?" if matches else None
+
+
+def render(diagnostic: Diagnostic, sources: dict[str, str]) -> str:
+    """`path:line:col: CODE name: message`, the source line with carets, then `help:`."""
+    span = diagnostic.span
+    head = f"{diagnostic.code} {diagnostic.name}: {diagnostic.message}"
+    if diagnostic.severity != ERROR:
+        head = f"{diagnostic.severity} {head}"
+    if span is None:
+        lines = [f"alc: {head}"]
+    else:
+        lines = [f"{span.path}:{span.line}:{span.column}: {head}"]
+        text = sources.get(span.path)
+        if text is not None:
+            source_lines = text.splitlines()
+            if 1 <= span.line <= len(source_lines):
+                source = source_lines[span.line - 1]
+                end = span.end_column if span.end_line == span.line else len(source) + 1
+                width = max(1, end - span.column)
+                gutter = str(span.line)
+                pad = " " * len(gutter)
+                lines.append(f"{pad} |")
+                lines.append(f"{gutter} | {source}")
+                lines.append(f"{pad} | {' ' * (span.column - 1)}{'^' * width}")
+    if diagnostic.help:
+        lines.append(f"help: {diagnostic.help}")
+    return "\n".join(lines)
+
+
+def render_all(diagnostics: Iterable[Diagnostic], sources: dict[str, str]) -> str:
+    return "\n\n".join(render(d, sources) for d in diagnostics)
+
+
+def to_json(diagnostic: Diagnostic) -> dict:
+    """The shape ruff uses: code, name, message, filename, location, end_location."""
+    span = diagnostic.span
+    return {
+        "code": diagnostic.code,
+        "name": diagnostic.name,
+        "message": diagnostic.message,
+        "severity": diagnostic.severity,
+        "help": diagnostic.help,
+        "filename": span.path if span else None,
+        "location": {"row": span.line, "column": span.column} if span else None,
+        "end_location": {"row": span.end_line, "column": span.end_column} if span else None,
+    }
+
+
+def dumps(diagnostics: Iterable[Diagnostic]) -> str:
+    return json.dumps([to_json(d) for d in diagnostics], indent=2)

@@ -1,0 +1,286 @@
+"""Text to AST: the Lark grammar in grammar/al.lark, a one-to-one Transformer, and
+the one function that turns Lark's errors into diagnostics.
+
+A syntax error does not stop the parse: the statement that holds it is blanked out
+(newlines kept, so every later position stays true) and the file is parsed again,
+so one run reports every broken statement.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from importlib import resources
+
+from lark import Lark, Token, Transformer, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from alc import ast
+from alc.diagnostics import Diagnostics
+
+SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
+                    "initially", "history", "goal")
+KEYWORDS = frozenset(SECTION_KEYWORDS + (
+    "causes", "if", "impossible", "basic", "defined", "agent", "exogenous",
+    "obs", "hpd", "true", "false",
+))
+MAX_SYNTAX_ERRORS = 50
+
+_COMMENT = re.compile(r"%\*(?:.|\n)*?\*%|%[^\n]*")
+_SECTION = re.compile(r"\b(?:" + "|".join(SECTION_KEYWORDS) + r")\b")
+
+
+@lru_cache(maxsize=1)
+def parser() -> Lark:
+    grammar = resources.files("alc.grammar").joinpath("al.lark").read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
+                maybe_placeholders=True)
+
+
+def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
+    """Parse one file. Syntax errors go to ``diagnostics``; the returned document
+    holds every statement that did parse."""
+    masked = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)
+    attempt = text
+    for _ in range(MAX_SYNTAX_ERRORS):
+        try:
+            tree = parser().parse(attempt)
+        except UnexpectedInput as error:
+            offset, resume = _report(error, text, path, diagnostics)
+            attempt = _blank_statement(attempt, masked, offset, resume)
+            continue
+        items = _ToAst(path).transform(tree)
+        return ast.Document(path, text, tuple(items))
+    return ast.Document(path, text, ())
+
+
+def _span_at(path: str, text: str, offset: int, length: int = 1) -> ast.Span:
+    line = text.count("\n", 0, offset) + 1
+    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    return ast.Span(path, line, column, line, column + max(1, length))
+
+
+def _token_span(path: str, token: Token) -> ast.Span:
+    return ast.Span(path, token.line, token.column, token.end_line, token.end_column)
+
+
+def _describe(expected: set[str]) -> str:
+    names = {
+        "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "INT": "an integer",
+        "LPAR": "`(`", "RPAR": "`)`", "COMMA": "`,`", "IF": "`if`", "CAUSES": "`causes`",
+        "COLON": "`:`", "__ANON_0": "`::`", "COMPARE": "a comparison", "MINUS": "`-`",
+        "PLUS": "`+`", "STAR": "`*`", "EQUAL": "`=`",
+    }
+    words = sorted({names.get(e, f"`{e.lower()}`" if e.isalpha() else e) for e in expected
+                    if e != "$END"})
+    if len(words) > 6:
+        return "a statement of this section"
+    return ", ".join(words) if words else "the end of the file"
+
+
+def _report(error: UnexpectedInput, text: str, path: str,
+            diagnostics: Diagnostics) -> tuple[int, bool]:
+    """The single translation of a Lark error into a diagnostic. Returns its offset,
+    and whether a new statement starts there (a missing period), so that recovery
+    blanks only the text before it."""
+    if isinstance(error, UnexpectedCharacters):
+        offset = error.pos_in_stream
+        if text.startswith(":-", offset) or text.startswith("<-", offset):
+            diagnostics.report("neck-instead-of-if", _span_at(path, text, offset, 2),
+                               "AL writes `if` between a law's head and its body",
+                               help="write `if` instead of `:-`")
+        else:
+            char = text[offset] if offset < len(text) else ""
+            diagnostics.report("unexpected-character", _span_at(path, text, offset),
+                               f"unexpected character `{char}`")
+        return offset, False
+    if isinstance(error, UnexpectedEOF) or (
+            isinstance(error, UnexpectedToken) and error.token.type == "$END"):
+        offset = len(text.rstrip())
+        expected = set(getattr(error, "expected", ()) or ())
+        if "DOT" in expected:
+            diagnostics.report("missing-period", _span_at(path, text, max(offset - 1, 0)),
+                               "the last statement does not end with a period",
+                               help="end every statement with `.`")
+        else:
+            diagnostics.report("unexpected-end", _span_at(path, text, max(offset - 1, 0)),
+                               "the file ends in the middle of a statement")
+        return offset, False
+    assert isinstance(error, UnexpectedToken)
+    token = error.token
+    offset = token.start_pos
+    expected = set(error.expected)
+    if text.startswith(":-", offset):
+        diagnostics.report("neck-instead-of-if", _token_span(path, token),
+                           "AL writes `if` between a law's head and its body",
+                           help="write `if` instead of `:-`")
+        return offset, False
+    previous = _previous_token(text, offset)
+    if "DOT" in expected and previous is not None and text.count("\n", previous, offset) > 0:
+        diagnostics.report("missing-period", _span_at(path, text, previous - 1),
+                           "this statement does not end with a period",
+                           help="add `.` at the end of the line")
+        return offset, True
+    if token.value in KEYWORDS and (expected & {"NAME", "VARIABLE"}):
+        diagnostics.report("reserved-word", _token_span(path, token),
+                           f"`{token.value}` is a keyword of AL and cannot be used as a name",
+                           help=f"rename it, e.g. `{token.value}_`")
+        return offset, False
+    if token.type == "VARIABLE" and "NAME" in expected:
+        diagnostics.report("syntax-error", _token_span(path, token),
+                           f"expected a name here, found the variable `{token.value}`",
+                           help="names of sorts, fluents, actions and objects start with a lower-case letter")
+        return offset, False
+    diagnostics.report("syntax-error", _token_span(path, token),
+                       f"unexpected `{token.value}`; expected {_describe(expected)}")
+    return offset, False
+
+
+def _previous_token(text: str, offset: int) -> int | None:
+    """The end offset of the last non-blank, non-comment text before ``offset``."""
+    masked = _COMMENT.sub(lambda m: " " * len(m.group()), text[:offset])
+    stripped = masked.rstrip()
+    return len(stripped) if stripped else None
+
+
+def _blank_statement(attempt: str, masked: str, offset: int, resume: bool) -> str:
+    """Blank out the statement around ``offset``, from after the previous period
+    (or section keyword) to its own period, or only up to ``offset`` where a new
+    statement starts there."""
+    start = 0
+    for match in re.finditer(r"(?<!\.)\.(?!\.)", masked[:offset]):
+        start = match.end()
+    for match in _SECTION.finditer(masked, start, offset):
+        start = max(start, match.end())
+    end_match = re.compile(r"(?<!\.)\.(?!\.)").search(masked, offset)
+    end = end_match.end() if end_match else len(attempt)
+    if resume:
+        end = offset
+    if end <= start:
+        end = min(len(attempt), start + 1)
+    blank = re.sub(r"[^\n]", " ", attempt[start:end])
+    return attempt[:start] + blank + attempt[end:]
+
+
+@v_args(meta=True)
+class _ToAst(Transformer):
+    """A dumb one-to-one mapping from Lark's tree onto AST nodes."""
+
+    def __init__(self, path: str):
+        super().__init__()
+        self.path = path
+
+    def _span(self, meta) -> ast.Span:
+        return ast.Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _tok(self, token: Token) -> ast.Span:
+        return _token_span(self.path, token)
+
+    def start(self, meta, sections):
+        return [item for section in sections for item in section]
+
+    def _section(self, meta, items):
+        return list(items)
+
+    sorts_section = objects_section = statics_section = fluents_section = _section
+    actions_section = laws_section = initially_section = history_section = _section
+    goal_section = _section
+
+    def ident(self, meta, children):
+        return ast.Ident(self._tok(children[0]), str(children[0]))
+
+    def name_list(self, meta, children):
+        return tuple(children)
+
+    def natural(self, meta, children):
+        return int(children[0])
+
+    def negative_int(self, meta, children):
+        return -int(children[0])
+
+    def root_sorts(self, meta, children):
+        return ast.SortDecl(self._span(meta), children[0], ())
+
+    def subsorts(self, meta, children):
+        return ast.SortDecl(self._span(meta), children[0], children[1])
+
+    def range_sort(self, meta, children):
+        name, low, high = children
+        return ast.RangeSort(self._span(meta), name, low, high)
+
+    def object_decl(self, meta, children):
+        return ast.ObjectDecl(self._span(meta), children[0], children[1])
+
+    def signature_decl(self, meta, children):
+        name, args = children
+        return ast.SignatureDecl(self._span(meta), "static", name, args or ())
+
+    def _kinded(self, meta, children):
+        kind, decl = children
+        return ast.SignatureDecl(self._span(meta), str(kind), decl.name, decl.args)
+
+    fluent_decl = action_decl = _kinded
+
+    def causal_law(self, meta, children):
+        action, head, body = children
+        return ast.CausalLaw(self._span(meta), action, head, body or ())
+
+    def state_constraint(self, meta, children):
+        head, body = children
+        return ast.StateConstraint(self._span(meta), head, body or ())
+
+    def impossible(self, meta, children):
+        body = children[-1]
+        return ast.Impossible(self._span(meta), tuple(children[:-1]), body or ())
+
+    def body(self, meta, children):
+        return tuple(children)
+
+    def positive(self, meta, children):
+        return ast.Literal(self._span(meta), children[0], False)
+
+    def negative(self, meta, children):
+        return ast.Literal(self._span(meta), children[0], True)
+
+    def atom(self, meta, children):
+        name, *args = children
+        return ast.Atom(self._span(meta), str(name), tuple(a for a in args if a is not None))
+
+    def comparison(self, meta, children):
+        left, op, right = children
+        return ast.Comparison(self._span(meta), str(op), left, right)
+
+    def _binary(op):
+        def build(self, meta, children):
+            return ast.BinaryOp(self._span(meta), op, children[0], children[1])
+        return build
+
+    add = _binary("+")
+    subtract = _binary("-")
+    multiply = _binary("*")
+
+    def variable(self, meta, children):
+        return ast.Variable(self._tok(children[0]), str(children[0]))
+
+    def constant(self, meta, children):
+        return ast.Constant(self._tok(children[0]), str(children[0]))
+
+    def integer(self, meta, children):
+        return ast.Integer(self._tok(children[0]), int(children[0]))
+
+    def initial_fact(self, meta, children):
+        return ast.InitialFact(self._span(meta), children[0])
+
+    def step(self, meta, children):
+        return int(children[0])
+
+    def observation(self, meta, children):
+        atom, truth, step = children
+        return ast.Observation(self._span(meta), atom, str(truth) == "true", step)
+
+    def happening(self, meta, children):
+        atom, step = children
+        return ast.Happening(self._span(meta), atom, step)
+
+    def goal_item(self, meta, children):
+        return ast.Goal(self._span(meta), children[0])
