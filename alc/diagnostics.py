@@ -37,6 +37,7 @@ _RULES = [
     Rule("S104", "unexpected-character", ERROR, "a character that no token starts with"),
     Rule("S105", "unexpected-end", ERROR, "the file ends in the middle of a statement"),
     Rule("S106", "reserved-word", ERROR, "a keyword used as a name"),
+    Rule("S107", "unreadable-file", ERROR, "a file that cannot be read as UTF-8 text"),
     Rule("C101", "undeclared-sort", ERROR, "a sort that is not declared"),
     Rule("C102", "undeclared-action", ERROR, "an action that is not declared"),
     Rule("C103", "undeclared-fluent", ERROR, "a fluent that is not declared"),
@@ -50,7 +51,7 @@ _RULES = [
     Rule("C120", "causal-head-not-basic", ERROR, "the head of a causal law is not a basic fluent"),
     Rule("C121", "static-depends-on-fluent", ERROR, "a static in the head of a law whose body has fluents"),
     Rule("C122", "negated-defined-head", ERROR, "a defined fluent negated in a head"),
-    Rule("C123", "action-in-condition", ERROR, "an action where a fluent or static belongs"),
+    Rule("C123", "misplaced-action", ERROR, "an action where a fluent or static belongs"),
     Rule("C124", "not-an-action", ERROR, "a fluent or static where an action belongs"),
     Rule("C125", "not-a-fluent", ERROR, "a static or action where a fluent belongs"),
     Rule("C130", "sort-cycle", ERROR, "a cycle in the sort hierarchy"),
@@ -126,9 +127,10 @@ class Diagnostics:
 class CompileFailed(Exception):
     """Raised by a pipeline stage that cannot go on; carries what was found."""
 
-    def __init__(self, diagnostics: Diagnostics):
+    def __init__(self, diagnostics: Diagnostics, sources: dict[str, str] | None = None):
         super().__init__(f"{len(diagnostics)} diagnostic(s)")
         self.diagnostics = diagnostics
+        self.sources = sources or {}
 
 
 def suggest(name: str, candidates: Iterable[str]) -> str | None:

@@ -12,8 +12,9 @@ import re
 from functools import lru_cache
 from importlib import resources
 
-from lark import Lark, Token, Transformer, v_args
+from lark import Lark, Token, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.visitors import Transformer_NonRecursive
 
 from alc import ast
 from alc.diagnostics import Diagnostics
@@ -28,6 +29,8 @@ MAX_SYNTAX_ERRORS = 50
 
 _COMMENT = re.compile(r"%\*(?:.|\n)*?\*%|%[^\n]*")
 _SECTION = re.compile(r"\b(?:" + "|".join(SECTION_KEYWORDS) + r")\b")
+_PERIOD = re.compile(r"(?<!\.)\.(?!\.)")
+_LAST_WORD = re.compile(r"(?<![A-Za-z0-9_])[a-z][A-Za-z0-9_]*\Z")
 
 
 @lru_cache(maxsize=1)
@@ -46,8 +49,11 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
         try:
             tree = parser().parse(attempt)
         except UnexpectedInput as error:
-            offset, resume = _report(error, text, path, diagnostics)
-            attempt = _blank_statement(attempt, masked, offset, resume)
+            offset, anchor, resume = _report(error, text, attempt, path, diagnostics)
+            blanked = _blank_statement(attempt, masked, offset, anchor, resume)
+            if blanked == attempt:  # no progress: stop rather than report it again
+                break
+            attempt = blanked
             continue
         items = _ToAst(path).transform(tree)
         return ast.Document(path, text, tuple(items))
@@ -68,7 +74,7 @@ def _describe(expected: set[str]) -> str:
     names = {
         "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "INT": "an integer",
         "LPAR": "`(`", "RPAR": "`)`", "COMMA": "`,`", "IF": "`if`", "CAUSES": "`causes`",
-        "COLON": "`:`", "__ANON_0": "`::`", "COMPARE": "a comparison", "MINUS": "`-`",
+        "_IF": "`if`", "COLON": "`:`", "__ANON_0": "`::`", "COMPARE": "a comparison", "MINUS": "`-`",
         "PLUS": "`+`", "STAR": "`*`", "EQUAL": "`=`",
     }
     words = sorted({names.get(e, f"`{e.lower()}`" if e.isalpha() else e) for e in expected
@@ -78,11 +84,13 @@ def _describe(expected: set[str]) -> str:
     return ", ".join(words) if words else "the end of the file"
 
 
-def _report(error: UnexpectedInput, text: str, path: str,
-            diagnostics: Diagnostics) -> tuple[int, bool]:
-    """The single translation of a Lark error into a diagnostic. Returns its offset,
-    and whether a new statement starts there (a missing period), so that recovery
-    blanks only the text before it."""
+def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
+            diagnostics: Diagnostics) -> tuple[int, int, bool]:
+    """The single translation of a Lark error into a diagnostic. ``attempt`` is the
+    text Lark saw (``text`` with broken statements blanked). Returns the error's
+    offset, the offset of a character of the broken statement that recovery must
+    blank, and whether a new statement starts at the offset (a missing period), so
+    that recovery blanks only the text before it."""
     if isinstance(error, UnexpectedCharacters):
         offset = error.pos_in_stream
         if text.startswith(":-", offset) or text.startswith("<-", offset):
@@ -93,11 +101,11 @@ def _report(error: UnexpectedInput, text: str, path: str,
             char = text[offset] if offset < len(text) else ""
             diagnostics.report("unexpected-character", _span_at(path, text, offset),
                                f"unexpected character `{char}`")
-        return offset, False
+        return offset, offset, False
     if isinstance(error, UnexpectedEOF) or (
             isinstance(error, UnexpectedToken) and error.token.type == "$END"):
-        offset = len(text.rstrip())
-        expected = set(getattr(error, "expected", ()) or ())
+        offset = _previous_token(attempt, len(attempt)) or 0
+        expected = set(_expected(error))
         if "DOT" in expected:
             diagnostics.report("missing-period", _span_at(path, text, max(offset - 1, 0)),
                                "the last statement does not end with a period",
@@ -105,35 +113,75 @@ def _report(error: UnexpectedInput, text: str, path: str,
         else:
             diagnostics.report("unexpected-end", _span_at(path, text, max(offset - 1, 0)),
                                "the file ends in the middle of a statement")
-        return offset, False
+        return offset, max(offset - 1, 0), False
     assert isinstance(error, UnexpectedToken)
     token = error.token
     offset = token.start_pos
-    expected = set(error.expected)
-    if text.startswith(":-", offset):
-        diagnostics.report("neck-instead-of-if", _token_span(path, token),
+    expected = set(_expected(error))
+    if text.startswith(":-", offset) or text.startswith("<-", offset):
+        diagnostics.report("neck-instead-of-if", _span_at(path, text, offset, 2),
                            "AL writes `if` between a law's head and its body",
-                           help="write `if` instead of `:-`")
-        return offset, False
-    previous = _previous_token(text, offset)
+                           help=f"write `if` instead of `{text[offset:offset + 2]}`")
+        return offset, offset, False
+    previous = _previous_token(attempt, offset)
     if "DOT" in expected and previous is not None and text.count("\n", previous, offset) > 0:
         diagnostics.report("missing-period", _span_at(path, text, previous - 1),
                            "this statement does not end with a period",
                            help="add `.` at the end of the line")
-        return offset, True
+        return offset, previous - 1, True
+    keyword = _keyword_as_name(attempt, offset)
+    if keyword is not None:
+        start, end = keyword
+        word = text[start:end]
+        diagnostics.report("reserved-word", _span_at(path, text, start, end - start),
+                           f"`{word}` is a keyword of AL and cannot be used as a name",
+                           help=f"rename it, e.g. `{word}_`")
+        return start, start, False
     if token.value in KEYWORDS and (expected & {"NAME", "VARIABLE"}):
         diagnostics.report("reserved-word", _token_span(path, token),
                            f"`{token.value}` is a keyword of AL and cannot be used as a name",
                            help=f"rename it, e.g. `{token.value}_`")
-        return offset, False
+        return offset, offset, False
     if token.type == "VARIABLE" and "NAME" in expected:
         diagnostics.report("syntax-error", _token_span(path, token),
                            f"expected a name here, found the variable `{token.value}`",
                            help="names of sorts, fluents, actions and objects start with a lower-case letter")
-        return offset, False
+        return offset, offset, False
     diagnostics.report("syntax-error", _token_span(path, token),
                        f"unexpected `{token.value}`; expected {_describe(expected)}")
-    return offset, False
+    return offset, offset, False
+
+
+def _expected(error: UnexpectedInput):
+    """The terminals the parser accepts at the error: Lark's ``accepts`` where it
+    can tell (``expected`` also lists lookaheads of reductions that then fail)."""
+    return getattr(error, "accepts", None) or getattr(error, "expected", None) or ()
+
+
+def _keyword_as_name(attempt: str, offset: int) -> tuple[int, int] | None:
+    """The span of the keyword just before ``offset`` if it stands where a name
+    belongs: the lexer took it for a keyword, and spelled as a plain name the parse
+    gets past ``offset`` (``objects goal : robot.``)."""
+    before = _COMMENT.sub(lambda m: " " * len(m.group()), attempt[:offset]).rstrip()
+    match = _LAST_WORD.search(before)
+    if match is None or match.group() not in KEYWORDS:
+        return None
+    start, end = match.span()
+    trial = attempt[:start] + "z" * (end - start) + attempt[end:]
+    try:
+        parser().parse(trial)
+    except UnexpectedInput as error:
+        if _error_offset(error, trial) <= offset:
+            return None
+    return start, end
+
+
+def _error_offset(error: UnexpectedInput, text: str) -> int:
+    if isinstance(error, UnexpectedToken) and error.token.type != "$END":
+        return error.token.start_pos
+    if isinstance(error, UnexpectedCharacters):
+        return error.pos_in_stream
+    return len(text)
 
 
 def _previous_token(text: str, offset: int) -> int | None:
@@ -143,16 +191,19 @@ def _previous_token(text: str, offset: int) -> int | None:
     return len(stripped) if stripped else None
 
 
-def _blank_statement(attempt: str, masked: str, offset: int, resume: bool) -> str:
+def _blank_statement(attempt: str, masked: str, offset: int, anchor: int,
+                     resume: bool) -> str:
     """Blank out the statement around ``offset``, from after the previous period
     (or section keyword) to its own period, or only up to ``offset`` where a new
-    statement starts there."""
+    statement starts there. The blanked text always holds ``anchor``, a character
+    of the broken statement, so that every round makes progress."""
     start = 0
-    for match in re.finditer(r"(?<!\.)\.(?!\.)", masked[:offset]):
+    for match in _PERIOD.finditer(masked, 0, anchor):
         start = match.end()
     for match in _SECTION.finditer(masked, start, offset):
-        start = max(start, match.end())
-    end_match = re.compile(r"(?<!\.)\.(?!\.)").search(masked, offset)
+        if match.end() <= anchor:
+            start = max(start, match.end())
+    end_match = _PERIOD.search(masked, offset)
     end = end_match.end() if end_match else len(attempt)
     if resume:
         end = offset
@@ -163,7 +214,7 @@ def _blank_statement(attempt: str, masked: str, offset: int, resume: bool) -> st
 
 
 @v_args(meta=True)
-class _ToAst(Transformer):
+class _ToAst(Transformer_NonRecursive):
     """A dumb one-to-one mapping from Lark's tree onto AST nodes."""
 
     def __init__(self, path: str):

@@ -1,0 +1,3 @@
+from alc.cli import main
+
+main()

@@ -1,0 +1,499 @@
+"""Checks on names, sorts and laws, and the inference of variable sorts.
+
+From parsed documents (a domain, and optionally a scenario) to a ``Model``: the
+signature, and every law with the sort of each of its variables and the sort
+guards lowering must add to make its rule safe and well-sorted. Every problem is
+reported; nothing is lowered from a model with errors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from alc import ast
+from alc.diagnostics import Diagnostics, suggest
+from alc.signature import (AGENT, BASIC, DEFINED, EXOGENOUS, STATIC, Constant, Predicate,
+                           Signature, Sort)
+
+RESERVED_PREFIX = "alc_"
+# Names of the standard translation (the textbook's and the paper's) and of clingo.
+RESERVED_NAMES = frozenset({
+    "holds", "occurs", "obs", "hpd", "fluent", "action", "step", "goal", "success",
+    "expl", "query", "appl", "not", "base", "check", "sequential", "true", "false",
+    "inf", "sup", "ab", "t",
+})
+DOMAIN, SCENARIO = "domain", "scenario"
+
+
+@dataclass(frozen=True, slots=True)
+class Guard:
+    """``sort(term)`` added to a rule's body; ``term`` is a variable or arithmetic."""
+
+    sort: str
+    term: ast.Term
+
+
+@dataclass(frozen=True, slots=True)
+class Checked:
+    """A law or scenario statement with what lowering needs beyond its syntax."""
+
+    node: ast.Item
+    role: str
+    sorts: tuple[tuple[str, tuple[str, ...]], ...]
+    guards: tuple[Guard, ...]
+
+
+@dataclass
+class Model:
+    signature: Signature
+    documents: list[ast.Document]
+    statics: list[Checked] = field(default_factory=list)
+    causal_laws: list[Checked] = field(default_factory=list)
+    constraints: list[Checked] = field(default_factory=list)
+    impossibles: list[Checked] = field(default_factory=list)
+    initial: list[Checked] = field(default_factory=list)
+    observations: list[Checked] = field(default_factory=list)
+    happenings: list[Checked] = field(default_factory=list)
+    goals: list[Checked] = field(default_factory=list)
+
+    @property
+    def domain(self) -> ast.Document:
+        return self.documents[0]
+
+    @property
+    def has_scenario(self) -> bool:
+        return len(self.documents) > 1
+
+    def current_step(self) -> int:
+        """The step the history has reached: after its last happening, or at its
+        last observation, whichever is later."""
+        steps = [0]
+        steps += [c.node.step + 1 for c in self.happenings]
+        steps += [c.node.step for c in self.observations]
+        return max(steps)
+
+
+def check(domain: ast.Document, scenario: ast.Document | None,
+          diagnostics: Diagnostics) -> Model:
+    documents = [domain] + ([scenario] if scenario is not None else [])
+    checker = _Checker(diagnostics)
+    for document, role in zip(documents, (DOMAIN, SCENARIO)):
+        checker.declare(document, role)
+    checker.finish_signature()
+    model = Model(checker.signature, documents)
+    for document, role in zip(documents, (DOMAIN, SCENARIO)):
+        checker.laws(document, role, model)
+    return model
+
+
+class _Checker:
+    def __init__(self, diagnostics: Diagnostics):
+        self.diagnostics = diagnostics
+        self.signature = Signature()
+
+    # --- declarations ------------------------------------------------------
+
+    def _claim(self, ident: ast.Ident) -> bool:
+        name = ident.name
+        if name.startswith(RESERVED_PREFIX) or name in RESERVED_NAMES:
+            if name.startswith(RESERVED_PREFIX):
+                why = "the prefix `alc_` is reserved for names the compiler invents"
+            elif name == "t":
+                why = "`t` is the step parameter of the compiled program's parts (`#program step(t).`)"
+            else:
+                why = f"`{name}` is a name of the ASP translation or of clingo"
+            self.diagnostics.report("reserved-name", ident.span, f"`{name}` cannot be declared: {why}",
+                                    help=f"rename it, e.g. `my_{name}`")
+            return False
+        previous = self.signature.declared(name)
+        if previous is not None:
+            self.diagnostics.report("duplicate-declaration", ident.span,
+                                    f"`{name}` is already declared at {previous}")
+            return False
+        return True
+
+    def declare(self, document: ast.Document, role: str) -> None:
+        sig = self.signature
+        for item in document.items:
+            if role == SCENARIO and isinstance(item, (ast.SortDecl, ast.RangeSort, ast.SignatureDecl)):
+                self.diagnostics.report("misplaced-statement", item.span,
+                                        "a scenario may declare objects, but not sorts, statics, fluents or actions",
+                                        help="move the declaration into the domain file")
+                continue
+            if role == DOMAIN and isinstance(item, ast.SCENARIO_ITEMS):
+                self.diagnostics.report("misplaced-statement", item.span,
+                                        "initial facts, history and goals belong in a scenario file",
+                                        help="move this into a scenario file and pass it after the domain")
+                continue
+            if isinstance(item, ast.SortDecl):
+                parents = tuple(p.name for p in item.parents)
+                for ident in item.names:
+                    known = sig.sorts.get(ident.name)
+                    if known is not None and parents and known.range is None:
+                        # A sort may be placed under further parents by a later statement.
+                        repeated = [p for p in parents if p in known.parents]
+                        if repeated:
+                            self.diagnostics.report("duplicate-declaration", ident.span,
+                                                    f"`{ident.name}` is already a subsort of `{repeated[0]}`")
+                        merged = known.parents + tuple(p for p in parents if p not in known.parents)
+                        sig.sorts[ident.name] = Sort(ident.name, merged, known.span)
+                    elif self._claim(ident):
+                        sig.sorts[ident.name] = Sort(ident.name, parents, ident.span)
+            elif isinstance(item, ast.RangeSort):
+                if item.low > item.high:
+                    self.diagnostics.report("empty-range", item.span,
+                                            f"the range {item.low}..{item.high} has no values",
+                                            help=f"write {item.high}..{item.low}")
+                if self._claim(item.name):
+                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
+                                                     (item.low, item.high))
+        for item in document.items:
+            if isinstance(item, ast.ObjectDecl):
+                for ident in item.names:
+                    if self._claim(ident):
+                        sig.constants[ident.name] = Constant(ident.name, item.sort.name, ident.span)
+            elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
+                if self._claim(item.name):
+                    sig.predicates[item.name.name] = Predicate(
+                        item.name.name, item.kind, tuple(a.name for a in item.args), item.name.span)
+        self._pending_sort_refs = getattr(self, "_pending_sort_refs", [])
+        for item in document.items:
+            if isinstance(item, ast.SortDecl):
+                self._pending_sort_refs.extend(item.parents)
+            elif isinstance(item, ast.ObjectDecl):
+                self._pending_sort_refs.append(item.sort)
+            elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
+                self._pending_sort_refs.extend(item.args)
+
+    def finish_signature(self) -> None:
+        sig = self.signature
+        for ident in getattr(self, "_pending_sort_refs", []):
+            if ident.name not in sig.sorts:
+                self.diagnostics.report("undeclared-sort", ident.span, f"`{ident.name}` is not a declared sort",
+                                        help=suggest(ident.name, sig.sorts))
+        # Only declared parents are kept, so a reported mistake does not cascade.
+        for name, sort in list(sig.sorts.items()):
+            kept = tuple(p for p in sort.parents if p in sig.sorts)
+            if kept != sort.parents:
+                sig.sorts[name] = Sort(sort.name, kept, sort.span, sort.range)
+        self._break_cycles()
+        for name, constant in list(sig.constants.items()):
+            if constant.sort not in sig.sorts:
+                del sig.constants[name]
+            elif sig.sorts[constant.sort].range is not None:
+                self.diagnostics.report("wrong-sort", constant.span,
+                                        f"`{constant.sort}` is an integer range; its objects are its integers")
+                del sig.constants[name]
+
+    def _break_cycles(self) -> None:
+        sig = self.signature
+        state: dict[str, int] = {}
+
+        def visit(name: str, path: list[str]) -> None:
+            state[name] = 1
+            sort = sig.sorts[name]
+            for parent in sort.parents:
+                if state.get(parent) == 1:
+                    cycle = path[path.index(parent):] + [name, parent] if parent in path else [name, parent]
+                    self.diagnostics.report("sort-cycle", sort.span,
+                                            "the sort hierarchy has a cycle: " + " :: ".join(cycle))
+                    sig.sorts[name] = Sort(sort.name, tuple(p for p in sort.parents if p != parent),
+                                           sort.span, sort.range)
+                elif state.get(parent) is None:
+                    visit(parent, path + [name])
+            state[name] = 2
+
+        for name in sorted(sig.sorts):
+            if state.get(name) is None:
+                visit(name, [])
+
+    # --- laws --------------------------------------------------------------
+
+    def laws(self, document: ast.Document, role: str, model: Model) -> None:
+        for item in document.items:
+            if isinstance(item, ast.CausalLaw):
+                self._causal_law(item, model, role)
+            elif isinstance(item, ast.StateConstraint):
+                self._state_constraint(item, model, role)
+            elif isinstance(item, ast.Impossible):
+                self._impossible(item, model, role)
+            elif role == SCENARIO and isinstance(item, ast.InitialFact):
+                self._initial(item, model)
+            elif role == SCENARIO and isinstance(item, ast.Observation):
+                self._observation(item, model)
+            elif role == SCENARIO and isinstance(item, ast.Happening):
+                self._happening(item, model)
+            elif role == SCENARIO and isinstance(item, ast.Goal):
+                self._goal(item, model)
+
+    def _no_fluent_laws_in_scenario(self, item, role: str) -> bool:
+        if role == SCENARIO:
+            self.diagnostics.report("misplaced-statement", item.span,
+                                    "a scenario may hold static facts, but no causal laws, state constraints or executability conditions",
+                                    help="move the law into the domain file")
+            return False
+        return True
+
+    def _causal_law(self, item: ast.CausalLaw, model: Model, role: str) -> None:
+        if not self._no_fluent_laws_in_scenario(item, role):
+            return
+        scope = _Scope()
+        self._atom(item.action, "action", scope, binding=True)
+        head = self._literal(item.head, "head", scope, binding=False)
+        if head is not None and head.kind != BASIC:
+            what = "a static: statics cannot change" if head.kind == STATIC else f"a {head.kind} fluent"
+            if head.is_fluent or head.kind == STATIC:
+                self.diagnostics.report("causal-head-not-basic", item.head.span,
+                                        f"the head of a causal law must be a basic fluent; `{head.name}` is {what}",
+                                        help="make it a basic fluent, or write a state constraint" if head.kind == DEFINED else None)
+        self._body(item.body, scope)
+        model.causal_laws.append(self._finish(item, "causal", scope))
+
+    def _state_constraint(self, item: ast.StateConstraint, model: Model, role: str) -> None:
+        scope = _Scope()
+        head = self._literal(item.head, "head", scope, binding=False)
+        kinds = self._body(item.body, scope)
+        if head is None:
+            return
+        if head.kind == STATIC:
+            fluent_uses = [span for kind, span in kinds if kind in (BASIC, DEFINED)]
+            if fluent_uses:
+                self.diagnostics.report("static-depends-on-fluent", item.head.span,
+                                        f"`{head.name}` is a static, so it cannot depend on fluents",
+                                        help="declare it as a defined fluent if it changes with the state")
+                return
+            model.statics.append(self._finish(item, "static", scope))
+            return
+        if not self._no_fluent_laws_in_scenario(item, role):
+            return
+        if head.kind == DEFINED and item.head.negated:
+            self.diagnostics.report("negated-defined-head", item.head.span,
+                                    f"`{head.name}` is a defined fluent: it is false unless a law makes it true, so its negation is never a head",
+                                    help="state when it holds, not when it does not")
+            return
+        model.constraints.append(self._finish(item, "constraint", scope))
+
+    def _impossible(self, item: ast.Impossible, model: Model, role: str) -> None:
+        if not self._no_fluent_laws_in_scenario(item, role):
+            return
+        scope = _Scope()
+        for index, atom in enumerate(item.actions):
+            self._atom(atom, "action", scope, binding=index > 0)
+        self._body(item.body, scope)
+        model.impossibles.append(self._finish(item, "impossible", scope))
+
+    def _initial(self, item: ast.InitialFact, model: Model) -> None:
+        scope = _Scope()
+        if self._ground(item.literal.atom, "an initial fact"):
+            self._atom(item.literal.atom, "fluent", scope, binding=True)
+            model.initial.append(self._finish(item, "initial", scope))
+
+    def _observation(self, item: ast.Observation, model: Model) -> None:
+        scope = _Scope()
+        if self._ground(item.atom, "an observation"):
+            self._atom(item.atom, "fluent", scope, binding=True)
+            model.observations.append(self._finish(item, "observation", scope))
+
+    def _happening(self, item: ast.Happening, model: Model) -> None:
+        scope = _Scope()
+        if self._ground(item.atom, "a happening"):
+            self._atom(item.atom, "action", scope, binding=True)
+            model.happenings.append(self._finish(item, "happening", scope))
+
+    def _goal(self, item: ast.Goal, model: Model) -> None:
+        scope = _Scope()
+        self._body(item.body, scope)
+        model.goals.append(self._finish(item, "goal", scope))
+
+    def _ground(self, atom: ast.Atom, what: str) -> bool:
+        found = ast.variables(atom)
+        for variable in found:
+            self.diagnostics.report("non-ground", variable.span,
+                                    f"{what} names objects, not variables: `{variable.name}` is a variable",
+                                    help=f"write an object constant such as `{variable.name.lower()}`")
+        return not found
+
+    # --- atoms and terms ---------------------------------------------------
+
+    def _body(self, body, scope: "_Scope") -> list[tuple[str, ast.Span]]:
+        kinds = []
+        for condition in body:
+            if isinstance(condition, ast.Comparison):
+                self._term(condition.left, None, scope)
+                self._term(condition.right, None, scope)
+                scope.compared.extend(ast.variables(condition))
+                continue
+            predicate = self._literal(condition, "body", scope, binding=True)
+            if predicate is not None:
+                kinds.append((predicate.kind, condition.span))
+        return kinds
+
+    def _literal(self, literal: ast.Literal, place: str, scope: "_Scope", binding: bool):
+        sig = self.signature
+        name = literal.atom.name
+        if place == "body" and name in sig.sorts:
+            if literal.negated or len(literal.atom.args) != 1:
+                self.diagnostics.report("wrong-arity", literal.span,
+                                        f"the sort `{name}` stands in a body as `{name}(X)`, with one argument and no `-`")
+                return None
+            self._term(literal.atom.args[0], name, scope, binding=True)
+            return Predicate(name, "sort", (name,), sig.sorts[name].span)
+        if place == "head" and name in sig.sorts:
+            self.diagnostics.report("misplaced-statement", literal.span,
+                                    f"`{name}` is a sort; objects are declared in the `objects` section",
+                                    help=f"write `objects` then `x : {name}.`")
+            return None
+        return self._atom(literal.atom, "head" if place == "head" else "condition", scope, binding)
+
+    def _atom(self, atom: ast.Atom, expected: str, scope: "_Scope", binding: bool):
+        """Resolve a name used as an action, fluent, or condition (fluent or static)."""
+        sig = self.signature
+        predicate = sig.predicates.get(atom.name)
+        if predicate is None:
+            self._undeclared(atom, expected)
+            for arg in atom.args:
+                self._term(arg, None, scope)
+            return None
+        if expected == "action" and not predicate.is_action:
+            self.diagnostics.report("not-an-action", atom.span,
+                                    f"`{atom.name}` is a {_kind_words(predicate)}, not an action")
+        elif expected in ("fluent", "head") and predicate.is_action:
+            self.diagnostics.report("misplaced-action", atom.span,
+                                    f"`{atom.name}` is an action; a law's head is a fluent or static literal",
+                                    help="to state an effect, write `action causes literal`")
+        elif expected == "fluent" and not predicate.is_fluent:
+            self.diagnostics.report("not-a-fluent", atom.span,
+                                    f"`{atom.name}` is a {_kind_words(predicate)}; only fluents are observed or hold initially")
+        elif expected == "condition" and predicate.is_action:
+            self.diagnostics.report("misplaced-action", atom.span,
+                                    f"`{atom.name}` is an action; conditions are fluent or static literals",
+                                    help="actions go before `causes`, or after `impossible`")
+        if len(atom.args) != len(predicate.args):
+            self.diagnostics.report("wrong-arity", atom.span,
+                                    f"`{atom.name}` takes {len(predicate.args)} argument(s), "
+                                    f"here it has {len(atom.args)}: {_signature_text(predicate)}")
+            for arg in atom.args:
+                self._term(arg, None, scope)
+            return predicate
+        for arg, sort in zip(atom.args, predicate.args):
+            self._term(arg, sort, scope, binding=binding)
+        return predicate
+
+    def _undeclared(self, atom: ast.Atom, expected: str) -> None:
+        sig = self.signature
+        pool = {"action": [p.name for p in sig.actions()],
+                "fluent": [p.name for p in sig.fluents()]}.get(expected, list(sig.predicates))
+        code = {"action": "undeclared-action", "fluent": "undeclared-fluent"}.get(expected, "undeclared-predicate")
+        what = {"action": "an action", "fluent": "a fluent"}.get(expected, "a fluent or static")
+        if atom.name in sig.constants:
+            message = f"`{atom.name}` is an object of sort `{sig.constants[atom.name].sort}`, not {what}"
+        else:
+            message = f"`{atom.name}` is not declared as {what}"
+        self.diagnostics.report(code, atom.span, message, help=suggest(atom.name, pool))
+
+    def _term(self, term: ast.Term, sort: str | None, scope: "_Scope", binding: bool = False) -> None:
+        sig = self.signature
+        if isinstance(term, ast.Variable):
+            if sort is not None:
+                scope.add(term, sort, binding)
+            else:
+                scope.seen(term)
+        elif isinstance(term, ast.Constant):
+            constant = sig.constants.get(term.name)
+            if constant is None:
+                lookalike = term.name[:1].upper() + term.name[1:]
+                hint = suggest(term.name, sig.constants)
+                if hint is None and len(term.name) <= 3:
+                    hint = f"variables start with an upper-case letter: did you mean `{lookalike}`?"
+                self.diagnostics.report("undeclared-constant", term.span,
+                                        f"`{term.name}` is not a declared object", help=hint)
+            elif sort is not None and not sig.is_subsort(constant.sort, sort):
+                self.diagnostics.report("wrong-sort", term.span,
+                                        f"`{term.name}` is a `{constant.sort}`, but this argument is a `{sort}`",
+                                        help=suggest(term.name, [c for c in sig.members(sort) if isinstance(c, str)]))
+        elif isinstance(term, ast.Integer):
+            if sort is not None and term.value not in sig.members(sort):
+                self.diagnostics.report("wrong-sort", term.span,
+                                        f"{term.value} is not a `{sort}`")
+        elif isinstance(term, ast.BinaryOp):
+            if sort is not None and not sig.is_integer_sort(sort):
+                self.diagnostics.report("arithmetic-on-symbols", term.span,
+                                        f"arithmetic gives an integer, but this argument is a `{sort}`")
+            for side in (term.left, term.right):
+                self._arith(side, scope)
+            if sort is not None:
+                scope.compound.append(Guard(sort, term))
+
+    def _arith(self, term: ast.Term, scope: "_Scope") -> None:
+        if isinstance(term, ast.Constant):
+            self.diagnostics.report("arithmetic-on-symbols", term.span,
+                                    f"`{term.name}` is a symbol; arithmetic needs integers")
+        elif isinstance(term, ast.BinaryOp):
+            self._arith(term.left, scope)
+            self._arith(term.right, scope)
+        elif isinstance(term, ast.Variable):
+            scope.arithmetic.append(term)
+
+    def _finish(self, item, role: str, scope: "_Scope") -> Checked:
+        sig = self.signature
+        sorts: dict[str, tuple[str, ...]] = {}
+        guards: list[Guard] = []
+        for name in scope.order:
+            uses = scope.uses.get(name, [])
+            if not uses:
+                self.diagnostics.report("uninferable-variable", scope.first[name].span,
+                                        f"the sort of `{name}` cannot be inferred: it is not an argument of any static, fluent or action",
+                                        help=f"add a sort condition such as `{next(iter(sorted(sig.sorts)), 'sort')}({name})`")
+                continue
+            declared = frozenset(sort for sort, _, _ in uses if sort in sig.sorts)
+            if not declared:
+                continue
+            if not sig.compatible(declared):
+                first = scope.first[name]
+                listed = ", ".join(f"`{s}`" for s in sorted(declared))
+                self.diagnostics.report("conflicting-variable-sorts", first.span,
+                                        f"`{name}` is used as {listed}, and nothing belongs to all of them",
+                                        help="use a separate variable for each")
+                continue
+            minimal = sig.minimal(declared)
+            sorts[name] = minimal
+            bound_by = [sort for sort, binding, _ in uses if binding and sort in sig.sorts]
+            for sort in minimal:
+                if not any(sig.is_subsort(b, sort) for b in bound_by):
+                    guards.append(Guard(sort, scope.first[name]))
+        for variable in scope.arithmetic:
+            if variable.name in sorts and not all(sig.is_integer_sort(s) for s in sorts[variable.name]):
+                self.diagnostics.report("arithmetic-on-symbols", variable.span,
+                                        f"`{variable.name}` is a `{'/'.join(sorts[variable.name])}`; arithmetic needs integers")
+        guards.extend(scope.compound)
+        return Checked(item, role, tuple(sorted(sorts.items())), tuple(guards))
+
+
+class _Scope:
+    """The variables of one statement: where each is used, and with what sort."""
+
+    def __init__(self):
+        self.order: list[str] = []
+        self.first: dict[str, ast.Variable] = {}
+        self.uses: dict[str, list[tuple[str, bool, ast.Variable]]] = {}
+        self.compared: list[ast.Variable] = []
+        self.arithmetic: list[ast.Variable] = []
+        self.compound: list[Guard] = []
+
+    def seen(self, variable: ast.Variable) -> None:
+        if variable.name not in self.first:
+            self.order.append(variable.name)
+            self.first[variable.name] = variable
+
+    def add(self, variable: ast.Variable, sort: str, binding: bool) -> None:
+        self.seen(variable)
+        self.uses.setdefault(variable.name, []).append((sort, binding, variable))
+
+
+def _kind_words(predicate: Predicate) -> str:
+    return {STATIC: "static", BASIC: "basic fluent", DEFINED: "defined fluent",
+            AGENT: "agent action", EXOGENOUS: "exogenous action"}.get(predicate.kind, predicate.kind)
+
+
+def _signature_text(predicate: Predicate) -> str:
+    return f"{predicate.name}({', '.join(predicate.args)})" if predicate.args else predicate.name

@@ -1,0 +1,150 @@
+"""The `alc` command.
+
+Exit codes as ruff's: 0 clean, 1 diagnostics reported (or no plan), 2 usage or
+internal error. Bad input never shows a traceback.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from enum import Enum
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
+from alc.pipeline import Compiled, compile_files
+from alc.signature import AGENT
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="Compile AL system descriptions to clingo ASP, plan, and explain.")
+
+
+class Format(str, Enum):
+    text = "text"
+    json = "json"
+
+
+ExistingFile = typer.Argument(..., exists=True, dir_okay=False, readable=True)
+
+
+def _fail(diagnostics, sources: dict[str, str], format: Format) -> None:
+    items = diagnostics.sorted() if isinstance(diagnostics, Diagnostics) else list(diagnostics)
+    if format is Format.json:
+        typer.echo(dumps(items))
+    else:
+        typer.echo(render_all(items, sources), err=True)
+        errors = sum(1 for d in items if d.severity == "error")
+        typer.echo(f"alc: {errors} error(s)", err=True)
+    raise typer.Exit(1)
+
+
+def _compile(domain: Path, scenario: Optional[Path], format: Format) -> Compiled:
+    try:
+        return compile_files(domain, scenario)
+    except CompileFailed as failure:
+        _fail(failure.diagnostics, failure.sources, format)
+
+
+@app.command("compile")
+def compile_command(
+    domain: Path = ExistingFile,
+    scenario: Optional[Path] = typer.Argument(None, exists=True, dir_okay=False, readable=True,
+                                              help="a scenario whose facts to compile too"),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", file_okay=False,
+                                          help="the output folder (default: build/<domain>)"),
+    format: Format = typer.Option(Format.text, "--format"),
+) -> None:
+    """Compile DOMAIN (and SCENARIO) to DIR/<name>.lp and the manifest DIR/<name>.json."""
+    compiled = _compile(domain, scenario, format)
+    folder = output or Path("build") / compiled.name
+    written = _write(compiled, folder)
+    if format is Format.json:
+        typer.echo(json.dumps({"written": [str(p) for p in written]}, indent=2))
+    else:
+        for path in written:
+            typer.echo(f"wrote {path}")
+
+
+def _write(compiled: Compiled, folder: Path) -> list[Path]:
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        files = [(folder / f"{compiled.name}.lp", compiled.domain.text)]
+        if compiled.scenario is not None:
+            files.append((folder / f"{compiled.scenario_name}.lp", compiled.scenario.text))
+        files.append((folder / f"{compiled.name}.json",
+                      json.dumps(compiled.manifest(), indent=2, sort_keys=True) + "\n"))
+        for path, text in files:
+            path.write_text(text, encoding="utf-8")
+    except OSError as error:
+        typer.echo(f"alc: cannot write to {folder}: {error.strerror or error}", err=True)
+        raise typer.Exit(2)
+    return [path for path, _ in files]
+
+
+@app.command("plan")
+def plan_command(
+    domain: Path = ExistingFile,
+    scenario: Path = ExistingFile,
+    max_steps: int = typer.Option(20, "--max-steps", min=0, help="the longest plan to look for"),
+    all_plans: bool = typer.Option(False, "--all", help="list every distinct shortest plan"),
+    concurrent: bool = typer.Option(False, "--concurrent",
+                                    help="let several agent actions happen at one step"),
+    format: Format = typer.Option(Format.text, "--format"),
+) -> None:
+    """Find a shortest plan from the scenario's current step to its goal."""
+    from alc.solve import plan
+
+    compiled = _compile(domain, scenario, format)
+    if not compiled.model.goals:
+        diagnostics = Diagnostics()
+        diagnostics.report("no-goal", None, f"{scenario} has no `goal` section: there is nothing to plan for")
+        _fail(diagnostics, compiled.sources, format)
+    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
+    start = compiled.lowered_scenario.current_step
+    result = plan(compiled.programs(), start, agents, max_steps, all_plans, not concurrent)
+    if result.status == "inconsistent":
+        diagnostics = Diagnostics()
+        diagnostics.report("inconsistent-history", compiled.model.documents[-1].items[0].span
+                           if compiled.model.documents[-1].items else None,
+                           f"the history of {scenario.name} up to step {start} contradicts the domain",
+                           help="`alc explain` looks for exogenous actions that explain it")
+        _fail(diagnostics, compiled.sources, format)
+    if format is Format.json:
+        typer.echo(json.dumps(result.to_json(), indent=2))
+    elif result.status == "found":
+        _print_plans(result)
+    if result.status != "found":
+        if format is Format.text:
+            typer.echo(f"no plan of at most {max_steps} steps", err=True)
+        raise typer.Exit(1)
+
+
+def _print_plans(result) -> None:
+    count = len(result.plans)
+    steps = "step" if result.length == 1 else "steps"
+    timing = result.timing
+    header = (f"{'plans' if count > 1 else 'plan'} of {result.length} {steps} from step {result.start}"
+              f" (ground {timing.ground_seconds:.3f}s, solve {timing.solve_seconds:.3f}s)")
+    typer.echo(header + (f": {count} distinct" if count > 1 else ""))
+    for number, plan in enumerate(result.plans, start=1):
+        if count > 1:
+            typer.echo(f"plan {number}:")
+        for step in plan:
+            typer.echo(f"  {step.step:>3}  {', '.join(step.actions)}")
+
+
+def main() -> None:
+    """Entry point: run the app; an unexpected exception is an internal error (exit 2)."""
+    try:
+        app(standalone_mode=True)
+    except SystemExit:
+        raise
+    except KeyboardInterrupt:
+        sys.exit(130)
+    except Exception as error:  # an alc bug, not bad input: say so without a traceback
+        typer.echo(f"alc: internal error: {type(error).__name__}: {error}", err=True)
+        typer.echo("alc: please report this with the files that caused it", err=True)
+        sys.exit(2)

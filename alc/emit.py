@@ -1,0 +1,158 @@
+"""Lowered rules to the artifact: the ASP program text through Jinja2 templates,
+a source map from output lines back to AL spans, and the JSON manifest."""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import dataclass
+
+import jinja2
+
+from alc import __version__
+from alc.check import Model
+from alc.lower import Lowered
+
+MANIFEST_FORMAT = "alc-manifest"
+MANIFEST_VERSION = "1.0"
+PARTS = [
+    {"name": "base", "params": [], "externals": []},
+    {"name": "step", "params": ["t"], "externals": []},
+    {"name": "sequential", "params": ["t"], "externals": []},
+    {"name": "check", "params": ["t"], "externals": ["query(t)"]},
+]
+
+_ORIGIN = re.compile(r"^% (?P<path>.+?):(?P<line>\d+):(?P<column>\d+): ")
+
+
+def _environment() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.PackageLoader("alc", "templates"),
+        undefined=jinja2.StrictUndefined,
+        autoescape=False,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+    )
+
+
+_ENV = _environment()
+
+
+@dataclass(frozen=True)
+class Program:
+    """One emitted ASP file and where its rules came from."""
+
+    text: str
+    source_map: list[dict]
+
+
+def sha256(text: str) -> str:
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def render_domain(model: Model, lowered: Lowered) -> Program:
+    document = model.domain
+    text = _ENV.get_template("domain.lp.j2").render(
+        version=__version__, source=_name(document.path), sha256=sha256(document.text),
+        **_parts(lowered))
+    return Program(text, source_map(text, model))
+
+
+def render_scenario(model: Model, lowered: Lowered) -> Program:
+    document = model.documents[-1]
+    text = _ENV.get_template("scenario.lp.j2").render(
+        version=__version__, source=_name(document.path), sha256=sha256(document.text),
+        domain=_name(model.domain.path), current_step=lowered.current_step, **_parts(lowered))
+    return Program(text, source_map(text, model))
+
+
+def _parts(lowered: Lowered) -> dict:
+    return {name: getattr(lowered, name) for name in (
+        "sorts", "declarations", "statics", "static_closure", "constraints",
+        "causal_laws", "impossibles", "history", "goals")}
+
+
+def _name(path: str) -> str:
+    return path.replace("\\", "/").rsplit("/", 1)[-1]
+
+
+def source_map(text: str, model: Model) -> list[dict]:
+    """For each run of rules under an origin comment, the AL span it came from."""
+    spans = {}
+    for document in model.documents:
+        for item in document.items:
+            spans[(_name(item.span.path), item.span.line, item.span.column)] = item.span
+        for name in ("sorts", "constants", "predicates"):
+            for entry in getattr(model.signature, name).values():
+                spans.setdefault((_name(entry.span.path), entry.span.line, entry.span.column), entry.span)
+    entries: list[dict] = []
+    current = None
+    for number, line in enumerate(text.splitlines(), start=1):
+        match = _ORIGIN.match(line)
+        if match:
+            key = (match["path"], int(match["line"]), int(match["column"]))
+            current = spans.get(key)
+            continue
+        if not line.strip() or line.startswith("%") or line.startswith("#"):
+            current = None
+            continue
+        if current is None:
+            continue
+        if entries and entries[-1]["lines"][1] == number - 1 and entries[-1]["span"] == _span_json(current):
+            entries[-1]["lines"][1] = number
+        else:
+            entries.append({"lines": [number, number], "span": _span_json(current)})
+    return entries
+
+
+def _span_json(span) -> dict:
+    return {"path": _name(span.path), "line": span.line, "column": span.column,
+            "end_line": span.end_line, "end_column": span.end_column}
+
+
+def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[str, Program] | None,
+             lowered_scenario: Lowered | None) -> dict:
+    """The JSON manifest: format version, source hash, signature, parts, source map."""
+    sig = model.signature
+    document = model.domain
+    sorts = []
+    for name in sorted(sig.sorts):
+        sort = sig.sorts[name]
+        sorts.append({
+            "name": name,
+            "parents": list(sort.parents),
+            "range": list(sort.range) if sort.range else None,
+            "objects": [c.name for c in sorted(sig.constants.values(), key=lambda c: c.name)
+                        if c.sort == name],
+        })
+    def predicates(items):
+        return [{"name": p.name, "kind": p.kind, "args": list(p.args)}
+                for p in sorted(items, key=lambda p: p.name)]
+    result = {
+        "format": MANIFEST_FORMAT,
+        "version": MANIFEST_VERSION,
+        "compiler": f"alc {__version__}",
+        "name": program_name,
+        "source": {"path": _name(document.path), "sha256": sha256(document.text)},
+        "program": {"path": f"{program_name}.lp", "sha256": sha256(domain.text), "parts": PARTS},
+        "signature": {
+            "sorts": sorts,
+            "statics": predicates(sig.statics()),
+            "fluents": predicates(sig.fluents()),
+            "actions": predicates(sig.actions()),
+        },
+        "source_map": domain.source_map,
+        "scenario": None,
+    }
+    if scenario is not None:
+        name, program = scenario
+        scenario_doc = model.documents[-1]
+        result["scenario"] = {
+            "source": {"path": _name(scenario_doc.path), "sha256": sha256(scenario_doc.text)},
+            "program": {"path": f"{name}.lp", "sha256": sha256(program.text)},
+            "current_step": lowered_scenario.current_step if lowered_scenario else 0,
+            "has_goal": bool(model.goals),
+            "source_map": program.source_map,
+        }
+    return result

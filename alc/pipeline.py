@@ -1,0 +1,90 @@
+"""The compiler's stages, in order, each a plain function from one form to the next:
+
+    read -> parse -> check -> lower -> render
+
+``compile_files`` runs them and either returns a ``Compiled`` artifact or raises
+``CompileFailed`` with every diagnostic found (and the sources to quote them).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from alc import ast
+from alc.check import Model, check
+from alc.diagnostics import CompileFailed, Diagnostics
+from alc.emit import Program, manifest, render_domain, render_scenario
+from alc.lower import Lowered, lower_domain, lower_scenario
+from alc.parse import parse
+
+
+@dataclass
+class Compiled:
+    model: Model
+    domain: Program
+    scenario: Program | None
+    lowered_domain: Lowered
+    lowered_scenario: Lowered | None
+    sources: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def name(self) -> str:
+        return Path(self.model.domain.path).stem
+
+    @property
+    def scenario_name(self) -> str | None:
+        return Path(self.model.documents[-1].path).stem if self.scenario else None
+
+    def programs(self) -> list[str]:
+        """The ASP texts to load into one clingo control."""
+        return [self.domain.text] + ([self.scenario.text] if self.scenario else [])
+
+    def manifest(self) -> dict:
+        scenario = (self.scenario_name, self.scenario) if self.scenario else None
+        return manifest(self.model, self.name, self.domain, scenario, self.lowered_scenario)
+
+
+def read(path: str | Path, diagnostics: Diagnostics) -> str | None:
+    """A source file's text, or a diagnostic saying why it cannot be read."""
+    path = str(path)
+    try:
+        data = Path(path).read_bytes()
+    except OSError as error:
+        diagnostics.report("unreadable-file", ast.Span(path, 1, 1, 1, 1),
+                           f"cannot read the file: {error.strerror or error}")
+        return None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        prefix = data[:error.start]
+        line = prefix.count(b"\n") + 1
+        column = error.start - (prefix.rfind(b"\n") + 1) + 1
+        diagnostics.report("unreadable-file", ast.Span(path, line, column, line, column + 1),
+                           "the file is not UTF-8 text")
+        return None
+
+
+def parse_file(path: str | Path, diagnostics: Diagnostics) -> ast.Document | None:
+    text = read(path, diagnostics)
+    return None if text is None else parse(text, str(path), diagnostics)
+
+
+def compile_files(domain_path: str | Path, scenario_path: str | Path | None = None) -> Compiled:
+    diagnostics = Diagnostics()
+    domain = parse_file(domain_path, diagnostics)
+    scenario = parse_file(scenario_path, diagnostics) if scenario_path is not None else None
+    documents = [d for d in (domain, scenario) if d is not None]
+    sources = {d.path: d.text for d in documents}
+    if domain is None or (scenario_path is not None and scenario is None) or diagnostics.has_errors:
+        raise CompileFailed(diagnostics, sources)
+    model = check(domain, scenario, diagnostics)
+    if diagnostics.has_errors:
+        raise CompileFailed(diagnostics, sources)
+    lowered = lower_domain(model)
+    program = render_domain(model, lowered)
+    lowered_scenario = scenario_program = None
+    if scenario is not None:
+        lowered_scenario = lower_scenario(model)
+        scenario_program = render_scenario(model, lowered_scenario)
+    return Compiled(model, program, scenario_program, lowered, lowered_scenario, sources)

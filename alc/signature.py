@@ -1,0 +1,160 @@
+"""The sorted signature of a domain: sorts and their hierarchy, object constants,
+and the statics, fluents and actions with their argument sorts.
+
+Built by the checker from declarations; read by lowering, the manifest and lint.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from alc.ast import Span
+
+STATIC, BASIC, DEFINED, AGENT, EXOGENOUS = "static", "basic", "defined", "agent", "exogenous"
+FLUENT_KINDS = (BASIC, DEFINED)
+ACTION_KINDS = (AGENT, EXOGENOUS)
+
+
+@dataclass(frozen=True, slots=True)
+class Sort:
+    name: str
+    parents: tuple[str, ...]
+    span: Span
+    range: tuple[int, int] | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Constant:
+    name: str
+    sort: str
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class Predicate:
+    """A static, fluent or action: its kind and the sorts of its arguments."""
+
+    name: str
+    kind: str
+    args: tuple[str, ...]
+    span: Span
+
+    @property
+    def is_fluent(self) -> bool:
+        return self.kind in FLUENT_KINDS
+
+    @property
+    def is_action(self) -> bool:
+        return self.kind in ACTION_KINDS
+
+
+@dataclass
+class Signature:
+    sorts: dict[str, Sort] = field(default_factory=dict)
+    constants: dict[str, Constant] = field(default_factory=dict)
+    predicates: dict[str, Predicate] = field(default_factory=dict)
+
+    def declared(self, name: str) -> Span | None:
+        """The span of whatever already holds this name, in the one namespace."""
+        for table in (self.sorts, self.constants, self.predicates):
+            if name in table:
+                return table[name].span
+        return None
+
+    @cached_property
+    def children(self) -> dict[str, tuple[str, ...]]:
+        result: dict[str, list[str]] = {name: [] for name in self.sorts}
+        for sort in self.sorts.values():
+            for parent in sort.parents:
+                if parent in result:
+                    result[parent].append(sort.name)
+        return {name: tuple(sorted(kids)) for name, kids in result.items()}
+
+    @cached_property
+    def _descendants(self) -> dict[str, frozenset[str]]:
+        result: dict[str, frozenset[str]] = {}
+
+        def visit(name: str, seen: frozenset[str]) -> frozenset[str]:
+            if name in result:
+                return result[name]
+            found = {name}
+            for child in self.children.get(name, ()):
+                if child not in seen:
+                    found |= visit(child, seen | {child})
+            result[name] = frozenset(found)
+            return result[name]
+
+        for name in self.sorts:
+            visit(name, frozenset({name}))
+        return result
+
+    def descendants(self, sort: str) -> frozenset[str]:
+        """The sort and every sort below it."""
+        return self._descendants.get(sort, frozenset({sort}))
+
+    def is_subsort(self, sort: str, of: str) -> bool:
+        return sort in self.descendants(of)
+
+    @cached_property
+    def _members(self) -> dict[str, tuple]:
+        direct: dict[str, list] = {name: [] for name in self.sorts}
+        for constant in self.constants.values():
+            direct.setdefault(constant.sort, []).append(constant.name)
+        for sort in self.sorts.values():
+            if sort.range is not None:
+                direct[sort.name].extend(range(sort.range[0], sort.range[1] + 1))
+        members = {}
+        for name in self.sorts:
+            found: dict = {}
+            for sort in sorted(self.descendants(name)):
+                for value in direct.get(sort, ()):
+                    found[value] = None
+            members[name] = tuple(sorted(found, key=lambda v: (isinstance(v, str), v)))
+        return members
+
+    def members(self, sort: str) -> tuple:
+        """Every constant (or integer) of the sort, its subsorts' included."""
+        return self._members.get(sort, ())
+
+    def is_integer_sort(self, sort: str) -> bool:
+        """A sort whose members, if any, are all integers (a range or a union of ranges)."""
+        below = [self.sorts[s] for s in self.descendants(sort) if s in self.sorts]
+        has_range = any(s.range is not None for s in below)
+        has_symbols = any(c.sort in self.descendants(sort) for c in self.constants.values())
+        return has_range and not has_symbols
+
+    def compatible(self, sorts: frozenset[str]) -> bool:
+        """Whether some value may belong to every one of these sorts."""
+        common = None
+        for sort in sorts:
+            common = self.descendants(sort) if common is None else common & self.descendants(sort)
+        if common:
+            return True
+        shared = None
+        for sort in sorts:
+            values = set(self.members(sort))
+            shared = values if shared is None else shared & values
+        return bool(shared)
+
+    def minimal(self, sorts: frozenset[str]) -> tuple[str, ...]:
+        """Drop every sort that has a proper subsort in the set: what remains must
+        all hold of a value that belongs to each."""
+        return tuple(sorted(s for s in sorts
+                            if not any(o != s and self.is_subsort(o, s) for o in sorts)))
+
+    def sorts_of_value(self, value) -> frozenset[str]:
+        """The sorts a constant or integer belongs to, ancestors included."""
+        return frozenset(name for name in self.sorts if value in self.members(name))
+
+    def fluents(self) -> list[Predicate]:
+        return [p for p in self.predicates.values() if p.is_fluent]
+
+    def actions(self) -> list[Predicate]:
+        return [p for p in self.predicates.values() if p.is_action]
+
+    def statics(self) -> list[Predicate]:
+        return [p for p in self.predicates.values() if p.kind == STATIC]
+
+    def roots(self) -> list[str]:
+        return sorted(name for name, sort in self.sorts.items() if not sort.parents)
