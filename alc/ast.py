@@ -14,6 +14,11 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     CausalLaw     -> action: Atom, head: Literal, body: Condition*
     StateConstraint -> head: Literal, body: Condition*    (also static facts and rules)
     Impossible    -> actions: Atom+, body: Condition*
+    Constraint    -> body: Condition+                     (`false if body.`)
+    CrRule        -> name: Ident, initially: bool, head: Literal, body: Condition*
+    Default       -> name: Ident, initially: bool, head: Literal, body: Condition*,
+                     unless: Literal*
+    Preference    -> preferred: Ident, over: Ident
     InitialFact   -> literal: Literal
     Observation   -> atom: Atom, value: bool, step: int
     Happening     -> atom: Atom, step: int
@@ -158,6 +163,44 @@ class Impossible:
 
 
 @dataclass(frozen=True, slots=True)
+class Constraint:
+    span: Span
+    body: tuple[Condition, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class CrRule:
+    """A consistency-restoring rule `name: head :+ body.`, applied only to restore
+    consistency, as few times as possible."""
+
+    span: Span
+    name: Ident
+    initially: bool
+    head: Literal
+    body: tuple[Condition, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Default:
+    """`name: head if body unless e1 unless e2.`: the head holds when the body does,
+    unless its complement is known or an exception may hold."""
+
+    span: Span
+    name: Ident
+    initially: bool
+    head: Literal
+    body: tuple[Condition, ...]
+    unless: tuple[Literal, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Preference:
+    span: Span
+    preferred: Ident
+    over: Ident
+
+
+@dataclass(frozen=True, slots=True)
 class InitialFact:
     span: Span
     literal: Literal
@@ -184,10 +227,11 @@ class Goal:
     body: tuple[Condition, ...]
 
 
-Law = Union[CausalLaw, StateConstraint, Impossible]
+Law = Union[CausalLaw, StateConstraint, Impossible, Constraint, CrRule, Default, Preference]
 Item = Union[
     SortDecl, RangeSort, ObjectDecl, SignatureDecl, CausalLaw, StateConstraint,
-    Impossible, InitialFact, Observation, Happening, Goal,
+    Impossible, Constraint, CrRule, Default, Preference, InitialFact, Observation,
+    Happening, Goal,
 ]
 
 SCENARIO_ITEMS = (InitialFact, Observation, Happening, Goal)

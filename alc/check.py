@@ -51,6 +51,10 @@ class Model:
     causal_laws: list[Checked] = field(default_factory=list)
     constraints: list[Checked] = field(default_factory=list)
     impossibles: list[Checked] = field(default_factory=list)
+    denials: list[Checked] = field(default_factory=list)
+    cr_rules: list[Checked] = field(default_factory=list)
+    defaults: list[Checked] = field(default_factory=list)
+    preferences: list[Checked] = field(default_factory=list)
     initial: list[Checked] = field(default_factory=list)
     observations: list[Checked] = field(default_factory=list)
     happenings: list[Checked] = field(default_factory=list)
@@ -86,14 +90,26 @@ def check(domain: ast.Document, scenario: ast.Document | None,
     return model
 
 
+def check_query(model: Model, literal: ast.Literal, diagnostics: Diagnostics) -> bool:
+    """A queried literal: ground, and naming a declared fluent or static."""
+    checker = _Checker(diagnostics)
+    checker.signature = model.signature
+    if not checker._ground(literal.atom, "a query"):
+        return False
+    before = len(diagnostics)
+    predicate = checker._atom(literal.atom, "condition", _Scope(), binding=True)
+    return predicate is not None and len(diagnostics) == before
+
+
 class _Checker:
     def __init__(self, diagnostics: Diagnostics):
         self.diagnostics = diagnostics
         self.signature = Signature()
+        self.rule_names: dict[str, ast.Span] = {}
 
     # --- declarations ------------------------------------------------------
 
-    def _claim(self, ident: ast.Ident) -> bool:
+    def _claim(self, ident: ast.Ident, constant: bool = False) -> bool:
         name = ident.name
         if name.startswith(RESERVED_PREFIX) or name in RESERVED_NAMES:
             if name.startswith(RESERVED_PREFIX):
@@ -105,7 +121,7 @@ class _Checker:
             self.diagnostics.report("reserved-name", ident.span, f"`{name}` cannot be declared: {why}",
                                     help=f"rename it, e.g. `my_{name}`")
             return False
-        previous = self.signature.declared(name)
+        previous = self.signature.declared(name, constant)
         if previous is not None:
             self.diagnostics.report("duplicate-declaration", ident.span,
                                     f"`{name}` is already declared at {previous}")
@@ -150,7 +166,7 @@ class _Checker:
         for item in document.items:
             if isinstance(item, ast.ObjectDecl):
                 for ident in item.names:
-                    if self._claim(ident):
+                    if self._claim(ident, constant=True):
                         sig.constants[ident.name] = Constant(ident.name, item.sort.name, ident.span)
             elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
                 if self._claim(item.name):
@@ -210,6 +226,7 @@ class _Checker:
     # --- laws --------------------------------------------------------------
 
     def laws(self, document: ast.Document, role: str, model: Model) -> None:
+        pending_preferences: list[ast.Preference] = []
         for item in document.items:
             if isinstance(item, ast.CausalLaw):
                 self._causal_law(item, model, role)
@@ -217,6 +234,12 @@ class _Checker:
                 self._state_constraint(item, model, role)
             elif isinstance(item, ast.Impossible):
                 self._impossible(item, model, role)
+            elif isinstance(item, ast.Constraint):
+                self._denial(item, model, role)
+            elif isinstance(item, (ast.CrRule, ast.Default)):
+                self._restorable(item, model)
+            elif isinstance(item, ast.Preference):
+                pending_preferences.append(item)
             elif role == SCENARIO and isinstance(item, ast.InitialFact):
                 self._initial(item, model)
             elif role == SCENARIO and isinstance(item, ast.Observation):
@@ -225,6 +248,8 @@ class _Checker:
                 self._happening(item, model)
             elif role == SCENARIO and isinstance(item, ast.Goal):
                 self._goal(item, model)
+        for item in pending_preferences:
+            self._preference(item, model)
 
     def _no_fluent_laws_in_scenario(self, item, role: str) -> bool:
         if role == SCENARIO:
@@ -281,6 +306,65 @@ class _Checker:
             self._atom(atom, "action", scope, binding=index > 0)
         self._body(item.body, scope)
         model.impossibles.append(self._finish(item, "impossible", scope))
+
+    def _denial(self, item: ast.Constraint, model: Model, role: str) -> None:
+        if not self._no_fluent_laws_in_scenario(item, role):
+            return
+        scope = _Scope()
+        self._body(item.body, scope)
+        model.denials.append(self._finish(item, "denial", scope))
+
+    def _restorable(self, item, model: Model) -> None:
+        """A CR rule or a default: a name, a head that is a static or (initially)
+        a basic fluent, a body, and for defaults the exceptions."""
+        kind = "default" if isinstance(item, ast.Default) else "CR rule"
+        code = "invalid-default-head" if isinstance(item, ast.Default) else "invalid-cr-head"
+        if item.name.name in self.rule_names:
+            self.diagnostics.report("duplicate-declaration", item.name.span,
+                                    f"the rule name `{item.name.name}` is already used at {self.rule_names[item.name.name]}")
+            return
+        self.rule_names[item.name.name] = item.name.span
+        if item.name.name.startswith(RESERVED_PREFIX):
+            self.diagnostics.report("reserved-name", item.name.span,
+                                    "the prefix `alc_` is reserved for names the compiler invents")
+            return
+        scope = _Scope()
+        head = self._literal(item.head, "head", scope, binding=False)
+        kinds = self._body(item.body, scope)
+        for literal in getattr(item, "unless", ()):
+            self._literal(literal, "body", scope, binding=False)
+        if head is None:
+            return
+        if head.kind == STATIC and item.initially:
+            self.diagnostics.report(code, item.head.span,
+                                    f"`{head.name}` is a static: it has no initial state; drop `initially`")
+            return
+        if head.is_fluent and (head.kind != BASIC or not item.initially):
+            why = ("defined fluents follow from the state constraints" if head.kind == DEFINED
+                   else f"a {kind} about a fluent concerns the initial state: write `{item.name.name}: initially ...`")
+            self.diagnostics.report(code, item.head.span,
+                                    f"the head of a {kind} must be a static or, with `initially`, a basic fluent; {why}")
+            return
+        if head.kind == STATIC and any(k in (BASIC, DEFINED) for k, _ in kinds):
+            self.diagnostics.report("static-depends-on-fluent", item.head.span,
+                                    f"`{head.name}` is a static, so it cannot depend on fluents")
+            return
+        checked = self._finish(item, "default" if kind == "default" else "cr", scope)
+        (model.defaults if kind == "default" else model.cr_rules).append(checked)
+
+    def _preference(self, item: ast.Preference, model: Model) -> None:
+        names = {c.node.name.name for c in model.defaults}
+        for ident in (item.preferred, item.over):
+            if ident.name not in names:
+                self.diagnostics.report("undeclared-default", ident.span,
+                                        f"`{ident.name}` is not the name of a default",
+                                        help=suggest(ident.name, names))
+                return
+        if item.preferred.name == item.over.name:
+            self.diagnostics.report("undeclared-default", item.over.span,
+                                    "a default cannot be preferred over itself")
+            return
+        model.preferences.append(Checked(item, "preference", (), ()))
 
     def _initial(self, item: ast.InitialFact, model: Model) -> None:
         scope = _Scope()
@@ -351,19 +435,20 @@ class _Checker:
         predicate = sig.predicates.get(atom.name)
         if predicate is None:
             self._undeclared(atom, expected)
+            scope.excuse(atom)
             for arg in atom.args:
                 self._term(arg, None, scope)
             return None
         if expected == "action" and not predicate.is_action:
             self.diagnostics.report("not-an-action", atom.span,
                                     f"`{atom.name}` is a {_kind_words(predicate)}, not an action")
-        elif expected in ("fluent", "head") and predicate.is_action:
+        elif expected == "head" and predicate.is_action:
             self.diagnostics.report("misplaced-action", atom.span,
                                     f"`{atom.name}` is an action; a law's head is a fluent or static literal",
                                     help="to state an effect, write `action causes literal`")
         elif expected == "fluent" and not predicate.is_fluent:
             self.diagnostics.report("not-a-fluent", atom.span,
-                                    f"`{atom.name}` is a {_kind_words(predicate)}; only fluents are observed or hold initially")
+                                    f"`{atom.name}` is {'an' if predicate.is_action else 'a'} {_kind_words(predicate)}; only fluents are observed or hold initially")
         elif expected == "condition" and predicate.is_action:
             self.diagnostics.report("misplaced-action", atom.span,
                                     f"`{atom.name}` is an action; conditions are fluent or static literals",
@@ -372,6 +457,7 @@ class _Checker:
             self.diagnostics.report("wrong-arity", atom.span,
                                     f"`{atom.name}` takes {len(predicate.args)} argument(s), "
                                     f"here it has {len(atom.args)}: {_signature_text(predicate)}")
+            scope.excuse(atom)
             for arg in atom.args:
                 self._term(arg, None, scope)
             return predicate
@@ -432,6 +518,7 @@ class _Checker:
             self._arith(term.left, scope)
             self._arith(term.right, scope)
         elif isinstance(term, ast.Variable):
+            scope.seen(term)  # a variable only inside arithmetic has no sort: C112, not an unsafe rule
             scope.arithmetic.append(term)
 
     def _finish(self, item, role: str, scope: "_Scope") -> Checked:
@@ -441,6 +528,8 @@ class _Checker:
         for name in scope.order:
             uses = scope.uses.get(name, [])
             if not uses:
+                if name in scope.excused:  # its atom is already reported: do not cascade
+                    continue
                 self.diagnostics.report("uninferable-variable", scope.first[name].span,
                                         f"the sort of `{name}` cannot be inferred: it is not an argument of any static, fluent or action",
                                         help=f"add a sort condition such as `{next(iter(sorted(sig.sorts)), 'sort')}({name})`")
@@ -479,6 +568,11 @@ class _Scope:
         self.compared: list[ast.Variable] = []
         self.arithmetic: list[ast.Variable] = []
         self.compound: list[Guard] = []
+        self.excused: set[str] = set()
+
+    def excuse(self, atom: ast.Atom) -> None:
+        """The variables of an atom already reported (undeclared, wrong arity)."""
+        self.excused.update(v.name for v in ast.variables(atom))
 
     def seen(self, variable: ast.Variable) -> None:
         if variable.name not in self.first:

@@ -84,6 +84,15 @@ def _write(compiled: Compiled, folder: Path) -> list[Path]:
     return [path for path, _ in files]
 
 
+class Semantics(str, Enum):
+    cardinality = "cardinality"
+    subset = "subset"
+
+
+SemanticsOption = typer.Option(Semantics.cardinality, "--cr-semantics",
+                               help="CR rules: fewest applications (cardinality) or subset-minimal")
+
+
 @app.command("plan")
 def plan_command(
     domain: Path = ExistingFile,
@@ -92,10 +101,13 @@ def plan_command(
     all_plans: bool = typer.Option(False, "--all", help="list every distinct shortest plan"),
     concurrent: bool = typer.Option(False, "--concurrent",
                                     help="let several agent actions happen at one step"),
+    semantics: Semantics = SemanticsOption,
     format: Format = typer.Option(Format.text, "--format"),
 ) -> None:
-    """Find a shortest plan from the scenario's current step to its goal."""
-    from alc.solve import plan
+    """Find a shortest plan from the scenario's current step to its goal, after
+    explaining the history if it needs it."""
+    from alc.explain import restoring
+    from alc.solve import MINIMAL, Mode, plan
 
     compiled = _compile(domain, scenario, format)
     if not compiled.model.goals:
@@ -104,22 +116,131 @@ def plan_command(
         _fail(diagnostics, compiled.sources, format)
     agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
     start = compiled.lowered_scenario.current_step
-    result = plan(compiled.programs(), start, agents, max_steps, all_plans, not concurrent)
+    mode = Mode(not concurrent, semantics.value, None, restoring(compiled))
+    result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
     if result.status == "inconsistent":
-        diagnostics = Diagnostics()
-        diagnostics.report("inconsistent-history", compiled.model.documents[-1].items[0].span
-                           if compiled.model.documents[-1].items else None,
-                           f"the history of {scenario.name} up to step {start} contradicts the domain",
-                           help="`alc explain` looks for exogenous actions that explain it")
-        _fail(diagnostics, compiled.sources, format)
+        mode = Mode(not concurrent, semantics.value, MINIMAL, mode.restoring)
+        result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
+    if result.status == "inconsistent":
+        _unexplainable(compiled, scenario, semantics, format)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
     elif result.status == "found":
+        if result.assumed:
+            typer.echo("the history is explained by " + ", ".join(_expl_text(a) for a in result.assumed))
         _print_plans(result)
     if result.status != "found":
         if format is Format.text:
             typer.echo(f"no plan of at most {max_steps} steps", err=True)
         raise typer.Exit(1)
+
+
+def _expl_text(atom: str) -> str:
+    """`expl(lock(d2),1)` as `lock(d2) at step 1`."""
+    inner = atom[len("expl("):-1]
+    action, _, step = inner.rpartition(",")
+    return f"{action} at step {step}"
+
+
+def _unexplainable(compiled: Compiled, scenario: Path, semantics, format: Format) -> None:
+    from alc.explain import conflicts
+
+    diagnostics = Diagnostics()
+    spans = conflicts(compiled, semantics.value)
+    start = compiled.lowered_scenario.current_step
+    if not spans:
+        diagnostics.report("inconsistent-history", None,
+                           f"no explanation makes the history of {scenario.name} up to step {start} consistent")
+    for span in spans:
+        diagnostics.report("inconsistent-history", span,
+                           "no explanation reconciles this record with the rest of the history",
+                           help="the domain's exogenous actions cannot account for it: check the record, "
+                                "or declare the exogenous action that would explain it")
+    _fail(diagnostics, compiled.sources, format)
+
+
+@app.command("explain")
+def explain_command(
+    domain: Path = ExistingFile,
+    scenario: Path = ExistingFile,
+    every: bool = typer.Option(False, "--all", help="every explanation, not only the minimal ones"),
+    semantics: Semantics = SemanticsOption,
+    format: Format = typer.Option(Format.text, "--format"),
+) -> None:
+    """Explain the unexpected: exogenous actions and CR rule applications that make
+    the scenario's history consistent."""
+    from alc.explain import explain
+
+    compiled = _compile(domain, scenario, format)
+    result = explain(compiled, every, semantics.value)
+    if result.status == "unexplainable":
+        _unexplainable(compiled, scenario, semantics, format)
+    if format is Format.json:
+        typer.echo(json.dumps(result.to_json(), indent=2))
+        return
+    if result.status == "consistent":
+        typer.echo(f"the history up to step {result.current_step} is consistent: nothing to explain")
+        _print_defaults(result.explanations)
+        return
+    kind = "explanation" if result.mode == "all" else "minimal explanation"
+    count = len(result.explanations)
+    typer.echo(f"{count} {kind}{'s' if count != 1 else ''} of the history up to step {result.current_step}:")
+    for number, explanation in enumerate(result.explanations, start=1):
+        parts = [f"{action} happened at step {step}" for action, step in explanation.exogenous]
+        parts += [f"{literal} (by {rule})" for rule, literal in explanation.assumptions]
+        typer.echo(f"  {number}. " + ("; ".join(parts) if parts else "nothing unexpected"))
+    _print_defaults(result.explanations)
+
+
+def _print_defaults(explanations) -> None:
+    """Defaults that do not hold in every explanation, as a note."""
+    if not explanations:
+        return
+    common = set(explanations[0].defaults)
+    for explanation in explanations[1:]:
+        common &= set(explanation.defaults)
+    if common:
+        typer.echo("defaults that do not hold: "
+                   + "; ".join(f"{name} ({literal})" for name, literal in sorted(common)))
+
+
+@app.command("query")
+def query_command(
+    domain: Path = ExistingFile,
+    scenario: Path = ExistingFile,
+    literal: str = typer.Argument(..., help="a ground literal, e.g. 'is_open(d2)' or '-in_hand(rob1, ds1)'"),
+    at: Optional[int] = typer.Option(None, "--at", min=0, help="the step (default: the current step)"),
+    semantics: Semantics = SemanticsOption,
+    format: Format = typer.Option(Format.text, "--format"),
+) -> None:
+    """Whether LITERAL holds in every answer set (true), in none (false), or in
+    some (unknown), after explaining the history if it needs it."""
+    from alc.check import check_query
+    from alc.explain import query
+    from alc.parse import parse_literal
+
+    compiled = _compile(domain, scenario, format)
+    diagnostics = Diagnostics()
+    sources = dict(compiled.sources, **{"<query>": literal})
+    parsed = parse_literal(literal, "<query>", diagnostics)
+    if parsed is None or not check_query(compiled.model, parsed, diagnostics):
+        _fail(diagnostics, sources, format)
+    now = compiled.lowered_scenario.current_step
+    if at is not None and at > now:
+        diagnostics.report("step-beyond-history", None,
+                           f"step {at} is beyond the history, which runs up to step {now}",
+                           help="query a step of the history; `alc plan` looks ahead")
+        _fail(diagnostics, sources, format)
+    result = query(compiled, parsed, at, semantics.value)
+    if result is None:
+        _unexplainable(compiled, scenario, semantics, format)
+    if format is Format.json:
+        typer.echo(json.dumps(result.to_json(), indent=2))
+        return
+    where = f" at step {result.step}" if result.step is not None else ""
+    typer.echo(f"{result.literal}{where}: {result.answer}")
+    if result.answer == "unknown":
+        typer.echo(f"  it holds in some of the {result.answer_sets} answer sets, and its complement in some")
 
 
 def _print_plans(result) -> None:

@@ -6,7 +6,7 @@ kebab-case name; a retired code is never reused.
 
     S  syntax (the parser)        C  checks on names, sorts and laws
     H  scenarios and histories    P  planning and solving
-    W  lint warnings
+    W  lint warnings              R  belief schemas, calibration and the runtime
 """
 
 from __future__ import annotations
@@ -60,10 +60,17 @@ _RULES = [
     Rule("C133", "empty-range", ERROR, "an integer range sort with no values"),
     Rule("C134", "misplaced-statement", ERROR, "a scenario statement in a domain, or a declaration in a scenario"),
     Rule("C135", "non-ground", ERROR, "a variable where only constants may stand"),
+    Rule("C140", "invalid-default-head", ERROR, "a default whose head is not a static or an initial basic fluent"),
+    Rule("C141", "invalid-cr-head", ERROR, "a CR rule whose head is not a static or an initial basic fluent"),
+    Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),
     Rule("H101", "negative-step", ERROR, "a step before the initial state"),
+    Rule("H102", "step-beyond-history", ERROR, "a step after the history's current step"),
     Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
     Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),
+    Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
+    Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),
+    Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),
 ]
 
 RULES: dict[str, Rule] = {rule.name: rule for rule in _RULES}

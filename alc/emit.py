@@ -12,14 +12,20 @@ import jinja2
 from alc import __version__
 from alc.check import Model
 from alc.lower import Lowered
+from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
-MANIFEST_VERSION = "1.0"
+MANIFEST_VERSION = "1.1"   # 1.1: belief schemas, calibration, the relevance part
 PARTS = [
     {"name": "base", "params": [], "externals": []},
     {"name": "step", "params": ["t"], "externals": []},
     {"name": "sequential", "params": ["t"], "externals": []},
     {"name": "check", "params": ["t"], "externals": ["query(t)"]},
+    {"name": "cardinality", "params": ["t"], "externals": []},
+    {"name": "subset", "params": ["t"], "externals": []},
+    {"name": "diagnose", "params": ["t"], "externals": []},
+    {"name": "diagnose_all", "params": ["t"], "externals": []},
+    {"name": "relevance", "params": ["t"], "externals": []},
 ]
 
 _ORIGIN = re.compile(r"^% (?P<path>.+?):(?P<line>\d+):(?P<column>\d+): ")
@@ -37,6 +43,7 @@ def _environment() -> jinja2.Environment:
 
 
 _ENV = _environment()
+_ENV.filters["basename"] = lambda path: path.replace("\\", "/").rsplit("/", 1)[-1]
 
 
 @dataclass(frozen=True)
@@ -51,11 +58,15 @@ def sha256(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-def render_domain(model: Model, lowered: Lowered) -> Program:
+def render_domain(model: Model, lowered: Lowered, relevance=None) -> Program:
+    """The domain's program; ``relevance`` (alc.relevance.RelevanceRules) adds the
+    part ``relevance(t)``, which the planner never grounds."""
     document = model.domain
     text = _ENV.get_template("domain.lp.j2").render(
         version=__version__, source=_name(document.path), sha256=sha256(document.text),
         **_parts(lowered))
+    if relevance is not None:
+        text += _ENV.get_template("relevance.lp.j2").render(rules=relevance)
     return Program(text, source_map(text, model))
 
 
@@ -70,7 +81,8 @@ def render_scenario(model: Model, lowered: Lowered) -> Program:
 def _parts(lowered: Lowered) -> dict:
     return {name: getattr(lowered, name) for name in (
         "sorts", "declarations", "statics", "static_closure", "constraints",
-        "causal_laws", "impossibles", "history", "goals")}
+        "causal_laws", "impossibles", "history", "goals", "restore_static", "restore_initial",
+        "denials", "minimize", "heuristics")}
 
 
 def _name(path: str) -> str:
@@ -112,8 +124,9 @@ def _span_json(span) -> dict:
 
 
 def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[str, Program] | None,
-             lowered_scenario: Lowered | None) -> dict:
-    """The JSON manifest: format version, source hash, signature, parts, source map."""
+             lowered_scenario: Lowered | None, calibration=None) -> dict:
+    """The JSON manifest: format version, source hash, signature, parts, source map,
+    and the belief schemas of the actions with their calibration (alc.schema)."""
     sig = model.signature
     document = model.domain
     sorts = []
@@ -145,6 +158,7 @@ def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[s
         "source_map": domain.source_map,
         "scenario": None,
     }
+    result.update(manifest_fields(model, calibration))
     if scenario is not None:
         name, program = scenario
         scenario_doc = model.documents[-1]

@@ -39,6 +39,11 @@ class Lowered:
     constraints: list[Block] = field(default_factory=list)
     causal_laws: list[Block] = field(default_factory=list)
     impossibles: list[Block] = field(default_factory=list)
+    restore_static: list[Block] = field(default_factory=list)    # base: defaults, CR rules, denials on statics
+    restore_initial: list[Block] = field(default_factory=list)   # step(t), t = 0: on the initial state
+    denials: list[Block] = field(default_factory=list)           # step(t): `false if` with fluents
+    minimize: list[Block] = field(default_factory=list)          # cardinality(t)
+    heuristics: list[Block] = field(default_factory=list)        # subset(t)
     # scenario
     history: list[Block] = field(default_factory=list)
     goals: list[Block] = field(default_factory=list)
@@ -69,7 +74,8 @@ def lower_domain(model: Model) -> Lowered:
         rule = f"{family}({predicate.kind}, {term})" + (f" :- {', '.join(guards)}." if guards else ".")
         out.declarations.append(Block(predicate.span, _quote(text, predicate.span), (rule,)))
     out.statics.extend(_statics(model, model.domain, fluents))
-    for name in sorted(_negated_statics(model)):
+    _restorable(model, model.domain, out, fluents)
+    for name in sorted(_closed_statics(model)):
         predicate = sig.predicates[name]
         term, guards = _schema(predicate)
         body = ", ".join(guards + [f"not {term}"])
@@ -81,37 +87,37 @@ def lower_domain(model: Model) -> Lowered:
             _holds(node.head, NOW), _conditions(node.body, NOW, fluents), checked.guards)))
     for checked in model.causal_laws:
         node = checked.node
-        body = [f"occurs({_term(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents)
+        body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents)
         out.causal_laws.append(_block(checked, text, _rule(
             _holds(node.head, NOW), body + [f"{NOW} > 0"], checked.guards)))
     for checked in model.impossibles:
         node = checked.node
         first, *rest = node.actions
-        body = [f"occurs({_term(a)}, {BEFORE})" for a in rest] + _conditions(node.body, BEFORE, fluents)
+        body = [f"occurs({term_text(a)}, {BEFORE})" for a in rest] + _conditions(node.body, BEFORE, fluents)
         out.impossibles.append(_block(checked, text, _rule(
-            f"-occurs({_term(first)}, {BEFORE})", body + [f"{NOW} > 0"], checked.guards)))
+            f"-occurs({term_text(first)}, {BEFORE})", body + [f"{NOW} > 0"], checked.guards)))
     return out
 
 
-def lower_scenario(model: Model) -> Lowered:
-    """The facts of the history and the goal of a scenario."""
+def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
+    """The facts of the history and the goal of a scenario. ``relaxed`` makes each
+    observation and happening droppable, at a cost: `alc explain` uses it to name
+    the records that no explanation reconciles."""
     out = Lowered(current_step=model.current_step())
     fluents = frozenset(p.name for p in model.signature.fluents())
     document = model.documents[-1]
     text = document.text
     out.sorts.extend(_objects(document, model))
     out.statics.extend(_statics(model, document, fluents))
-    for checked in model.initial:
-        literal = checked.node.literal
-        value = "false" if literal.negated else "true"
-        out.history.append(_block(checked, text, f"obs({_term(literal.atom)}, {value}, 0)."))
-    for checked in model.observations:
-        node = checked.node
-        value = "true" if node.value else "false"
-        out.history.append(_block(checked, text, f"obs({_term(node.atom)}, {value}, {node.step})."))
-    for checked in model.happenings:
-        node = checked.node
-        out.history.append(_block(checked, text, f"hpd({_term(node.atom)}, {node.step})."))
+    _restorable(model, document, out, fluents)
+    for index, (checked, fact) in enumerate(history_facts(model)):
+        if relaxed:
+            out.history.append(Block(checked.node.span, _quote(text, checked.node.span), (
+                f"{{ alc_drop({index}) }}.",
+                f"{fact[:-1]} :- not alc_drop({index}).",
+                f"#minimize {{ 1@2, {index} : alc_drop({index}) }}.")))
+        else:
+            out.history.append(_block(checked, text, fact))
     parts = []
     for index, checked in enumerate(model.goals, start=1):
         head = f"alc_goal({index}, {NOW})"
@@ -121,6 +127,28 @@ def lower_scenario(model: Model) -> Lowered:
         out.goals.append(Block(None, "the goal: every goal statement holds",
                                (f"goal({NOW}) :- {', '.join(parts)}.",)))
     return out
+
+
+def history_facts(model: Model) -> list[tuple[Checked, str]]:
+    """The scenario's records as ASP facts: initial facts are observations at 0."""
+    facts = []
+    for checked in model.initial:
+        literal = checked.node.literal
+        value = "false" if literal.negated else "true"
+        facts.append((checked, f"obs({term_text(literal.atom)}, {value}, 0)."))
+    for checked in model.observations:
+        node = checked.node
+        value = "true" if node.value else "false"
+        facts.append((checked, f"obs({term_text(node.atom)}, {value}, {node.step})."))
+    for checked in model.happenings:
+        node = checked.node
+        facts.append((checked, f"hpd({term_text(node.atom)}, {node.step})."))
+    return facts
+
+
+def instance_variables(node) -> list[str]:
+    """The variables that name one ground instance of a default or CR rule."""
+    return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in ast.variables(part)))
 
 
 def _objects(document: ast.Document, model: Model) -> list[Block]:
@@ -164,7 +192,9 @@ def _quote(text: str, span: ast.Span) -> str:
 
 
 def _rule(head: str, body: list[str], guards: tuple[Guard, ...]) -> str:
-    conditions = body + [f"{g.sort}({_term(g.term)})" for g in guards]
+    conditions = body + [f"{g.sort}({term_text(g.term)})" for g in guards]
+    if not head:
+        return f":- {', '.join(conditions)}."
     return f"{head} :- {', '.join(conditions)}." if conditions else f"{head}."
 
 
@@ -176,17 +206,134 @@ def _schema(predicate: Predicate) -> tuple[str, list[str]]:
     return f"{predicate.name}({', '.join(variables)})", guards
 
 
-def _negated_statics(model: Model) -> set[str]:
-    """Statics that some body uses negated: they get a closed-world rule."""
+def _closed_statics(model: Model) -> set[str]:
+    """Statics under the closed world assumption: those whose negation some rule
+    consults (a negated body literal, an exception, a default's complement) and
+    that no rule concludes negatively. A static with a negative head, or with a
+    default on it, is open: its negation holds only where it is stated."""
     statics = {p.name for p in model.signature.statics()}
-    found = set()
-    groups = (model.statics, model.constraints, model.causal_laws, model.impossibles, model.goals)
+    consulted, open_ = set(), set()
+    groups = (model.statics, model.constraints, model.causal_laws, model.impossibles,
+              model.goals, model.denials, model.cr_rules, model.defaults)
     for group in groups:
         for checked in group:
-            for condition in getattr(checked.node, "body", ()):
-                if isinstance(condition, ast.Literal) and condition.negated and condition.atom.name in statics:
-                    found.add(condition.atom.name)
-    return found
+            node = checked.node
+            for condition in getattr(node, "body", ()):
+                if isinstance(condition, ast.Literal) and condition.negated:
+                    consulted.add(condition.atom.name)
+            for literal in getattr(node, "unless", ()):
+                consulted.add(literal.atom.name)
+            head = getattr(node, "head", None)
+            if isinstance(node, ast.Default):
+                open_.add(head.atom.name)
+            elif head is not None and head.negated and not isinstance(node, ast.CausalLaw):
+                open_.add(head.atom.name)
+    return (consulted - open_) & statics
+
+
+def _instance(node) -> str:
+    """The term naming one ground instance of a default or CR rule: its name
+    over the variables of its head and body, in order of appearance."""
+    names = instance_variables(node)
+    return f"{node.name.name}({', '.join(names)})" if names else node.name.name
+
+
+def _guards_over(guards: tuple[Guard, ...], names: set[str], inside: bool = True) -> tuple[Guard, ...]:
+    """The guards whose variables all lie in ``names`` (or, with inside=False,
+    those with a variable outside them)."""
+    def within(guard: Guard) -> bool:
+        return {v.name for v in ast.variables(guard.term)} <= names
+    return tuple(g for g in guards if within(g) == inside)
+
+
+def _complement(literal: ast.Literal, step: str | None, fluents: frozenset[str]) -> str:
+    flipped = ast.Literal(literal.span, literal.atom, not literal.negated)
+    return _conditions((flipped,), step, fluents)[0]
+
+
+def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: frozenset[str]) -> None:
+    """Defaults, CR rules, preferences and denials written in this document.
+
+    A default `d: h if b unless u.` becomes (textbook, ch. 5, and the paper's Sec. 3)
+        alc_body(d(V)) :- b.                      alc_ab(d(V)) :- alc_body(d(V)), not -u.
+        h :- alc_body(d(V)), not alc_ab(d(V)), not -h.
+    plus the CR rule that may assume its conclusion false: {alc_appl(d(V))} :- alc_body(d(V)).
+    and -h :- alc_appl(d(V)). A CR rule `r: h :+ b.` is {alc_appl(r(V))} :- b. h :- alc_appl(r(V)).
+    Applications are minimised (cardinality(t)) or kept subset-minimal (subset(t)).
+    On the initial state they sit in step(t) under t = 0, with the fluents at t.
+    """
+    text = document.text
+    ours = lambda checked: checked.node.span.path == document.path
+    for checked in filter(ours, model.denials):
+        node = checked.node
+        on_fluents = any(isinstance(c, ast.Literal) and c.atom.name in fluents for c in node.body)
+        step = NOW if on_fluents else None
+        rule = _rule("", _conditions(node.body, step, fluents), checked.guards).lstrip()
+        (out.denials if on_fluents else out.restore_static).append(_block(checked, text, rule))
+    for checked in filter(ours, model.defaults + model.cr_rules):
+        node = checked.node
+        initial = node.initially
+        step = NOW if initial else None
+        at0 = [f"{NOW} = 0"] if initial else []
+        instance = _instance(node)
+        names = {v.name for part in (node.head, *node.body) for v in ast.variables(part)}
+        inner = _guards_over(checked.guards, names)
+        head = _holds(node.head, NOW) if initial else _conditions((node.head,), None, fluents)[0]
+        complement = _complement(node.head, step, fluents)
+        body = _conditions(node.body, step, fluents)
+        rules = []
+        if isinstance(node, ast.Default):
+            applied = f"alc_body({instance})"
+            rules.append(_rule(applied, body + at0, inner))
+            for literal in node.unless:
+                extra = _guards_over(checked.guards, names, inside=False)
+                extra = tuple(g for g in extra if {v.name for v in ast.variables(g.term)}
+                              <= names | {v.name for v in ast.variables(literal)})
+                rules.append(_rule(f"alc_ab({instance})",
+                                   [applied, f"not {_complement(literal, step, fluents)}"] + at0, extra))
+            # On statics a known complement defeats the default for free (the textbook's
+            # `not -h`). On the initial state awareness could pick any value that
+            # contradicts it, so there the default holds unless its CR rule is
+            # applied, at a cost: answer sets that keep the defaults are preferred.
+            defeat = f"not {complement}" if not initial else f"not alc_appl({instance})"
+            rules.append(f"{head} :- {applied}, not alc_ab({instance}), {defeat}"
+                         + "".join(f", {c}" for c in at0) + ".")
+            if initial:
+                rules.append(f"alc_defaulted({term_text(node.head.atom)}) :- {applied}, not alc_ab({instance})"
+                             + "".join(f", {c}" for c in at0) + ".")
+            rules.append(f"{{ alc_appl({instance}) }} :- {applied}, not alc_ab({instance})"
+                         + "".join(f", {c}" for c in at0) + ".")
+            rules.append(f"{complement} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
+        else:
+            rules.append(_rule(f"{{ alc_appl({instance}) }}", body + at0, inner))
+            rules.append(f"{head} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
+        target = out.restore_initial if initial else out.restore_static
+        target.append(Block(node.span, _quote(text, node.span), tuple(rules)))
+        domain = [f"{sort}({name})" for name, sorts in checked.sorts if name in names for sort in sorts]
+        # One ground statement per instance: under t = 0, whether its atoms are in base or step(0).
+        condition = ", ".join([f"alc_appl({instance})", f"{NOW} = 0"])
+        out.minimize.append(Block(node.span, _quote(text, node.span),
+                                  (f"#minimize {{ 1@1, {instance} : {condition} }}.",)))
+        heuristic_condition = ", ".join(domain + [f"{NOW} = 0"])
+        out.heuristics.append(Block(node.span, _quote(text, node.span),
+                                    (f"#heuristic alc_appl({instance})"
+                                     + (f" : {heuristic_condition}" if heuristic_condition else "")
+                                     + ". [1, false]",)))
+    defaults = {c.node.name.name: c.node for c in model.defaults}
+    for checked in filter(ours, model.preferences):
+        node = checked.node
+        better, worse = defaults[node.preferred.name], defaults[node.over.name]
+        initial = better.initially or worse.initially
+        step = NOW if initial else None
+        in_force = (f"not alc_appl({_instance(better)})" if better.initially
+                    else f"not {_complement(better.head, None, fluents)}")
+        body = [f"alc_body({_instance(worse)})", f"alc_body({_instance(better)})",
+                f"not alc_ab({_instance(better)})", in_force]
+        if initial:
+            body.append(f"{NOW} = 0")
+        rule = f"alc_ab({_instance(worse)}) :- {', '.join(body)}."
+        target = out.restore_initial if initial else out.restore_static
+        target.append(Block(node.span, _quote(text, node.span), (rule,)))
 
 
 def _conditions(body, step: str | None, fluents: frozenset[str]) -> list[str]:
@@ -195,31 +342,32 @@ def _conditions(body, step: str | None, fluents: frozenset[str]) -> list[str]:
     out = []
     for condition in body:
         if isinstance(condition, ast.Comparison):
-            out.append(f"{_term(condition.left)} {condition.op} {_term(condition.right)}")
+            out.append(f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}")
         elif step is not None and condition.atom.name in fluents:
             out.append(_holds(condition, step))
         else:
-            out.append(("-" if condition.negated else "") + _term(condition.atom))
+            out.append(("-" if condition.negated else "") + term_text(condition.atom))
     return out
 
 
 def _holds(literal: ast.Literal, step: str) -> str:
-    return f"{'-' if literal.negated else ''}holds({_term(literal.atom)}, {step})"
+    return f"{'-' if literal.negated else ''}holds({term_text(literal.atom)}, {step})"
 
 
 def _head_static(literal: ast.Literal) -> str:
-    return ("-" if literal.negated else "") + _term(literal.atom)
+    return ("-" if literal.negated else "") + term_text(literal.atom)
 
 
-def _term(term) -> str:
+def term_text(term) -> str:
+    """A term, atom or arithmetic expression in ASP syntax."""
     if isinstance(term, ast.Atom):
         if not term.args:
             return term.name
-        return f"{term.name}({', '.join(_term(a) for a in term.args)})"
+        return f"{term.name}({', '.join(term_text(a) for a in term.args)})"
     if isinstance(term, (ast.Variable, ast.Constant)):
         return term.name
     if isinstance(term, ast.Integer):
         return str(term.value)
     if isinstance(term, ast.BinaryOp):
-        return f"({_term(term.left)}{term.op}{_term(term.right)})"
+        return f"({term_text(term.left)}{term.op}{term_text(term.right)})"
     raise TypeError(f"not a term: {term!r}")

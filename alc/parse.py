@@ -20,10 +20,10 @@ from alc import ast
 from alc.diagnostics import Diagnostics
 
 SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
-                    "initially", "history", "goal")
+                    "defaults", "initially", "history", "goal")
 KEYWORDS = frozenset(SECTION_KEYWORDS + (
     "causes", "if", "impossible", "basic", "defined", "agent", "exogenous",
-    "obs", "hpd", "true", "false",
+    "obs", "hpd", "true", "false", "unless", "prefer", "over",
 ))
 MAX_SYNTAX_ERRORS = 50
 
@@ -37,7 +37,7 @@ _LAST_WORD = re.compile(r"(?<![A-Za-z0-9_])[a-z][A-Za-z0-9_]*\Z")
 def parser() -> Lark:
     grammar = resources.files("alc.grammar").joinpath("al.lark").read_text(encoding="utf-8")
     return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
-                maybe_placeholders=True)
+                maybe_placeholders=True, start=["start", "literal"])
 
 
 def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
@@ -47,7 +47,7 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
     attempt = text
     for _ in range(MAX_SYNTAX_ERRORS):
         try:
-            tree = parser().parse(attempt)
+            tree = parser().parse(attempt, start="start")
         except UnexpectedInput as error:
             offset, anchor, resume = _report(error, text, attempt, path, diagnostics)
             blanked = _blank_statement(attempt, masked, offset, anchor, resume)
@@ -58,6 +58,16 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
         items = _ToAst(path).transform(tree)
         return ast.Document(path, text, tuple(items))
     return ast.Document(path, text, ())
+
+
+def parse_literal(text: str, path: str, diagnostics: Diagnostics) -> ast.Literal | None:
+    """One literal given on the command line, such as `-is_open(d2)`."""
+    try:
+        tree = parser().parse(text, start="literal")
+    except UnexpectedInput as error:
+        _report(error, text, text, path, diagnostics)
+        return None
+    return _ToAst(path).transform(tree)
 
 
 def _span_at(path: str, text: str, offset: int, length: int = 1) -> ast.Span:
@@ -74,14 +84,23 @@ def _describe(expected: set[str]) -> str:
     names = {
         "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "INT": "an integer",
         "LPAR": "`(`", "RPAR": "`)`", "COMMA": "`,`", "IF": "`if`", "CAUSES": "`causes`",
-        "_IF": "`if`", "COLON": "`:`", "__ANON_0": "`::`", "COMPARE": "a comparison", "MINUS": "`-`",
+        "_IF": "`if`", "COLON": "`:`", "COMPARE": "a comparison", "MINUS": "`-`",
         "PLUS": "`+`", "STAR": "`*`", "EQUAL": "`=`",
     }
-    words = sorted({names.get(e, f"`{e.lower()}`" if e.isalpha() else e) for e in expected
-                    if e != "$END"})
+    words = sorted({names.get(e) or _terminal_text(e) for e in expected if e != "$END"})
     if len(words) > 6:
         return "a statement of this section"
     return ", ".join(words) if words else "the end of the file"
+
+
+def _terminal_text(name: str) -> str:
+    """How to show a terminal: its literal text where it has one (Lark names the
+    anonymous ones ``__ANON_<n>`` in order of appearance), else its name."""
+    try:
+        pattern = parser().get_terminal(name).pattern
+    except KeyError:
+        return name
+    return f"`{pattern.value}`" if pattern.type == "str" else name
 
 
 def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
@@ -118,10 +137,11 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     token = error.token
     offset = token.start_pos
     expected = set(_expected(error))
-    if text.startswith(":-", offset) or text.startswith("<-", offset):
-        diagnostics.report("neck-instead-of-if", _span_at(path, text, offset, 2),
+    neck = _neck(attempt, offset)
+    if neck is not None:
+        diagnostics.report("neck-instead-of-if", _span_at(path, text, neck, 2),
                            "AL writes `if` between a law's head and its body",
-                           help=f"write `if` instead of `{text[offset:offset + 2]}`")
+                           help=f"write `if` instead of `{text[neck:neck + 2]}`")
         return offset, offset, False
     previous = _previous_token(attempt, offset)
     if "DOT" in expected and previous is not None and text.count("\n", previous, offset) > 0:
@@ -152,6 +172,17 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     return offset, offset, False
 
 
+def _neck(attempt: str, offset: int) -> int | None:
+    """The offset of a `:-` or `<-` in the broken statement, up to the error token
+    (``f :- g.`` can fail only at the `.`, once ``f :`` starts a statement)."""
+    before = _COMMENT.sub(lambda m: " " * len(m.group()), attempt[:offset + 2])
+    start = 0
+    for match in _PERIOD.finditer(before, 0, offset):
+        start = match.end()
+    at = max(before.rfind(":-", start), before.rfind("<-", start))
+    return at if at >= 0 else None
+
+
 def _expected(error: UnexpectedInput):
     """The terminals the parser accepts at the error: Lark's ``accepts`` where it
     can tell (``expected`` also lists lookaheads of reductions that then fail)."""
@@ -169,7 +200,7 @@ def _keyword_as_name(attempt: str, offset: int) -> tuple[int, int] | None:
     start, end = match.span()
     trial = attempt[:start] + "z" * (end - start) + attempt[end:]
     try:
-        parser().parse(trial)
+        parser().parse(trial, start="start")
     except UnexpectedInput as error:
         if _error_offset(error, trial) <= offset:
             return None
@@ -194,17 +225,22 @@ def _previous_token(text: str, offset: int) -> int | None:
 def _blank_statement(attempt: str, masked: str, offset: int, anchor: int,
                      resume: bool) -> str:
     """Blank out the statement around ``offset``, from after the previous period
-    (or section keyword) to its own period, or only up to ``offset`` where a new
-    statement starts there. The blanked text always holds ``anchor``, a character
-    of the broken statement, so that every round makes progress."""
+    (or section keyword) to its own period or the next section keyword, or only up
+    to ``offset`` where a new statement starts there. The blanked text always holds
+    ``anchor``, a character of the broken statement, so that every round makes
+    progress."""
     start = 0
-    for match in _PERIOD.finditer(masked, 0, anchor):
-        start = match.end()
+    for match in _PERIOD.finditer(masked, 0, offset):
+        if match.end() <= anchor:
+            start = match.end()
     for match in _SECTION.finditer(masked, start, offset):
         if match.end() <= anchor:
             start = max(start, match.end())
     end_match = _PERIOD.search(masked, offset)
     end = end_match.end() if end_match else len(attempt)
+    section = _SECTION.search(masked, offset + 1, end)
+    if section is not None:  # a section keyword after the error starts afresh
+        end = section.start()
     if resume:
         end = offset
     if end <= start:
@@ -231,11 +267,11 @@ class _ToAst(Transformer_NonRecursive):
         return [item for section in sections for item in section]
 
     def _section(self, meta, items):
-        return list(items)
+        return [item for item in items if not isinstance(item, Token)]
 
     sorts_section = objects_section = statics_section = fluents_section = _section
     actions_section = laws_section = initially_section = history_section = _section
-    goal_section = _section
+    goal_section = defaults_section = _section
 
     def ident(self, meta, children):
         return ast.Ident(self._tok(children[0]), str(children[0]))
@@ -283,6 +319,27 @@ class _ToAst(Transformer_NonRecursive):
     def impossible(self, meta, children):
         body = children[-1]
         return ast.Impossible(self._span(meta), tuple(children[:-1]), body or ())
+
+    def constraint(self, meta, children):
+        return ast.Constraint(self._span(meta), children[-1])
+
+    def cr_rule(self, meta, children):
+        name, initially, head, body = children
+        return ast.CrRule(self._span(meta), ast.Ident(self._tok(name), str(name)),
+                          initially is not None, head, body or ())
+
+    def default_rule(self, meta, children):
+        name, initially, head, body, *unless = children
+        return ast.Default(self._span(meta), ast.Ident(self._tok(name), str(name)),
+                           initially is not None, head, body or (), tuple(unless))
+
+    def unless(self, meta, children):
+        return children[0]
+
+    def preference(self, meta, children):
+        preferred, over = children
+        return ast.Preference(self._span(meta), ast.Ident(self._tok(preferred), str(preferred)),
+                              ast.Ident(self._tok(over), str(over)))
 
     def body(self, meta, children):
         return tuple(children)

@@ -17,6 +17,8 @@ from alc.diagnostics import CompileFailed, Diagnostics
 from alc.emit import Program, manifest, render_domain, render_scenario
 from alc.lower import Lowered, lower_domain, lower_scenario
 from alc.parse import parse
+from alc.relevance import lower_relevance
+from alc.schema import Calibration, find_calibration, read_calibration
 
 
 @dataclass
@@ -27,6 +29,7 @@ class Compiled:
     lowered_domain: Lowered
     lowered_scenario: Lowered | None
     sources: dict[str, str] = field(default_factory=dict)
+    calibration: Calibration | None = None
 
     @property
     def name(self) -> str:
@@ -42,7 +45,8 @@ class Compiled:
 
     def manifest(self) -> dict:
         scenario = (self.scenario_name, self.scenario) if self.scenario else None
-        return manifest(self.model, self.name, self.domain, scenario, self.lowered_scenario)
+        return manifest(self.model, self.name, self.domain, scenario, self.lowered_scenario,
+                        self.calibration)
 
 
 def read(path: str | Path, diagnostics: Diagnostics) -> str | None:
@@ -70,7 +74,10 @@ def parse_file(path: str | Path, diagnostics: Diagnostics) -> ast.Document | Non
     return None if text is None else parse(text, str(path), diagnostics)
 
 
-def compile_files(domain_path: str | Path, scenario_path: str | Path | None = None) -> Compiled:
+def compile_files(domain_path: str | Path, scenario_path: str | Path | None = None,
+                  calibration_path: str | Path | None = None) -> Compiled:
+    """Compile a domain (and a scenario). The belief calibration is ``calibration_path``,
+    or else ``<domain>.calibration.json`` / ``.toml`` beside the domain, if present."""
     diagnostics = Diagnostics()
     domain = parse_file(domain_path, diagnostics)
     scenario = parse_file(scenario_path, diagnostics) if scenario_path is not None else None
@@ -81,10 +88,18 @@ def compile_files(domain_path: str | Path, scenario_path: str | Path | None = No
     model = check(domain, scenario, diagnostics)
     if diagnostics.has_errors:
         raise CompileFailed(diagnostics, sources)
+    calibration = None
+    calibration_path = calibration_path or find_calibration(domain_path)
+    if calibration_path is not None:
+        calibration, text = read_calibration(calibration_path, model, diagnostics)
+        if text is not None:
+            sources[str(calibration_path)] = text
+        if diagnostics.has_errors:
+            raise CompileFailed(diagnostics, sources)
     lowered = lower_domain(model)
-    program = render_domain(model, lowered)
+    program = render_domain(model, lowered, lower_relevance(model))
     lowered_scenario = scenario_program = None
     if scenario is not None:
         lowered_scenario = lower_scenario(model)
         scenario_program = render_scenario(model, lowered_scenario)
-    return Compiled(model, program, scenario_program, lowered, lowered_scenario, sources)
+    return Compiled(model, program, scenario_program, lowered, lowered_scenario, sources, calibration)

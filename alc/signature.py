@@ -55,9 +55,12 @@ class Signature:
     constants: dict[str, Constant] = field(default_factory=dict)
     predicates: dict[str, Predicate] = field(default_factory=dict)
 
-    def declared(self, name: str) -> Span | None:
-        """The span of whatever already holds this name, in the one namespace."""
-        for table in (self.sorts, self.constants, self.predicates):
+    def declared(self, name: str, constant: bool = False) -> Span | None:
+        """The span of whatever already holds this name. Object constants have a
+        namespace of their own (an object `table` may name the class of the sort
+        `table`); sorts, statics, fluents and actions share the other."""
+        tables = (self.constants,) if constant else (self.sorts, self.predicates)
+        for table in tables:
             if name in table:
                 return table[name].span
         return None

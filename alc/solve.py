@@ -1,10 +1,10 @@
 """Solving compiled programs with clingo's Python API.
 
-The program is grounded one step at a time (``base``, then ``step(t)``,
-``sequential(t)`` and ``check(t)`` for t = 0, 1, ...), and solved under the
-external ``query(t)`` from the current step on; the first satisfiable horizon
-gives the shortest plans. Models are copied out inside ``on_model``: a
-``clingo.Model`` is never kept.
+The program is grounded one step at a time (``base``, then ``step(t)`` with the
+parts a ``Mode`` asks for, t = 0, 1, ...), and solved under the external
+``query(t)`` from the current step on; the first satisfiable horizon gives the
+shortest plans. Models are copied out inside ``on_model``: a ``clingo.Model`` is
+never kept.
 """
 
 from __future__ import annotations
@@ -14,9 +14,52 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from alc.diagnostics import Diagnostics
-
 MESSAGE_LIMIT = 20
+CARDINALITY, SUBSET = "cardinality", "subset"
+MINIMAL, EVERY = "minimal", "all"
+
+
+@dataclass(frozen=True)
+class Mode:
+    """Which program parts to ground at each step, and how clingo searches.
+
+    sequential: one agent action per planned step.
+    semantics:  CR rules minimised by count (cardinality) or by inclusion (subset).
+    diagnosis:  None, or exogenous actions before the current step, minimal or all.
+    restoring:  the program has CR rules or defaults, so it is optimised.
+    """
+
+    sequential: bool = True
+    semantics: str = CARDINALITY
+    diagnosis: str | None = None
+    restoring: bool = False
+
+    def parts(self, t: int) -> list[tuple[str, list]]:
+        number = [clingo.Number(t)]
+        parts = [("step", number)]
+        if self.sequential:
+            parts.append(("sequential", number))
+        if self.diagnosis == MINIMAL:
+            parts.append(("diagnose", number))
+        elif self.diagnosis == EVERY:
+            parts.append(("diagnose_all", number))
+        parts.append((self.semantics, number))
+        parts.append(("check", number))
+        return parts
+
+    @property
+    def optimises(self) -> bool:
+        return self.semantics == CARDINALITY and (self.restoring or self.diagnosis == MINIMAL)
+
+    def arguments(self, every_model: bool, project: bool) -> list[str]:
+        arguments = [f"--models={0 if every_model else 1}"]
+        if self.optimises:
+            arguments.append("--opt-mode=optN")
+        if self.semantics == SUBSET:
+            arguments += ["--heuristic=Domain", "--enum-mode=domRec"]
+        if project:
+            arguments.append("--project=project")
+        return arguments
 
 
 @dataclass
@@ -24,37 +67,9 @@ class Timing:
     ground_seconds: float = 0.0
     solve_seconds: float = 0.0
 
-
-@dataclass(frozen=True)
-class Step:
-    step: int
-    actions: tuple[str, ...]
-
-
-@dataclass
-class PlanResult:
-    status: str                      # "found", "no-plan", "inconsistent"
-    start: int
-    max_steps: int
-    length: int | None = None
-    plans: list[tuple[Step, ...]] = field(default_factory=list)
-    timing: Timing = field(default_factory=Timing)
-
     def to_json(self) -> dict:
-        return {
-            "status": self.status,
-            "start_step": self.start,
-            "max_steps": self.max_steps,
-            "length": self.length,
-            "plan": [_step_json(s) for s in self.plans[0]] if self.plans else None,
-            "plans": [[_step_json(s) for s in plan] for plan in self.plans],
-            "timing": {"ground_seconds": round(self.timing.ground_seconds, 6),
-                       "solve_seconds": round(self.timing.solve_seconds, 6)},
-        }
-
-
-def _step_json(step: Step) -> dict:
-    return {"step": step.step, "actions": list(step.actions)}
+        return {"ground_seconds": round(self.ground_seconds, 6),
+                "solve_seconds": round(self.solve_seconds, 6)}
 
 
 class ClingoMessages:
@@ -72,88 +87,189 @@ class ClingoMessages:
             self.errors.append(message.strip())
 
 
+class SolveError(Exception):
+    """clingo refused the program: its messages, with their locations."""
+
+    def __init__(self, messages: list[str]):
+        super().__init__("; ".join(messages) or "clingo failed")
+        self.messages = messages
+
+
 class Session:
     """One clingo control over the compiled programs, grown one step at a time."""
 
-    def __init__(self, programs: list[str], arguments: list[str] | None = None,
-                 sequential: bool = True):
+    def __init__(self, programs: list[str], mode: Mode = Mode(), every_model: bool = False,
+                 extra: str = "", project: bool = False):
         self.messages = ClingoMessages()
-        self.control = clingo.Control(arguments or [], logger=self.messages,
+        self.mode = mode
+        self.control = clingo.Control(mode.arguments(every_model, project), logger=self.messages,
                                       message_limit=MESSAGE_LIMIT)
-        self.sequential = sequential
+        self._models = "0" if every_model else "1"
         self.horizon = -1
         self.timing = Timing()
-        for index, text in enumerate(programs):
-            self.control.add("base", [], text)
+        try:
+            for text in programs + ([extra] if extra else []):
+                self.control.add("base", [], text)
+        except RuntimeError:
+            raise SolveError(self.messages.errors) from None
         self._ground([("base", [])])
 
     def _ground(self, parts) -> None:
         started = time.perf_counter()
-        self.control.ground(parts)
-        self.timing.ground_seconds += time.perf_counter() - started
+        try:
+            self.control.ground(parts)
+        except RuntimeError:
+            raise SolveError(self.messages.errors) from None
+        finally:
+            self.timing.ground_seconds += time.perf_counter() - started
 
     def grow(self, horizon: int) -> None:
-        """Ground ``step``, ``sequential`` and ``check`` up to ``horizon``."""
+        """Ground the mode's parts for every step up to ``horizon``."""
         while self.horizon < horizon:
             self.horizon += 1
-            t = clingo.Number(self.horizon)
-            parts = [("step", [t]), ("check", [t])]
-            if self.sequential:
-                parts.insert(1, ("sequential", [t]))
-            self._ground(parts)
+            self._ground(self.mode.parts(self.horizon))
 
-    def solve(self, on_model, assumptions=(), query: int | None = None) -> clingo.SolveResult:
+    def models(self, query: int | None = None) -> list[list[clingo.Symbol]]:
+        """The atoms of every model found (only proven-optimal ones when optimising)."""
+        found: list[list[clingo.Symbol]] = []
+        optimising = self.mode.optimises
+
+        def on_model(model: clingo.Model) -> None:
+            if not optimising or model.optimality_proven:
+                found.append(list(model.symbols(atoms=True)))
+
+        optimising = optimising and self.control.configuration.solve.opt_mode != "ignore"
+
         if query is not None:
-            self.control.assign_external(clingo.Function("query", [clingo.Number(query)]), True)
+            self.control.assign_external(_query(query), True)
         started = time.perf_counter()
         try:
-            return self.control.solve(on_model=on_model, assumptions=list(assumptions))
+            self.control.solve(on_model=on_model)
         finally:
             self.timing.solve_seconds += time.perf_counter() - started
             if query is not None:
-                self.control.release_external(clingo.Function("query", [clingo.Number(query)]))
+                self.control.release_external(_query(query))
+        return found
+
+
+    def settle(self, programs: list[str]) -> bool:
+        """Solve the history grown so far on its own and fix its explanations for
+        what follows: a plan may not explain the history differently to reach its
+        goal. False if the history has no answer set."""
+        if self.mode.semantics == SUBSET and (self.mode.restoring or self.mode.diagnosis == MINIMAL):
+            return self._settle_subset(programs)
+        first = []
+        optimising = self.mode.optimises
+
+        def on_model(model: clingo.Model) -> None:
+            if not optimising or model.optimality_proven:
+                first.append(list(model.cost))
+
+        self.control.configuration.solve.models = "1"
+        started = time.perf_counter()
+        self.control.solve(on_model=on_model)
+        self.timing.solve_seconds += time.perf_counter() - started
+        self.control.configuration.solve.models = self._models
+        if not first:
+            return False
+        if optimising:
+            bound = first[0][0] if first[0] else 0
+            self._add_and_ground("alc_settled", f":- #sum {{ 1,X : alc_appl(X) }} > {bound}.\n")
+            self.control.configuration.solve.opt_mode = "ignore"
+        return True
+
+    def _settle_subset(self, programs: list[str]) -> bool:
+        """Subset-minimal explanations: the plan keeps to one of them."""
+        probe = Session(programs, self.mode, every_model=True, project=True,
+                        extra="#project alc_appl(X) : alc_appl(X).\n"
+                              "#program step(t).\n#project alc_appl(X) : alc_appl(X), t >= 0.\n")
+        probe.grow(self.horizon)
+        sets = {frozenset(str(a) for a in atoms if a.name == "alc_appl") for atoms in probe.models()}
+        self.timing.ground_seconds += probe.timing.ground_seconds
+        self.timing.solve_seconds += probe.timing.solve_seconds
+        if not sets:
+            return False
+        union = sorted(set().union(*sets))
+        lines = [f"alc_allowed({atom[len('alc_appl('):-1]})." for atom in union]
+        lines.append(":- alc_appl(X), not alc_allowed(X).")
+        for index, chosen in enumerate(sorted(sets, key=sorted)):
+            body = [atom for atom in sorted(chosen)] + [f"not {atom}" for atom in union if atom not in chosen]
+            lines.append(f"alc_match({index})" + (f" :- {', '.join(body)}." if body else "."))
+        lines.append(":- " + ", ".join(f"not alc_match({i})" for i in range(len(sets))) + ".")
+        self._add_and_ground("alc_settled", "\n".join(lines) + "\n")
+        return True
+
+    def _add_and_ground(self, part: str, text: str) -> None:
+        try:
+            self.control.add(part, [], text)
+        except RuntimeError:
+            raise SolveError(self.messages.errors) from None
+        self._ground([(part, [])])
+
+
+def _query(step: int) -> clingo.Symbol:
+    return clingo.Function("query", [clingo.Number(step)])
+
+
+@dataclass(frozen=True)
+class Step:
+    step: int
+    actions: tuple[str, ...]
+
+
+@dataclass
+class PlanResult:
+    status: str                      # "found", "no-plan", "inconsistent"
+    start: int
+    max_steps: int
+    length: int | None = None
+    plans: list[tuple[Step, ...]] = field(default_factory=list)
+    assumed: list[str] = field(default_factory=list)
+    timing: Timing = field(default_factory=Timing)
+
+    def to_json(self) -> dict:
+        return {
+            "status": self.status,
+            "start_step": self.start,
+            "max_steps": self.max_steps,
+            "length": self.length,
+            "plan": [_step_json(s) for s in self.plans[0]] if self.plans else None,
+            "plans": [[_step_json(s) for s in plan] for plan in self.plans],
+            "explained_by": self.assumed,
+            "timing": self.timing.to_json(),
+        }
+
+
+def _step_json(step: Step) -> dict:
+    return {"step": step.step, "actions": list(step.actions)}
 
 
 def plan(programs: list[str], start: int, agent_actions: frozenset[str], max_steps: int,
-         all_plans: bool = False, sequential: bool = True) -> PlanResult:
-    """Shortest plans from ``start``: at most ``max_steps`` actions."""
-    arguments = ["--models=0", "--project=project"] if all_plans else ["--models=1"]
-    session = Session(programs + ([_projection(agent_actions)] if all_plans else []),
-                      arguments, sequential)
+         all_plans: bool = False, sequential: bool = True, mode: Mode | None = None) -> PlanResult:
+    """Shortest plans from ``start`` of at most ``max_steps`` actions. Returns status
+    "inconsistent" when the history up to ``start`` has no answer set in ``mode``."""
+    mode = mode or Mode(sequential=sequential)
+    projection = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
+    session = Session(programs, mode, every_model=all_plans, extra=projection if all_plans else "",
+                      project=all_plans)
     result = PlanResult("no-plan", start, max_steps)
     session.grow(start)
-    if not _consistent(session):
+    if not session.settle(programs):
         result.status = "inconsistent"
         result.timing = session.timing
         return result
     for horizon in range(start, start + max_steps + 1):
         session.grow(horizon)
-        found: dict[tuple[Step, ...], None] = {}
-
-        def on_model(model: clingo.Model) -> None:
-            found[_plan_of(model.symbols(atoms=True), start, agent_actions)] = None
-
-        session.solve(on_model, query=horizon)
-        if found:
+        models = session.models(query=horizon)
+        if models:
+            plans = {_plan_of(atoms, start, agent_actions): None for atoms in models}
             result.status = "found"
             result.length = horizon - start
-            result.plans = sorted(found, key=_plan_key)
+            result.plans = sorted(plans, key=lambda p: [(s.step, s.actions) for s in p])
+            result.assumed = sorted({str(a) for a in models[0] if a.name == "expl"})
             break
     result.timing = session.timing
     return result
-
-
-def _consistent(session: Session) -> bool:
-    """Whether the history up to the current step has an answer set at all."""
-    holder = []
-    session.solve(lambda model: holder.append(True) or False)
-    return bool(holder)
-
-
-def _projection(agent_actions: frozenset[str]) -> str:
-    """Project answer sets onto the planned agent actions: one model per plan."""
-    return ("#program step(t).\n"
-            "#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n")
 
 
 def _plan_of(symbols, start: int, agent_actions: frozenset[str]) -> tuple[Step, ...]:
@@ -165,12 +281,3 @@ def _plan_of(symbols, start: int, agent_actions: frozenset[str]) -> tuple[Step, 
                     and action.name in agent_actions:
                 by_step.setdefault(step.number, []).append(str(action))
     return tuple(Step(step, tuple(sorted(actions))) for step, actions in sorted(by_step.items()))
-
-
-def _plan_key(plan: tuple[Step, ...]):
-    return [(s.step, s.actions) for s in plan]
-
-
-def report_clingo_errors(messages: ClingoMessages, diagnostics: Diagnostics) -> None:
-    for message in messages.errors:
-        diagnostics.report("clingo-message", None, message)

@@ -14,11 +14,17 @@
 %   which together make every thing in an area inconsistent (it would be in the
 %   area and in its room). Here uniqueness holds within each level of the map:
 %   among places (areas and doors), among rooms, and among floors.
-% - The pickup condition compares locations at the level of places, for the
-%   same reason.
+% - The paper's pickup condition (robot and object at different locations) is
+%   stated at the level of places, as "the object is not at the robot's place":
+%   an object known only to be in a room (the kitchen) is not within reach.
 % - The paper's `locked` (Statement 5) is an exogenous action `lock(D)` with a
 %   basic fluent `locked(D)`; `open` has its effect only on an unlocked door,
 %   which is the paper's abnormality axiom with `ab(D)` read as `locked(D)`.
+%   A person can unlock the door when the robot asks (`ask_unlock`).
+% - Example 2's attributes (colour, size, wheels) are defined fluents: they
+%   follow from an object's class, so an observed attribute is a reality check
+%   that only a class assignment can satisfy. Classes are objects of the sort
+%   `class`; `table`, `chair` and `dish` name both a sort and a class.
 
 sorts
   entity.
@@ -30,6 +36,10 @@ sorts
   place :: location.          % the level of the map a thing stands at
   area, door :: place.        % (several parents: an area is a location and a place)
   table, chair, dish :: object.
+  class.                      % classes of objects, for explaining what is seen (Example 2)
+  color.
+  size.
+  wheel_count = 0..4.
 
 objects
   rob1 : robot.
@@ -41,10 +51,17 @@ objects
   t1, t2 : table.
   c1 : chair.
   ds1 : dish.
+  table, chair, dish, furniture : class.
+  white, brown : color.
+  small, medium, large : size.
 
 statics
   connected(location, location).
   belongs(location, location).
+  is_a(object, class).        % an instance of a class
+  subclass(class, class).
+  member(object, class).      % is_a, applied up the class hierarchy
+  class_known(object).
 
 fluents
   basic has_location(thing, location).
@@ -53,6 +70,9 @@ fluents
   basic locked(door).
   basic located(robot, person).
   defined can_move(robot, location).
+  defined has_color(object, color).
+  defined has_size(object, size).
+  defined has_wheels(object, wheel_count).
 
 actions
   agent move(robot, location).
@@ -96,6 +116,7 @@ laws
   -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.   % adapted
   -has_location(Th, R2) if has_location(Th, R1), room(R1), room(R2), R1 != R2.     % adapted
   -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.   % adapted
+  -has_location(Th, R) if has_location(Th, D), door(D), room(R).   % a door lies between rooms
   -in_hand(R, O2) if in_hand(R, O1), O1 != O2.           % one object in hand at a time
   can_move(R, L2) if has_location(R, L1), connected(L1, L2).
 
@@ -103,7 +124,7 @@ laws
   impossible move(R, L) if has_location(R, L).
   impossible move(R, L) if -can_move(R, L).
   impossible move(R, L) if has_location(R, D), -is_open(D), L != D.  % no passing a closed door
-  impossible pickup(R, O) if has_location(R, L1), has_location(O, L2), place(L1), place(L2), L1 != L2.  % adapted
+  impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).  % adapted
   impossible pickup(R, O) if in_hand(R, O).
   impossible pickup(R, O) if in_hand(R, O2).
   impossible putdown(R, O) if -in_hand(R, O).
@@ -113,5 +134,33 @@ laws
   impossible ask_unlock(R, D) if -has_location(R, D).
   impossible search_person(R, A) if -has_location(R, A).
   impossible seat_person(R, P, T) if -located(R, P).
-  impossible seat_person(R, P, T) if has_location(R, L1), has_location(P, L2), place(L1), place(L2), L1 != L2.
+  impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
   impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
+
+  % --- classes and attributes (Example 2, Statements 6 and 7)
+  subclass(table, furniture).
+  subclass(chair, furniture).
+  is_a(O, table) if table(O).
+  is_a(O, chair) if chair(O).
+  is_a(O, dish) if dish(O).
+  member(O, C) if is_a(O, C).
+  member(O, C2) if member(O, C1), subclass(C1, C2).
+  class_known(O) if is_a(O, C).
+  has_color(O, white) if member(O, table).
+  has_size(O, medium) if member(O, table).
+  has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).   % tables have wheels, except in the kitchen
+  has_color(O, white) if member(O, chair).
+  has_size(O, medium) if member(O, chair).
+  has_wheels(O, 0) if member(O, chair).
+  has_color(O, white) if member(O, dish).
+  has_size(O, small) if member(O, dish).
+  has_wheels(O, 0) if member(O, dish).
+  false if object(O), -class_known(O).     % reality check: every object has a class
+  classify: is_a(O, C) :+ object(O).        % CR rule: assign a class to restore consistency
+
+defaults
+  % Dishes to be delivered are typically on the table by the door, at a2; if they
+  % are not there, they are still in the kitchen (Sec. 3).
+  dish_at_table: initially has_location(D, a2) if dish(D).
+  dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+  prefer dish_at_table over dish_in_kitchen.

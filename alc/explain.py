@@ -1,0 +1,219 @@
+"""Reasoning with histories: explanations of the unexpected, and queries.
+
+An explanation is what restores the consistency of the history: exogenous actions
+that happened unrecorded (`expl(A, I)`), and applications of consistency-restoring
+rules (an object's class, a default that did not hold). ``explain`` first solves
+the history as it is (CR rules and defaults still apply), then with exogenous
+actions hypothesised before the current step: minimal sets (a CR rule, the
+default) or every set (a choice, `--all`). When even that fails, the history is
+relaxed record by record to name the fewest observations and happenings that no
+explanation reconciles.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import clingo
+
+from alc import ast
+from alc.emit import render_scenario
+from alc.lower import history_facts, instance_variables, lower_scenario, term_text
+from alc.pipeline import Compiled
+from alc.solve import CARDINALITY, EVERY, MINIMAL, Mode, Session, Timing
+
+PROJECTION = (
+    "#project alc_appl(X) : alc_appl(X).\n"
+    "#program step(t).\n"
+    "#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
+    "#project alc_appl(X) : alc_appl(X), t = 0.\n"
+)
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """Exogenous actions and CR rule applications, and the defaults that do not
+    hold in it (their CR rules: the conclusion assumed false)."""
+
+    exogenous: tuple[tuple[str, int], ...]        # (action, step)
+    assumptions: tuple[tuple[str, str], ...]      # (CR rule, literal it concluded)
+    defaults: tuple[tuple[str, str], ...] = ()    # (default, complement of its conclusion)
+
+    @property
+    def empty(self) -> bool:
+        return not self.exogenous and not self.assumptions
+
+    def to_json(self) -> dict:
+        return {"exogenous": [{"action": a, "step": i} for a, i in self.exogenous],
+                "assumptions": [{"rule": r, "literal": lit} for r, lit in self.assumptions],
+                "defaults_not_holding": [{"default": d, "literal": lit} for d, lit in self.defaults]}
+
+
+@dataclass
+class ExplainResult:
+    status: str                      # "consistent", "explained", "unexplainable"
+    mode: str                        # "minimal" or "all"
+    current_step: int
+    explanations: list[Explanation] = field(default_factory=list)
+    conflicts: list[ast.Span] = field(default_factory=list)
+    timing: Timing = field(default_factory=Timing)
+
+    def to_json(self) -> dict:
+        return {
+            "status": self.status,
+            "mode": self.mode,
+            "current_step": self.current_step,
+            "explanations": [e.to_json() for e in self.explanations],
+            "conflicts": [{"path": s.path, "line": s.line, "column": s.column} for s in self.conflicts],
+            "timing": self.timing.to_json(),
+        }
+
+
+def restoring(compiled: Compiled) -> bool:
+    return bool(compiled.model.defaults or compiled.model.cr_rules)
+
+
+def history_mode(compiled: Compiled, semantics: str = CARDINALITY, sequential: bool = True) -> Mode:
+    """The mode in which the history holds: as recorded if it is consistent, else
+    explained by a minimal set of exogenous actions."""
+    plain = Mode(sequential, semantics, None, restoring(compiled))
+    now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
+    session = Session(compiled.programs(), plain)
+    session.grow(now)
+    if session.models():
+        return plain
+    return Mode(sequential, semantics, MINIMAL, plain.restoring)
+
+
+def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY) -> ExplainResult:
+    now = compiled.lowered_scenario.current_step
+    result = ExplainResult("consistent", EVERY if every else MINIMAL, now)
+    timing = result.timing
+    for diagnosis in (None, EVERY if every else MINIMAL):
+        mode = Mode(True, semantics, diagnosis, restoring(compiled))
+        session = Session(compiled.programs(), mode, every_model=True, extra=PROJECTION, project=True)
+        session.grow(now)
+        models = session.models()
+        _add(timing, session.timing)
+        if models:
+            found = {_explanation(compiled, atoms): None for atoms in models}
+            result.explanations = sorted(found, key=lambda e: (len(e.exogenous) + len(e.assumptions),
+                                                               e.exogenous, e.assumptions, e.defaults))
+            if diagnosis is not None or any(not e.empty for e in result.explanations):
+                result.status = "explained"
+            return result
+    result.status = "unexplainable"
+    result.conflicts = conflicts(compiled, semantics)
+    return result
+
+
+def conflicts(compiled: Compiled, semantics: str = CARDINALITY) -> list[ast.Span]:
+    """The fewest observations and happenings whose removal lets the history be
+    explained: each by its span in the scenario."""
+    model = compiled.model
+    relaxed = render_scenario(model, lower_scenario(model, relaxed=True)).text
+    mode = Mode(True, CARDINALITY, MINIMAL, True)
+    session = Session([compiled.domain.text, relaxed], mode)
+    session.grow(compiled.lowered_scenario.current_step)
+    models = session.models()
+    if not models:
+        return []
+    records = history_facts(model)
+    dropped = sorted(a.arguments[0].number for a in models[0] if a.name == "alc_drop")
+    return [records[i][0].node.span for i in dropped]
+
+
+def _add(total: Timing, part: Timing) -> None:
+    total.ground_seconds += part.ground_seconds
+    total.solve_seconds += part.solve_seconds
+
+
+def _explanation(compiled: Compiled, atoms: list[clingo.Symbol]) -> Explanation:
+    rules = {c.node.name.name: c.node for c in compiled.model.cr_rules + compiled.model.defaults}
+    exogenous, assumptions, defaults = [], [], []
+    for atom in atoms:
+        if atom.name == "expl" and len(atom.arguments) == 2:
+            exogenous.append((str(atom.arguments[0]), atom.arguments[1].number))
+        elif atom.name == "alc_appl" and atom.arguments:
+            instance = atom.arguments[0]
+            node = rules.get(instance.name)
+            if node is None:
+                continue
+            binding = dict(zip(instance_variables(node), (str(a) for a in instance.arguments)))
+            if isinstance(node, ast.CrRule):
+                assumptions.append((node.name.name, _instantiate(node.head, binding)))
+            else:
+                defaults.append((node.name.name, _instantiate(_flip(node.head), binding)))
+    return Explanation(tuple(sorted(exogenous, key=lambda e: (e[1], e[0]))), tuple(sorted(assumptions)),
+                       tuple(sorted(defaults)))
+
+
+def _flip(literal: ast.Literal) -> ast.Literal:
+    return ast.Literal(literal.span, literal.atom, not literal.negated)
+
+
+def _instantiate(literal: ast.Literal, binding: dict[str, str]) -> str:
+    def term(t) -> str:
+        if isinstance(t, ast.Variable):
+            return binding.get(t.name, t.name)
+        if isinstance(t, ast.BinaryOp):
+            return f"({term(t.left)}{t.op}{term(t.right)})"
+        return term_text(t)
+    atom = literal.atom
+    text = f"{atom.name}({','.join(term(a) for a in atom.args)})" if atom.args else atom.name
+    return ("-" if literal.negated else "") + text
+
+
+@dataclass
+class QueryResult:
+    literal: str
+    step: int | None
+    answer: str                      # "true", "false", "unknown"
+    holds_in_some: bool
+    complement_in_some: bool
+    answer_sets: int
+    explained: bool
+
+    def to_json(self) -> dict:
+        return {"literal": self.literal, "step": self.step, "answer": self.answer,
+                "holds_in_some": self.holds_in_some, "complement_in_some": self.complement_in_some,
+                "answer_sets": self.answer_sets, "explained_history": self.explained}
+
+
+def query(compiled: Compiled, literal: ast.Literal, step: int | None,
+          semantics: str = CARDINALITY) -> QueryResult | None:
+    """Whether a ground literal holds in every answer set of the (explained)
+    history, in none, or in some: true, false or unknown. None when the history
+    has no answer set even with explanations."""
+    fluents = {p.name for p in compiled.model.signature.fluents()}
+    atom = term_text(literal.atom)
+    if literal.atom.name in fluents:
+        at = step if step is not None else compiled.lowered_scenario.current_step
+        positive, negative = f"holds({atom}, {at})", f"-holds({atom}, {at})"
+        where = "#program step(t).\n"
+        guard = f" : t = {at}"
+    else:
+        at = None
+        positive, negative = atom, f"-{atom}"
+        where, guard = "", ""
+    extra = f"{where}#project {positive}{guard}.\n#project {negative}{guard}.\n"
+    mode = history_mode(compiled, semantics)
+    session = Session(compiled.programs(), mode, every_model=True, extra=extra, project=True)
+    session.grow(max(compiled.lowered_scenario.current_step, at or 0))
+    models = session.models()
+    if not models:
+        return None
+    wanted = clingo.parse_term(positive) if at is None else clingo.parse_term(f"holds({atom}, {at})")
+    holds = [any(_same(a, wanted, False) for a in m) for m in models]
+    against = [any(_same(a, wanted, True) for a in m) for m in models]
+    answer = "true" if all(holds) else "false" if all(against) else "unknown"
+    if literal.negated:
+        answer = {"true": "false", "false": "true"}.get(answer, answer)
+        holds, against = against, holds
+    return QueryResult(("-" if literal.negated else "") + atom, at, answer, any(holds), any(against),
+                       len(models), mode.diagnosis is not None)
+
+
+def _same(atom: clingo.Symbol, wanted: clingo.Symbol, negated: bool) -> bool:
+    return (atom.name == wanted.name and atom.arguments == wanted.arguments
+            and atom.positive == (not negated))

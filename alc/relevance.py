@@ -1,0 +1,241 @@
+"""Relevance: which part of the domain each action needs a belief over.
+
+Lifted, at compile time (``lifted_relevance``): for every action, the fluents its
+causal laws change, the fluents in the bodies of its causal laws and executability
+conditions, closed under the state constraints that connect them, and the sorts of
+their arguments.
+
+Ground, for one transition <s1, a, s2> (``lower_relevance`` writes the ASP rules
+of the program part ``relevance(t)``, ``ground_relevance`` reads them off a plan):
+the relevant object constants of REBA (Sridharan et al., JAIR 2019):
+
+1. the constants of the actions that occur;
+2. the arguments of every fluent whose value differs between s1 and s2
+   (``alc_changed``), defined fluents included;
+3. the arguments of the fluent literals of the action's executability conditions
+   that hold in s1 (``alc_condition``), instantiated with the action's arguments.
+   A literal that has variables beyond the action's counts only when a positive
+   fluent literal of the same condition that holds in s1 binds them: a negative
+   literal such as ``-is_open(D)`` holds for every closed door, and REBA's text
+   read literally would make every closed door relevant to every move.
+
+A ground fluent is relevant when all its arguments are (``alc_relevant_fluent``).
+The part is never grounded by the planner; the step of a transition is the step
+of its first state, so the part grounded for ``t`` describes steps t-1 -> t.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import clingo
+
+from alc import ast
+from alc.check import Checked, Model
+from alc.lower import Block, _quote, term_text as _term
+from alc.signature import Predicate
+
+BEFORE = "t-1"
+CHANGED, CONDITION, MENTIONED = "alc_changed", "alc_condition", "alc_mentioned"
+RELEVANT_OBJECT, RELEVANT_FLUENT = "alc_relevant_object", "alc_relevant_fluent"
+PART = "relevance"
+
+
+@dataclass(frozen=True, slots=True)
+class ActionRelevance:
+    """The lifted relevant part of the domain for one action (names sorted)."""
+
+    action: str
+    changed: tuple[str, ...]
+    conditions: tuple[str, ...]
+    fluents: tuple[str, ...]
+    sorts: tuple[str, ...]
+
+
+def lifted_relevance(model: Model) -> dict[str, ActionRelevance]:
+    """For every action (by name), its relevant fluents and their argument sorts."""
+    sig = model.signature
+    fluents = {p.name for p in sig.fluents()}
+    result = {}
+    for action in sorted(sig.actions(), key=lambda p: p.name):
+        changed = {c.node.head.atom.name for c in model.causal_laws
+                   if c.node.action.name == action.name}
+        conditions = set()
+        for checked in model.causal_laws:
+            if checked.node.action.name == action.name:
+                conditions |= _body_fluents(checked.node.body, fluents)
+        for checked in model.impossibles:
+            if any(atom.name == action.name for atom in checked.node.actions):
+                conditions |= _body_fluents(checked.node.body, fluents)
+        relevant = _close(changed | conditions, model.constraints, fluents)
+        sorts = set(action.args)
+        for name in relevant:
+            sorts |= set(sig.predicates[name].args)
+        result[action.name] = ActionRelevance(action.name, tuple(sorted(changed)),
+                                              tuple(sorted(conditions)), tuple(sorted(relevant)),
+                                              tuple(sorted(sorts)))
+    return result
+
+
+def _body_fluents(body, fluents: set[str]) -> set[str]:
+    return {c.atom.name for c in body if isinstance(c, ast.Literal) and c.atom.name in fluents}
+
+
+def _close(relevant: set[str], constraints: list[Checked], fluents: set[str]) -> set[str]:
+    """Add the head of a constraint whose body has a relevant fluent, and the body
+    fluents of a constraint whose head is relevant, until nothing changes."""
+    relevant = set(relevant)
+    grown = True
+    while grown:
+        grown = False
+        for checked in constraints:
+            head = checked.node.head.atom.name
+            body = _body_fluents(checked.node.body, fluents)
+            linked = {head} | body
+            if (head in relevant or body & relevant) and not linked <= relevant:
+                relevant |= linked
+                grown = True
+    return relevant
+
+
+# --- the ASP rules of ground relevance ---------------------------------------------
+
+@dataclass(frozen=True, slots=True)
+class RelevanceRules:
+    """The blocks of the ``relevance(t)`` part, by the REBA rule they implement."""
+
+    actions: tuple[Block, ...]
+    conditions: tuple[Block, ...]
+    arguments: tuple[Block, ...]
+
+
+def lower_relevance(model: Model) -> RelevanceRules:
+    """The rules that derive, for the transition from t-1 to t, the relevant
+    objects and fluents from the actions that occur and the two states."""
+    sig = model.signature
+    fluents = frozenset(p.name for p in sig.fluents())
+    actions = []
+    for predicate in sorted(sig.actions(), key=lambda p: p.name):
+        term, variables = _pattern(predicate)
+        rules = tuple(f"{RELEVANT_OBJECT}({v}, {BEFORE}) :- occurs({term}, {BEFORE}), t > 0."
+                      for v in variables)
+        if rules:
+            actions.append(Block(None, f"the constants of {predicate.name}", rules))
+    conditions = [block for checked in model.impossibles
+                  if (block := _condition_block(checked, model, fluents)) is not None]
+    arguments = []
+    for predicate in sorted(sig.fluents(), key=lambda p: p.name):
+        term, variables = _pattern(predicate)
+        rules = [f"{RELEVANT_OBJECT}({v}, {BEFORE}) :- {MENTIONED}({term}, {BEFORE})."
+                 for v in variables]
+        body = [f"{RELEVANT_OBJECT}({v}, {BEFORE})" for v in variables] or [f"alc_transition({BEFORE})"]
+        rules.append(f"{RELEVANT_FLUENT}({term}, {BEFORE}) :- {', '.join(body)}, fluent(K, {term}).")
+        arguments.append(Block(None, f"the arguments of {predicate.name}", tuple(rules)))
+    return RelevanceRules(tuple(actions), tuple(conditions), tuple(arguments))
+
+
+def _pattern(predicate: Predicate) -> tuple[str, list[str]]:
+    variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
+    term = f"{predicate.name}({', '.join(variables)})" if variables else predicate.name
+    return term, variables
+
+
+def _condition_block(checked: Checked, model: Model, fluents: frozenset[str]) -> Block | None:
+    """REBA's rule 3 for one executability condition: one rule per fluent literal."""
+    node = checked.node
+    action_vars = {v.name for atom in node.actions for v in ast.variables(atom)}
+    literals = [c for c in node.body if isinstance(c, ast.Literal) and c.atom.name in fluents]
+    filters = [c for c in node.body if c not in literals]
+    occurs = [f"occurs({_term(atom)}, {BEFORE})" for atom in node.actions]
+    sorts = dict(checked.sorts)
+    rules = []
+    for literal in literals:
+        free = {v.name for v in ast.variables(literal)} - action_vars
+        anchors = []
+        if literal.negated and free:
+            anchors = [other for other in literals if other is not literal and not other.negated
+                       and free & {v.name for v in ast.variables(other)}]
+            anchored = {v.name for other in anchors for v in ast.variables(other)}
+            if not free <= anchored:
+                continue
+        body = occurs + [_holds(literal)] + [_holds(a) for a in anchors]
+        body += [_condition(c, model) for c in filters]
+        # Every variable keeps the sort inferred for the whole condition: a dropped
+        # literal may be what narrowed it (D in `has_location(R, D), -is_open(D)`).
+        mentioned = {v.name for c in [*node.actions, literal, *anchors, *filters] for v in ast.variables(c)}
+        guards = [f"{sort}({name})" for name in sorted(mentioned) for sort in sorts.get(name, ())]
+        rules.append(f"{CONDITION}({_term(literal.atom)}, {BEFORE}) :- "
+                     f"{', '.join(body + guards + ['t > 0'])}.")
+    if not rules:
+        return None
+    return Block(node.span, _quote(model.domain.text, node.span), tuple(rules))
+
+
+def _holds(literal: ast.Literal) -> str:
+    return f"{'-' if literal.negated else ''}holds({_term(literal.atom)}, {BEFORE})"
+
+
+def _condition(condition, model: Model) -> str:
+    if isinstance(condition, ast.Comparison):
+        return f"{_term(condition.left)} {condition.op} {_term(condition.right)}"
+    return ("-" if condition.negated else "") + _term(condition.atom)
+
+
+# --- reading ground relevance off a plan -------------------------------------------
+
+@dataclass(frozen=True, slots=True)
+class TransitionRelevance:
+    """The relevant part of the transition from ``step`` to ``step + 1``."""
+
+    step: int
+    actions: tuple[str, ...]
+    objects: tuple[str, ...]
+    fluents: tuple[str, ...]
+    changed: tuple[str, ...]
+
+
+def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
+    """The relevant constants and fluents of every transition of the history and
+    of ``plan`` (a ``PlanResult`` or a sequence of ``Step``): what is relevant in
+    some preferred answer set in which the plan's actions, and no other agent
+    actions, occur."""
+    from alc.solve import Mode, Session
+
+    steps = list(plan.plans[0]) if hasattr(plan, "plans") and plan.plans else list(plan or [])
+    start = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
+    horizon = max([start] + [s.step + 1 for s in steps])
+    model = compiled.model
+    restoring = bool(getattr(model, "defaults", None) or getattr(model, "cr_rules", None))
+    session = Session(compiled.programs(), Mode(restoring=restoring), every_model=True,
+                      extra=only_these_actions([(a, s.step) for s in steps for a in s.actions]))
+    session.grow(horizon)
+    session.control.ground([(PART, [clingo.Number(t)]) for t in range(1, horizon + 1)])
+    models = session.models()
+    if not models:
+        raise ValueError("no answer set executes the plan from the history")
+    return _transitions([symbol for atoms in models for symbol in atoms], horizon)
+
+
+def only_these_actions(actions: list[tuple[str, int]]) -> str:
+    """A program that makes the given agent actions happen at their steps and
+    rules out every other agent action, so that answer sets follow one plan."""
+    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
+    return ("#program base.\n" + facts + "#program step(t).\n"
+            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
+
+
+def _transitions(symbols, horizon: int) -> list[TransitionRelevance]:
+    found = {step: {"actions": set(), "objects": set(), "fluents": set(), "changed": set()}
+             for step in range(horizon)}
+    names = {"occurs": "actions", RELEVANT_OBJECT: "objects", RELEVANT_FLUENT: "fluents",
+             CHANGED: "changed"}
+    for symbol in symbols:
+        key = names.get(symbol.name)
+        if key is None or not symbol.positive or len(symbol.arguments) != 2:
+            continue
+        value, step = symbol.arguments
+        if step.type == clingo.SymbolType.Number and step.number in found:
+            found[step.number][key].add(str(value))
+    return [TransitionRelevance(step, *(tuple(sorted(found[step][k])) for k in
+                                        ("actions", "objects", "fluents", "changed")))
+            for step in range(horizon)]
