@@ -208,7 +208,8 @@ def _print_defaults(explanations) -> None:
 def query_command(
     domain: Path = ExistingFile,
     scenario: Path = ExistingFile,
-    literal: str = typer.Argument(..., help="a ground literal, e.g. 'is_open(d2)' or '-in_hand(rob1, ds1)'"),
+    literal: str = typer.Argument(..., help="a ground literal, e.g. 'is_open(d2)'; "
+                                  "put `--` before a negated one: -- '-in_hand(rob1, ds1)'"),
     at: Optional[int] = typer.Option(None, "--at", min=0, help="the step (default: the current step)"),
     semantics: Semantics = SemanticsOption,
     format: Format = typer.Option(Format.text, "--format"),
@@ -240,7 +241,8 @@ def query_command(
     where = f" at step {result.step}" if result.step is not None else ""
     typer.echo(f"{result.literal}{where}: {result.answer}")
     if result.answer == "unknown":
-        typer.echo(f"  it holds in some of the {result.answer_sets} answer sets, and its complement in some")
+        typer.echo(f"  of the {result.answer_sets} distinct value(s) across answer sets, it holds in "
+                   f"{result.holds_in} and its complement in {result.complement_in}")
 
 
 def _print_plans(result) -> None:
@@ -255,6 +257,43 @@ def _print_plans(result) -> None:
             typer.echo(f"plan {number}:")
         for step in plan:
             typer.echo(f"  {step.step:>3}  {', '.join(step.actions)}")
+
+
+@app.command("schema")
+def schema_command(
+    domain: Path = ExistingFile,
+    action: Optional[str] = typer.Option(None, "--action", help="only this action's schema"),
+    calibration: Optional[Path] = typer.Option(
+        None, "--calibration", exists=True, dir_okay=False, readable=True,
+        help="a calibration file (JSON or TOML; default: <domain>.calibration.json or .toml beside DOMAIN)"),
+    format: Format = typer.Option(Format.text, "--format"),
+) -> None:
+    """Print the belief schema of every action of DOMAIN (or of one): its random
+    variables, expected outcome and observation model."""
+    from alc.schema import DEFAULT, manifest_fields, render_text
+
+    try:
+        compiled = compile_files(domain, None, calibration)
+    except CompileFailed as failure:
+        _fail(failure.diagnostics, failure.sources, format)
+    fields = manifest_fields(compiled.model, compiled.calibration)
+    schemas = fields["schemas"]
+    if action is not None:
+        if action not in schemas:
+            from alc.diagnostics import suggest
+
+            diagnostics = Diagnostics()
+            diagnostics.report("unknown-schema-action", None, f"`{action}` is not an action of {domain.name}",
+                               help=suggest(action, schemas) or f"the actions are {', '.join(schemas)}")
+            _fail(diagnostics, compiled.sources, format)
+        schemas = {action: schemas[action]}
+    if format is Format.json:
+        from alc.emit import MANIFEST_VERSION
+
+        typer.echo(json.dumps({"version": MANIFEST_VERSION, "calibration": fields["calibration"],
+                               "schemas": schemas}, indent=2, sort_keys=True))
+    else:
+        typer.echo(render_text(schemas, compiled.calibration or DEFAULT), nl=False)
 
 
 def main() -> None:

@@ -17,8 +17,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from alc import ast
-from alc.emit import render_scenario
-from alc.lower import history_facts, instance_variables, lower_scenario, term_text
+from alc.lower import instance_variables, term_text
 from alc.pipeline import Compiled
 from alc.solve import CARDINALITY, EVERY, MINIMAL, Mode, Session, Timing
 
@@ -110,17 +109,10 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
 def conflicts(compiled: Compiled, semantics: str = CARDINALITY) -> list[ast.Span]:
     """The fewest observations and happenings whose removal lets the history be
     explained: each by its span in the scenario."""
-    model = compiled.model
-    relaxed = render_scenario(model, lower_scenario(model, relaxed=True)).text
-    mode = Mode(True, CARDINALITY, MINIMAL, True)
-    session = Session([compiled.domain.text, relaxed], mode)
-    session.grow(compiled.lowered_scenario.current_step)
-    models = session.models()
-    if not models:
-        return []
-    records = history_facts(model)
-    dropped = sorted(a.arguments[0].number for a in models[0] if a.name == "alc_drop")
-    return [records[i][0].node.span for i in dropped]
+    from alc.relax import smallest_relaxation
+
+    culprits = smallest_relaxation(compiled, laws=False, semantics=semantics) or []
+    return [c.span for c in culprits]
 
 
 def _add(total: Timing, part: Timing) -> None:
@@ -169,22 +161,24 @@ class QueryResult:
     literal: str
     step: int | None
     answer: str                      # "true", "false", "unknown"
-    holds_in_some: bool
-    complement_in_some: bool
+    holds_in: int                    # answer sets (projected onto the literal) where it holds
+    complement_in: int               # where its complement holds
     answer_sets: int
     explained: bool
 
     def to_json(self) -> dict:
         return {"literal": self.literal, "step": self.step, "answer": self.answer,
-                "holds_in_some": self.holds_in_some, "complement_in_some": self.complement_in_some,
+                "holds_in": self.holds_in, "complement_in": self.complement_in,
                 "answer_sets": self.answer_sets, "explained_history": self.explained}
 
 
 def query(compiled: Compiled, literal: ast.Literal, step: int | None,
           semantics: str = CARDINALITY) -> QueryResult | None:
     """Whether a ground literal holds in every answer set of the (explained)
-    history, in none, or in some: true, false or unknown. None when the history
-    has no answer set even with explanations."""
+    history (true), its complement does in every one (false), or neither
+    (unknown). Answer sets are projected onto the literal and its complement, so
+    they are counted as distinct values, not as distinct models. None when the
+    history has no answer set even with explanations."""
     fluents = {p.name for p in compiled.model.signature.fluents()}
     atom = term_text(literal.atom)
     if literal.atom.name in fluents:
@@ -210,7 +204,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
     if literal.negated:
         answer = {"true": "false", "false": "true"}.get(answer, answer)
         holds, against = against, holds
-    return QueryResult(("-" if literal.negated else "") + atom, at, answer, any(holds), any(against),
+    return QueryResult(("-" if literal.negated else "") + atom, at, answer, sum(holds), sum(against),
                        len(models), mode.diagnosis is not None)
 
 

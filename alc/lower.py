@@ -101,8 +101,8 @@ def lower_domain(model: Model) -> Lowered:
 
 def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
     """The facts of the history and the goal of a scenario. ``relaxed`` makes each
-    observation and happening droppable, at a cost: `alc explain` uses it to name
-    the records that no explanation reconciles."""
+    observation, happening and goal literal droppable, at a cost (`alc_off/1`): the
+    smallest set dropped names what no explanation or plan reconciles."""
     out = Lowered(current_step=model.current_step())
     fluents = frozenset(p.name for p in model.signature.fluents())
     document = model.documents[-1]
@@ -111,22 +111,66 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
     out.statics.extend(_statics(model, document, fluents))
     _restorable(model, document, out, fluents)
     for index, (checked, fact) in enumerate(history_facts(model)):
-        if relaxed:
-            out.history.append(Block(checked.node.span, _quote(text, checked.node.span), (
-                f"{{ alc_drop({index}) }}.",
-                f"{fact[:-1]} :- not alc_drop({index}).",
-                f"#minimize {{ 1@2, {index} : alc_drop({index}) }}.")))
-        else:
-            out.history.append(_block(checked, text, fact))
+        block = _block(checked, text, fact)
+        out.history.append(relax_block(block, f"record({index})") if relaxed else block)
     parts = []
     for index, checked in enumerate(model.goals, start=1):
         head = f"alc_goal({index}, {NOW})"
         parts.append(head)
-        out.goals.append(_block(checked, text, _rule(head, _conditions(checked.node.body, NOW, fluents), checked.guards)))
+        node = checked.node
+        if relaxed and not any(ast.variables(c) for c in node.body):
+            # A ground goal statement is relaxed literal by literal.
+            rules = []
+            for position, condition in enumerate(node.body):
+                literal = _conditions((condition,), NOW, fluents)[0]
+                rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- {literal}.")
+                rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- alc_off(goal({index}, {position})).")
+                rules.append(f"{{ alc_off(goal({index}, {position})) }}.")
+                rules.append(f"#minimize {{ 1@3, goal({index}, {position}) : alc_off(goal({index}, {position})) }}.")
+            conjunction = ", ".join(f"alc_goal_part({index}, {p}, {NOW})" for p in range(len(node.body)))
+            rules.append(f"{head} :- {conjunction}.")
+            out.goals.append(Block(node.span, _quote(text, node.span), tuple(rules)))
+            continue
+        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, fluents), checked.guards))
+        out.goals.append(relax_block(block, f"goal({index})") if relaxed else block)
     if parts:
         out.goals.append(Block(None, "the goal: every goal statement holds",
                                (f"goal({NOW}) :- {', '.join(parts)}.",)))
     return out
+
+
+def relax_block(block: Block, key: str) -> Block:
+    """Every rule of the block holds only while `alc_off(key)` is false; switching it
+    on costs one at priority 3, above CR rules (priority 1)."""
+    rules = []
+    for rule in block.rules:
+        if rule.startswith("#"):
+            rules.append(rule)
+        elif " :- " in rule:
+            rules.append(f"{rule[:-1]}, not alc_off({key}).")
+        else:
+            rules.append(f"{rule[:-1]} :- not alc_off({key}).")
+    rules.append(f"{{ alc_off({key}) }}.")
+    rules.append(f"#minimize {{ 1@3, {key} : alc_off({key}) }}.")
+    return Block(block.span, block.source, tuple(rules))
+
+
+def relax_domain(lowered: Lowered) -> tuple[Lowered, dict[str, ast.Span]]:
+    """The laws made droppable: state constraints, causal laws, executability
+    conditions and `false if` constraints. Returns the new rules and the span of
+    each key."""
+    from dataclasses import replace
+
+    spans: dict[str, ast.Span] = {}
+    changed = {}
+    for name in ("constraints", "causal_laws", "impossibles", "denials"):
+        blocks = []
+        for block in getattr(lowered, name):
+            key = f"law({len(spans)})"
+            spans[key] = block.span
+            blocks.append(relax_block(block, key))
+        changed[name] = blocks
+    return replace(lowered, **changed), spans
 
 
 def history_facts(model: Model) -> list[tuple[Checked, str]]:

@@ -1,0 +1,1 @@
+% A scenario with no history: the domain's statics alone.
