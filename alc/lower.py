@@ -50,8 +50,10 @@ class Lowered:
     current_step: int = 0
 
 
-def lower_domain(model: Model) -> Lowered:
-    """The rules of the system description: signature, statics and laws."""
+def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
+    """The rules of the system description: signature, statics and laws.
+    ``linear_uniqueness`` lowers uniqueness laws to a linear encoding with the same
+    answer sets (see ``uniqueness``); off, every law is lowered as the textbook does."""
     out = Lowered()
     sig = model.signature
     text = model.domain.text
@@ -81,8 +83,13 @@ def lower_domain(model: Model) -> Lowered:
         body = ", ".join(guards + [f"not {term}"])
         out.static_closure.append(Block(None, f"closed world for the static {name}",
                                         (f"-{term} :- {body}.",)))
-    for checked in model.constraints:
+    for number, checked in enumerate(model.constraints):
         node = checked.node
+        unique = uniqueness(checked, sig.sorts) if linear_uniqueness else None
+        if unique is not None:
+            out.constraints.append(Block(node.span, _quote(text, node.span),
+                                         _unique_rules(unique, number, fluents)))
+            continue
         out.constraints.append(_block(checked, text, _rule(
             _holds(node.head, NOW), _conditions(node.body, NOW, fluents), checked.guards)))
     for checked in model.causal_laws:
@@ -171,6 +178,73 @@ def relax_domain(lowered: Lowered) -> tuple[Lowered, dict[str, ast.Span]]:
             blocks.append(relax_block(block, key))
         changed[name] = blocks
     return replace(lowered, **changed), spans
+
+
+@dataclass(frozen=True, slots=True)
+class Uniqueness:
+    """A state constraint `-f(.., Y2, ..) if f(.., Y1, ..), Y1 != Y2[, sorts].`: f has
+    at most one value at ``position`` among the members of ``sorts``, for each
+    value of the other arguments."""
+
+    checked: Checked
+    fluent: str
+    position: int
+    sorts: tuple[str, ...]
+    distinct: tuple[str, str]           # Y1, Y2
+
+
+def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
+    """Recognise a uniqueness constraint; None for any other law. Sort literals may
+    narrow any variable, but Y1 and Y2 must range over the same sorts."""
+    node = checked.node
+    if not isinstance(node, ast.StateConstraint) or not node.head.negated:
+        return None
+    atoms = [c for c in node.body if isinstance(c, ast.Literal) and c.atom.name not in sorts]
+    comparisons = [c for c in node.body if isinstance(c, ast.Comparison)]
+    if len(atoms) != 1 or len(comparisons) != 1 or atoms[0].negated:
+        return None
+    head, body, test = node.head.atom, atoms[0].atom, comparisons[0]
+    if head.name != body.name or len(head.args) != len(body.args) or test.op != "!=":
+        return None
+    if not all(isinstance(a, ast.Variable) for a in head.args + body.args):
+        return None
+    differing = [i for i, (h, b) in enumerate(zip(head.args, body.args)) if h.name != b.name]
+    if len(differing) != 1:
+        return None
+    position = differing[0]
+    y1, y2 = body.args[position].name, head.args[position].name
+    if {test.left.name if isinstance(test.left, ast.Variable) else None,
+            test.right.name if isinstance(test.right, ast.Variable) else None} != {y1, y2}:
+        return None
+    others = {a.name for a in head.args} - {y2}
+    if y1 in others or y2 in {a.name for a in body.args}:
+        return None
+    inferred = dict(checked.sorts)
+    if inferred.get(y1) != inferred.get(y2):
+        return None
+    return Uniqueness(checked, head.name, position, inferred[y1], (y1, y2))
+
+
+def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str]) -> tuple[str, ...]:
+    """Linear in the number of values, where the textbook rule is quadratic: the
+    fluent has some value here, at most one, and is false at every other."""
+    node = unique.checked.node
+    y1, y2 = unique.distinct
+    head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
+                                      and c.atom.name == node.head.atom.name)
+    keys = [a.name for i, a in enumerate(head.args) if i != unique.position]
+    narrowing = [c for c in node.body if isinstance(c, ast.Literal) and c is not body]
+    key_narrowing = [c for c in narrowing if all(v.name in keys for v in ast.variables(c))]
+    some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
+    value = lambda y: [f"{sort}({y})" for sort in unique.sorts]
+    held = _holds(ast.Literal(body.span, body.atom, False), NOW)
+    conditions = _conditions(key_narrowing, NOW, fluents)
+    false_elsewhere = _holds(ast.Literal(head.span, head, False), NOW)
+    return (
+        f"{some} :- {', '.join([held] + value(y1) + conditions)}.",
+        f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
+        f":- {some}, #count {{ {y1} : {', '.join([held] + value(y1))} }} > 1.",
+    )
 
 
 def history_facts(model: Model) -> list[tuple[Checked, str]]:

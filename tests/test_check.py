@@ -447,7 +447,14 @@ def test_uniqueness_law_infers_location_and_guards_it():
     # L2 appears only in the head and a comparison: it needs location(L2);
     # T and L1 are bound by the body atom, which guarantees their sorts.
     assert guards(law) == [("location", "L2")]
-    [rule] = lower_domain(model).constraints[-1].rules
+    # A uniqueness law: lowered linearly (some value, at most one, false elsewhere).
+    some, elsewhere, at_most_one = lower_domain(model).constraints[-1].rules
+    assert some.startswith("alc_unique(") and "holds(has_location(T, L1), t)" in some
+    assert elsewhere.startswith("-holds(has_location(T, L2), t) :- ")
+    assert "location(L2)" in elsewhere and "not holds(has_location(T, L2), t)" in elsewhere
+    assert "#count { L1 : holds(has_location(T, L1), t), location(L1) } > 1" in at_most_one
+    # The textbook rule, as lowered for a law that is not a uniqueness law.
+    [rule] = lower_domain(model, linear_uniqueness=False).constraints[-1].rules
     assert rule.startswith("-holds(has_location(T, L2), t) :- ")
     body = rule.split(":-", 1)[1]
     assert "location(L2)" in body and "location(L1)" not in body and "thing(T)" not in body

@@ -101,8 +101,9 @@ def _check_source_map(folder: Path, domain_text: str) -> None:
     line = next(i for i, text in enumerate(source, 1) if text.strip().startswith("-has_location(Th, L2)"))
     mapped = [e for e in manifest["source_map"] if e["span"]["line"] == line]
     assert mapped
-    rule = program[mapped[0]["lines"][0] - 1]
-    assert rule.startswith("-holds(has_location(Th, L2), t)")
+    first, last = mapped[0]["lines"]
+    rules = program[first - 1:last]
+    assert any(rule.startswith("-holds(has_location(Th, L2), t)") for rule in rules)
 
 
 def test_source_map_with_file_names(tmp_path, monkeypatch):
