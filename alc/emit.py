@@ -26,6 +26,7 @@ PARTS = [
     {"name": "diagnose", "params": ["t"], "externals": []},
     {"name": "diagnose_all", "params": ["t"], "externals": []},
     {"name": "relevance", "params": ["t"], "externals": []},
+    {"name": "state", "params": ["t"], "externals": []},
 ]
 
 _ORIGIN = re.compile(r"^% (?P<path>.+?):(?P<line>\d+):(?P<column>\d+): ")
@@ -60,7 +61,7 @@ def sha256(text: str) -> str:
 
 def render_domain(model: Model, lowered: Lowered, relevance=None) -> Program:
     """The domain's program; ``relevance`` (alc.relevance.RelevanceRules) adds the
-    part ``relevance(t)``, which the planner never grounds."""
+    parts ``relevance(t)`` and ``state(t)``, which the planner never grounds."""
     document = model.domain
     text = _ENV.get_template("domain.lp.j2").render(
         version=__version__, source=_name(document.path), sha256=sha256(document.text),

@@ -97,7 +97,7 @@ def compile_files(domain_path: str | Path, scenario_path: str | Path | None = No
         if diagnostics.has_errors:
             raise CompileFailed(diagnostics, sources)
     lowered = lower_domain(model)
-    program = render_domain(model, lowered, lower_relevance(model))
+    program = render_domain(model, lowered, lower_relevance(model, lowered))
     lowered_scenario = scenario_program = None
     if scenario is not None:
         lowered_scenario = lower_scenario(model)

@@ -32,11 +32,12 @@ import clingo
 
 from alc import ast
 from alc.check import Checked, Model
-from alc.lower import Block, _quote, term_text as _term
+from alc.lower import Block, Lowered, _quote, term_text as _term
 from alc.signature import Predicate
 
 BEFORE = "t-1"
 CHANGED, CONDITION, MENTIONED = "alc_changed", "alc_condition", "alc_mentioned"
+TRANSITION = "alc_transition"   # alc_transition(I): the template's, for every transition
 RELEVANT_OBJECT, RELEVANT_FLUENT = "alc_relevant_object", "alc_relevant_fluent"
 PART = "relevance"
 
@@ -102,16 +103,22 @@ def _close(relevant: set[str], constraints: list[Checked], fluents: set[str]) ->
 
 @dataclass(frozen=True, slots=True)
 class RelevanceRules:
-    """The blocks of the ``relevance(t)`` part, by the REBA rule they implement."""
+    """The blocks of the ``relevance(t)`` part, by the REBA rule they implement,
+    and of the ``state(t)`` part: the state constraints that derive what holds,
+    and the closed world for the negative literals their bodies use."""
 
     actions: tuple[Block, ...]
     conditions: tuple[Block, ...]
     arguments: tuple[Block, ...]
+    state: tuple[Block, ...]
+    closure: tuple[Block, ...]
 
 
-def lower_relevance(model: Model) -> RelevanceRules:
+def lower_relevance(model: Model, lowered: Lowered) -> RelevanceRules:
     """The rules that derive, for the transition from t-1 to t, the relevant
-    objects and fluents from the actions that occur and the two states."""
+    objects and fluents from the actions that occur and the two states; and those
+    that complete a state given as its true basic fluents (from ``lowered``, the
+    domain's own rules)."""
     sig = model.signature
     fluents = frozenset(p.name for p in sig.fluents())
     actions = []
@@ -128,10 +135,37 @@ def lower_relevance(model: Model) -> RelevanceRules:
         term, variables = _pattern(predicate)
         rules = [f"{RELEVANT_OBJECT}({v}, {BEFORE}) :- {MENTIONED}({term}, {BEFORE})."
                  for v in variables]
-        body = [f"{RELEVANT_OBJECT}({v}, {BEFORE})" for v in variables] or [f"alc_transition({BEFORE})"]
+        body = [f"{RELEVANT_OBJECT}({v}, {BEFORE})" for v in variables] or [f"{TRANSITION}({BEFORE})"]
         rules.append(f"{RELEVANT_FLUENT}({term}, {BEFORE}) :- {', '.join(body)}, fluent(K, {term}).")
         arguments.append(Block(None, f"the arguments of {predicate.name}", tuple(rules)))
-    return RelevanceRules(tuple(actions), tuple(conditions), tuple(arguments))
+    state, closure = _state(model, lowered, fluents)
+    return RelevanceRules(tuple(actions), tuple(conditions), tuple(arguments), state, closure)
+
+
+def _state(model: Model, lowered: Lowered, fluents: frozenset[str]) -> tuple[tuple[Block, ...], tuple[Block, ...]]:
+    """The blocks of the constraints with a positive head, and of the denials, as
+    the domain lowers them; and a closed world for each negative fluent literal of
+    their bodies. Everything else that is not derived true is false (``not holds``):
+    the given state is taken as consistent, so the negative heads (uniqueness),
+    which only check it, and a closed world over every fluent of the domain, which
+    costs millions of atoms at scale, are left out."""
+    positive = [c for c in model.constraints if not c.node.head.negated]
+    spans = {c.node.span for c in positive} | {c.node.span for c in model.denials}
+    state = tuple(b for b in [*lowered.constraints, *lowered.denials] if b.span in spans)
+    closure, seen = [], set()
+    for checked in [*positive, *model.denials]:
+        sorts = dict(checked.sorts)
+        for literal in checked.node.body:
+            if not (isinstance(literal, ast.Literal) and literal.negated and literal.atom.name in fluents):
+                continue
+            atom = _term(literal.atom)
+            guards = [f"{sort}({v})" for v in sorted({v.name for v in ast.variables(literal)})
+                      for sort in sorts.get(v, ())]
+            rule = f"-holds({atom}, t) :- {', '.join(guards + [f'not holds({atom}, t)'])}."
+            if rule not in seen:
+                seen.add(rule)
+                closure.append(Block(checked.node.span, _quote(model.domain.text, checked.node.span), (rule,)))
+    return state, tuple(closure)
 
 
 def _pattern(predicate: Predicate) -> tuple[str, list[str]]:
@@ -159,7 +193,7 @@ def _condition_block(checked: Checked, model: Model, fluents: frozenset[str]) ->
             if not free <= anchored:
                 continue
         body = occurs + [_holds(literal)] + [_holds(a) for a in anchors]
-        body += [_condition(c, model) for c in filters]
+        body += [_condition(c) for c in filters]
         # Every variable keeps the sort inferred for the whole condition: a dropped
         # literal may be what narrowed it (D in `has_location(R, D), -is_open(D)`).
         mentioned = {v.name for c in [*node.actions, literal, *anchors, *filters] for v in ast.variables(c)}
@@ -172,10 +206,12 @@ def _condition_block(checked: Checked, model: Model, fluents: frozenset[str]) ->
 
 
 def _holds(literal: ast.Literal) -> str:
-    return f"{'-' if literal.negated else ''}holds({_term(literal.atom)}, {BEFORE})"
+    # `not holds` for a negative literal: see the template (the variables are bound
+    # by the action, the anchors and the sort guards, so the instance is a fluent).
+    return f"{'not ' if literal.negated else ''}holds({_term(literal.atom)}, {BEFORE})"
 
 
-def _condition(condition, model: Model) -> str:
+def _condition(condition) -> str:
     if isinstance(condition, ast.Comparison):
         return f"{_term(condition.left)} {condition.op} {_term(condition.right)}"
     return ("-" if condition.negated else "") + _term(condition.atom)
@@ -198,7 +234,7 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     """The relevant constants and fluents of every transition of the history and
     of ``plan`` (a ``PlanResult`` or a sequence of ``Step``): what is relevant in
     some preferred answer set in which the plan's actions, and no other agent
-    actions, occur."""
+    actions, occur (clingo's brave consequences)."""
     from alc.solve import Mode, Session
 
     steps = list(plan.plans[0]) if hasattr(plan, "plans") and plan.plans else list(plan or [])
@@ -208,6 +244,8 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     restoring = bool(getattr(model, "defaults", None) or getattr(model, "cr_rules", None))
     session = Session(compiled.programs(), Mode(restoring=restoring), every_model=True,
                       extra=only_these_actions([(a, s.step) for s in steps for a in s.actions]))
+    # Brave consequences, not every answer set: unknown initial fluents multiply those.
+    session.control.configuration.solve.enum_mode = "brave"
     session.grow(horizon)
     session.control.ground([(PART, [clingo.Number(t)]) for t in range(1, horizon + 1)])
     models = session.models()

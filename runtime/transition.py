@@ -1,0 +1,221 @@
+"""One transition <s1, a, s2> of a plan, read off the compiled program with clingo.
+
+``from_history`` loads the artifact's programs, makes the given actions (and no
+other agent actions) happen, grounds ``base``, ``step(t)``, ``cardinality(t)``
+(the preferred answer sets, when the domain has defaults or CR rules) and the
+compiler's ``relevance(t)`` part, and reads, from the brave consequences of the
+preferred answer sets, for each transition, the relevant objects and fluents (in
+some preferred answer set) and each relevant fluent's value before and after:
+True or False when every preferred answer set agrees, None when they differ
+(the history leaves it unknown).
+
+``from_states`` does the same for two states given as their true basic atoms,
+completed by the program's ``state(t)`` part instead of the transition rules:
+it is how a robot with its own state estimate, or a benchmark on a domain too
+large to ground over a horizon, asks what is relevant.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Iterable, Mapping
+
+import clingo
+
+from runtime.manifest import Manifest
+
+VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
+MESSAGE_LIMIT = 20
+
+
+class SolveError(Exception):
+    """clingo refused the programs, or no answer set executes the actions."""
+
+
+@dataclass(frozen=True, slots=True)
+class Transition:
+    """The relevant part of the transition from ``step`` to ``step + 1``."""
+
+    step: int
+    actions: tuple[str, ...]
+    objects: frozenset[str]
+    fluents: tuple[str, ...]
+    before: Mapping[str, bool | None]
+    after: Mapping[str, bool | None]
+    members: Mapping[str, frozenset[str]]
+
+    def expected(self) -> dict[str, bool]:
+        """The relevant literals the action is expected to change: atom -> new value."""
+        return {atom: value for atom, value in self.after.items()
+                if value is not None and self.before.get(atom) != value}
+
+
+def only_these_actions(actions: Iterable[tuple[str, int]]) -> str:
+    """Facts that the actions happen at their steps, and a constraint that no other
+    agent action occurs, so that every answer set follows this one plan."""
+    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
+    return ("#program base.\n" + facts + "#program step(t).\n"
+            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
+
+
+def _readout(manifest: Manifest, sorts: Iterable[str]) -> str:
+    names = manifest.relevance
+    shows = [f"#show {names.object}/2.", f"#show {names.fluent}/2.", f"#show {VALUE}/4.",
+             "#show occurs/2."] + [f"#show {sort}/1." for sort in sorted(sorts)]
+    return "\n".join(shows) + "\n"
+
+
+def _values(control: clingo.Control, manifest: Manifest, relevant: list[clingo.Symbol],
+            errors: list[str]) -> list[list[clingo.Symbol]]:
+    """A second solve: the values before and after of every fluent relevant in
+    some preferred answer set (relevance differs between answer sets: a fluent
+    that does not change in one is not relevant there)."""
+    facts = "".join(f"{CANDIDATE}({s.arguments[0]}, {s.arguments[1]}).\n" for s in relevant
+                    if s.name == manifest.relevance.fluent)
+    control.add(CANDIDATE, [], facts + _value_rules(CANDIDATE))
+    _ground(control, [(CANDIDATE, [])], errors)
+    return _preferred_models(control)
+
+
+def _value_rules(fluents: str) -> str:
+    """alc_runtime_value(F, I, before|after, true|false) for the fluents F of ``fluents(F, I)``."""
+    # `not holds`, not `-holds`: states are complete, and a lookup beats an index.
+    return "".join(f"{VALUE}(F, I, {when}, {value}) :- {fluents}(F, I), {sign}holds(F, I{shift}).\n"
+                   for when, shift in (("before", ""), ("after", "+1"))
+                   for value, sign in (("true", ""), ("false", "not ")))
+
+
+def _schema_sorts(manifest: Manifest) -> frozenset[str]:
+    return frozenset().union(*(s.sorts() for s in manifest.schemas.values()))
+
+
+def _control(arguments: list[str], texts: list[str]) -> tuple[clingo.Control, list[str]]:
+    errors: list[str] = []
+
+    def logger(code: clingo.MessageCode, message: str) -> None:
+        if code not in (clingo.MessageCode.AtomUndefined, clingo.MessageCode.Other) or "error" in message:
+            errors.append(message.strip())
+
+    control = clingo.Control(arguments, logger=logger, message_limit=MESSAGE_LIMIT)
+    try:
+        for text in texts:
+            control.add("base", [], text)
+    except RuntimeError:
+        raise SolveError("; ".join(errors) or "clingo could not parse the programs") from None
+    return control, errors
+
+
+def _ground(control: clingo.Control, parts, errors: list[str]) -> None:
+    try:
+        control.ground(parts)
+    except RuntimeError:
+        raise SolveError("; ".join(errors) or "clingo could not ground the programs") from None
+
+
+def _preferred_models(control: clingo.Control) -> list[list[clingo.Symbol]]:
+    """The shown atoms of the brave consequences of the preferred (optimal, when
+    optimising) answer sets: the last model clingo reports; empty if none."""
+    found: list[tuple[bool, list[clingo.Symbol]]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found.append((bool(model.cost) and not model.optimality_proven, model.symbols(shown=True)))
+
+    control.solve(on_model=on_model)
+    final = [symbols for provisional, symbols in found if not provisional]
+    return final[-1:]
+
+
+def answer_sets(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
+                programs: list[str] | None = None, horizon: int | None = None,
+                extra: Iterable[str] = ()) -> tuple[int, list[list[clingo.Symbol]]]:
+    """The horizon and the shown atoms of the preferred answer sets of the history
+    in ``programs`` (default: the artifact's) with ``actions`` (pairs of ground
+    action and step) happening and the ``extra`` programs (e.g. committed facts)."""
+    actions = list(actions)
+    horizon = max([horizon or 0] + [step + 1 for _, step in actions])
+    texts = (programs or manifest.programs()) + [only_these_actions(actions),
+                                                 _readout(manifest, _schema_sorts(manifest)), *extra]
+    # Brave consequences of the preferred answer sets: every answer set has a
+    # complete state, so a fluent with one polarity here has it in all of them.
+    control, errors = _control(["--models=0", "--opt-mode=optN", "--enum-mode=brave"], texts)
+    _ground(control, [("base", [])], errors)
+    for t in range(horizon + 1):
+        number = [clingo.Number(t)]
+        parts = [("step", number)] + ([("cardinality", number)] if "cardinality" in manifest.parts else [])
+        if t > 0:
+            parts.append((manifest.relevance.part, number))
+        _ground(control, parts, errors)
+    models = _preferred_models(control)
+    if models:
+        models += _values(control, manifest, models[0], errors)
+    return horizon, models
+
+
+def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
+                 programs: list[str] | None = None, horizon: int | None = None) -> list[Transition]:
+    """The transitions of the history up to ``horizon`` with ``actions`` happening
+    (see ``answer_sets``), from step 0."""
+    horizon, models = answer_sets(manifest, actions, programs, horizon)
+    if not models:
+        raise SolveError("no answer set executes these actions from the history")
+    return [_transition(manifest, models, step) for step in range(horizon)]
+
+
+def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str],
+                after: Iterable[str], step: int = 0) -> Transition:
+    """The relevant part of <s1, actions, s2> for two consistent states given as
+    their true basic atoms: the program's ``state(t)`` part completes each one with
+    the state constraints, every fluent not derived true being false."""
+    facts = ["#program base."]
+    facts += [f"holds({atom}, {step})." for atom in before]
+    facts += [f"holds({atom}, {step + 1})." for atom in after]
+    facts += [f"occurs({action}, {step})." for action in actions]
+    texts = [manifest.program_text(), "\n".join(facts) + "\n", _readout(manifest, _schema_sorts(manifest)),
+             f"#program {CANDIDATE}.\n" + _value_rules(manifest.relevance.fluent)]
+    # --models=0 in opt mode runs the search to its end; the last model is optimal.
+    control, errors = _control(["--models=0", "--opt-mode=opt"], texts)
+    parts = [("base", []), ("state", [clingo.Number(step)]), ("state", [clingo.Number(step + 1)]),
+             (manifest.relevance.part, [clingo.Number(step + 1)]), (CANDIDATE, [])]
+    if "cardinality" in manifest.parts:
+        parts.append(("cardinality", [clingo.Number(0)]))
+    _ground(control, parts, errors)
+    last: list[list[clingo.Symbol]] = []
+    control.solve(on_model=lambda model: last.__setitem__(slice(None), [model.symbols(shown=True)]))
+    if not last:
+        raise SolveError("the states contradict the domain's state constraints or statics")
+    return _transition(manifest, last, step)
+
+
+def _transition(manifest: Manifest, models: list[list[clingo.Symbol]], step: int) -> Transition:
+    names = manifest.relevance
+    sorts = _schema_sorts(manifest)
+    actions, objects, fluents = set(), set(), set()
+    members: dict[str, set[str]] = {}
+    seen: dict[tuple[str, str], set[bool]] = {}
+    for symbols in models:
+        for symbol in symbols:
+            args = symbol.arguments
+            if symbol.name in sorts and len(args) == 1:
+                members.setdefault(symbol.name, set()).add(str(args[0]))
+                continue
+            if len(args) < 2 or args[1].type != clingo.SymbolType.Number or args[1].number != step:
+                continue
+            if symbol.name == "occurs":
+                actions.add(str(args[0]))
+            elif symbol.name == names.object:
+                objects.add(str(args[0]))
+            elif symbol.name == names.fluent:
+                fluents.add(str(args[0]))
+            elif symbol.name == VALUE:
+                seen.setdefault((str(args[0]), args[2].name), set()).add(args[3].name == "true")
+    values = {"before": {}, "after": {}}
+    for (atom, when), found in seen.items():
+        values[when][atom] = found.pop() if len(found) == 1 else None
+    for atom in fluents:
+        for when in values:
+            values[when].setdefault(atom, None)
+    relevant = {sort: frozenset(m & objects) for sort, m in members.items()}
+    return Transition(step, tuple(sorted(actions)), frozenset(objects), tuple(sorted(fluents)),
+                      MappingProxyType(values["before"]), MappingProxyType(values["after"]),
+                      MappingProxyType(relevant))
