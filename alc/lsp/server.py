@@ -1,0 +1,418 @@
+"""The pygls side of `alc lsp`: documents in, diagnostics and answers out.
+
+Open documents are held as ``Source``s and re-checked on every change. A scenario
+(a file that declares no sorts, statics, fluents or actions) is checked with its
+domain: the one .al file beside it that does declare them, read from the editor
+if it is open there and from disk otherwise. Lint warnings, when ``alc.lint`` is
+installed, follow the compiler's diagnostics once the text has been quiet for a
+moment: as it changes, the rules that need no solving; on save, all of them. Lint
+runs in a worker process, forked before the server starts its threads, so that
+linting a large file never holds the interpreter against the next re-check.
+
+pygls keeps positions in the editor's units (UTF-16 code units unless the client
+offers another encoding); alc counts characters. ``_Positions`` converts.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import inspect
+import logging
+import multiprocessing
+import os
+from pathlib import Path
+
+from lsprotocol import types
+from pygls.lsp.server import LanguageServer
+from pygls.uris import from_fs_path, to_fs_path
+
+from alc import __version__, ast
+from alc.diagnostics import ERROR, WARNING, Diagnostic
+from alc.lsp import features
+from alc.lsp.source import Source, declares_signature
+
+logger = logging.getLogger(__name__)
+LINT_DELAY = 0.3  # seconds of quiet before lint runs on the latest text
+_SEVERITY = {ERROR: types.DiagnosticSeverity.Error, WARNING: types.DiagnosticSeverity.Warning}
+_SYMBOL = {"section": types.SymbolKind.Namespace, "sort": types.SymbolKind.Class,
+           "object": types.SymbolKind.EnumMember, "static": types.SymbolKind.Constant,
+           "fluent": types.SymbolKind.Field, "action": types.SymbolKind.Function,
+           "law": types.SymbolKind.Operator, "rule": types.SymbolKind.Key}
+_COMPLETION = {"keyword": types.CompletionItemKind.Keyword, "sort": types.CompletionItemKind.Class,
+               "object": types.CompletionItemKind.EnumMember,
+               "static": types.CompletionItemKind.Constant, "fluent": types.CompletionItemKind.Field,
+               "action": types.CompletionItemKind.Function,
+               "variable": types.CompletionItemKind.Variable}
+
+
+def _linter():
+    """``alc.lint.lint_source`` if it is installed and imports, else None."""
+    try:
+        from alc.lint import lint_source
+    except Exception:  # absent, or broken: the compiler's diagnostics still go out
+        return None
+    return lint_source
+
+
+def _lint(text: str, path: str, domain_text, domain_path, semantic: bool) -> list[Diagnostic]:
+    linter = _linter()
+    if linter is None:
+        return []
+    options = {"semantic": semantic} if "semantic" in inspect.signature(linter).parameters else {}
+    return linter(text, path, domain_text, domain_path, **options)
+
+
+def _quiet() -> None:
+    # The worker shares the server's stdin and stdout, which carry the protocol.
+    devnull = os.open(os.devnull, os.O_RDWR)
+    os.dup2(devnull, 0)
+    os.dup2(devnull, 1)
+
+
+class Linter:
+    """``alc.lint`` in a process of its own where the platform forks, else in a thread."""
+
+    def __init__(self):
+        self.pool = None
+        if "fork" in multiprocessing.get_all_start_methods():
+            self.pool = multiprocessing.get_context("fork").Pool(1, initializer=_quiet)
+
+    async def lint(self, *args) -> list[Diagnostic]:
+        loop = asyncio.get_running_loop()
+        if self.pool is None:
+            return await loop.run_in_executor(None, _lint, *args)
+        # Callbacks, not a thread blocked on the result: a pool terminated at
+        # shutdown leaves this pending, and nothing for the interpreter to join.
+        future = loop.create_future()
+
+        def settle(method, value):
+            if not future.done():
+                method(value)
+
+        self.pool.apply_async(
+            _lint, args,
+            callback=lambda value: loop.call_soon_threadsafe(settle, future.set_result, value),
+            error_callback=lambda error: loop.call_soon_threadsafe(settle, future.set_exception, error))
+        return await future
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.terminate()
+            self.pool = None
+
+
+class AlcServer(LanguageServer):
+    def __init__(self, linter: Linter | None = None):
+        super().__init__("alc", __version__,
+                         text_document_sync_kind=types.TextDocumentSyncKind.Incremental)
+        self.linter = linter
+        self._lint_wanted: dict[str, tuple] = {}   # uri -> the latest lint asked for
+        self._linting = False
+        self.open: dict[str, Source] = {}          # by path
+        self.uris: dict[str, str] = {}             # path -> uri
+        self.versions: dict[str, int | None] = {}  # uri -> the version last checked
+        self._disk: dict[tuple[str, bool], tuple[tuple, Source | bool]] = {}
+        self._checked_against: dict[str, tuple] = {}  # scenario path -> (domain path, version)
+
+    # --- documents ---------------------------------------------------------
+
+    def refresh(self, uri: str) -> None:
+        """Take an open document's new text, re-check it and publish; re-check the
+        open scenarios of a domain whose declarations changed."""
+        document = self.workspace.get_text_document(uri)
+        path = to_fs_path(uri) or uri
+        source = self.open.get(path)
+        if source is None:
+            source = self.open[path] = Source(path)
+            self.uris[path] = uri
+        source.update(document.source)
+        self.publish(path, document.version)
+        if source.is_domain:
+            for other, scenario in list(self.open.items()):
+                if other != path and not scenario.is_domain and \
+                        Path(other).parent == Path(path).parent and \
+                        self._checked_against.get(other) != (path, source.version):
+                    self.publish(other, self.versions.get(self.uris[other]))
+
+    def close(self, uri: str) -> None:
+        """Forget a closed document, and clear its diagnostics."""
+        path = to_fs_path(uri) or uri
+        self.open.pop(path, None)
+        self.versions.pop(uri, None)
+        self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(uri, []))
+
+    def domain_of(self, source: Source) -> Source | None:
+        """The domain a scenario is checked with: the one declaring file beside it."""
+        if source.is_domain:
+            return None
+        folder = Path(source.path).parent
+        try:
+            names = sorted(n for n in os.listdir(folder) if n.endswith(".al"))
+        except OSError:
+            return None
+        found = []
+        for name in names:
+            path = str(folder / name)
+            if path == source.path:
+                continue
+            if path in self.open:
+                if self.open[path].is_domain:
+                    found.append(self.open[path])
+            elif self._on_disk(path, parse=False):
+                found.append(self._on_disk(path, parse=True))
+        return found[0] if len(found) == 1 and found[0] is not None else None
+
+    def _on_disk(self, path: str, parse: bool):
+        """Whether a closed file is a domain, or (``parse``) its ``Source``; cached
+        while its size and modification time stay the same."""
+        try:
+            stat = os.stat(path)
+        except OSError:
+            return None
+        key = (stat.st_mtime_ns, stat.st_size, parse)
+        cached = self._disk.get((path, parse))
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError):
+            return None
+        if parse:
+            value = Source(path)
+            value.update(text)
+        else:
+            value = declares_signature(text)
+        self._disk[(path, parse)] = (key, value)
+        return value
+
+    def publish(self, path: str, version: int | None, semantic: bool = False) -> None:
+        """Check an open document and publish its diagnostics; ask for its lint."""
+        source, uri = self.open[path], self.uris[path]
+        self.versions[uri] = version
+        domain = self.domain_of(source)
+        notes = []
+        if source.is_domain:
+            found = source.check()
+        elif domain is not None:
+            found = source.check(domain)
+            self._checked_against[path] = (domain.path, domain.version)
+        else:
+            found = source.syntax()
+            notes.append(types.Diagnostic(
+                types.Range(types.Position(0, 0), types.Position(0, 0)),
+                "no domain found for this scenario: put exactly one .al file that declares "
+                "sorts, fluents and actions in the same folder; only the syntax is checked",
+                severity=types.DiagnosticSeverity.Information, source="alc"))
+        converted = [self.diagnostic(d, source) for d in found] + notes
+        self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(uri, converted, version))
+        if self.linter is not None:
+            self._lint_wanted[uri] = (source, source.text, domain, version, found, notes, semantic)
+            asyncio.get_running_loop().create_task(self._lint_when_quiet(uri, version))
+
+    async def _lint_when_quiet(self, uri: str, version) -> None:
+        await asyncio.sleep(LINT_DELAY)
+        if self.versions.get(uri) == version and not self._linting:
+            await self._lint_all()
+
+    async def _lint_all(self) -> None:
+        """Lint the latest text of each document asked for, one at a time; what is
+        asked for meanwhile is linted next."""
+        self._linting = True
+        try:
+            while self._lint_wanted:
+                uri, (source, text, domain, version, found, notes, semantic) = self._lint_wanted.popitem()
+                if self.versions.get(uri) != version:
+                    continue
+                domain_text, domain_path = (domain.text, domain.path) if domain else (None, None)
+                try:
+                    warnings = await self.linter.lint(text, source.path, domain_text, domain_path, semantic)
+                except Exception:
+                    logger.exception("alc.lint failed on %s", source.path)
+                    continue
+                if self.versions.get(uri) != version or source.text is not text:
+                    continue
+                seen = {(d.code, d.span) for d in found}  # lint_source repeats the compiler's
+                mine = str(Path(source.path))
+                extra = [w for w in warnings if (w.code, w.span) not in seen
+                         and (w.span is None or str(Path(w.span.path)) == mine)]
+                converted = [self.diagnostic(d, source) for d in found + extra] + notes
+                self.text_document_publish_diagnostics(
+                    types.PublishDiagnosticsParams(uri, converted, version))
+        finally:
+            self._linting = False
+
+    # --- conversions -------------------------------------------------------
+
+    def positions(self, source: Source) -> "_Positions":
+        return _Positions(source, self.workspace.position_encoding)
+
+    def diagnostic(self, diagnostic: Diagnostic, source: Source) -> types.Diagnostic:
+        """alc's diagnostic as the protocol's: code, source `alc`, severity, and the
+        message with its `help:` text."""
+        message = diagnostic.message + (f"\nhelp: {diagnostic.help}" if diagnostic.help else "")
+        span = diagnostic.span
+        where = (self.positions(source).range(span) if span is not None
+                 else types.Range(types.Position(0, 0), types.Position(0, 0)))
+        return types.Diagnostic(where, message, code=diagnostic.code, source="alc",
+                                severity=_SEVERITY.get(diagnostic.severity,
+                                                       types.DiagnosticSeverity.Information))
+
+    def located(self, params) -> tuple[Source, int, int] | None:
+        """The open document and the alc position (line, column) a request is about."""
+        path = to_fs_path(params.text_document.uri) or params.text_document.uri
+        source = self.open.get(path)
+        if source is None:
+            return None
+        line, column = self.positions(source).from_client(params.position)
+        return source, line, column
+
+    def source_for(self, path: str, fallback: Source) -> Source:
+        """The file at ``path``, open or on disk, to convert positions in it."""
+        return self.open.get(path) or self._on_disk(path, parse=True) or fallback
+
+
+class _Positions:
+    """alc's spans (1-based, characters, end exclusive) to LSP ranges (0-based, in
+    the negotiated code units) and back."""
+
+    def __init__(self, source: Source, encoding):
+        self.source = source
+        self.encoding = str(encoding or types.PositionEncodingKind.Utf16)
+
+    def _units(self, text: str) -> int:
+        if self.encoding == types.PositionEncodingKind.Utf8:
+            return len(text.encode("utf-8"))
+        if self.encoding == types.PositionEncodingKind.Utf32:
+            return len(text)
+        return len(text.encode("utf-16-le")) // 2
+
+    def position(self, line: int, column: int) -> types.Position:
+        if self.source.ascii:
+            return types.Position(max(line - 1, 0), max(column - 1, 0))
+        text = self.source.line_text(line)
+        return types.Position(max(line - 1, 0), self._units(text[:max(column - 1, 0)]))
+
+    def range(self, span: ast.Span) -> types.Range:
+        return types.Range(self.position(span.line, span.column),
+                           self.position(span.end_line, span.end_column))
+
+    def from_client(self, position: types.Position) -> tuple[int, int]:
+        if self.source.ascii:
+            return position.line + 1, position.character + 1
+        text = self.source.line_text(position.line + 1)
+        units = index = 0
+        while index < len(text) and units < position.character:
+            units += self._units(text[index])
+            index += 1
+        return position.line + 1, index + 1
+
+
+def make_server(linter: Linter | None = None) -> AlcServer:
+    """A server with every feature registered; ``start_io()`` runs it."""
+    server = AlcServer(linter)
+
+    @server.feature(types.SHUTDOWN)
+    def shutdown(ls: AlcServer, params):
+        if ls.linter is not None:
+            ls.linter.close()
+            ls.linter = None
+
+    @server.feature(types.TEXT_DOCUMENT_DID_OPEN)
+    def did_open(ls: AlcServer, params: types.DidOpenTextDocumentParams):
+        ls.refresh(params.text_document.uri)
+
+    @server.feature(types.TEXT_DOCUMENT_DID_CHANGE)
+    def did_change(ls: AlcServer, params: types.DidChangeTextDocumentParams):
+        ls.refresh(params.text_document.uri)
+
+    @server.feature(types.TEXT_DOCUMENT_DID_SAVE)
+    def did_save(ls: AlcServer, params: types.DidSaveTextDocumentParams):
+        path = to_fs_path(params.text_document.uri) or params.text_document.uri
+        if path in ls.open:
+            ls.publish(path, ls.versions.get(params.text_document.uri), semantic=True)
+
+    @server.feature(types.TEXT_DOCUMENT_DID_CLOSE)
+    def did_close(ls: AlcServer, params: types.DidCloseTextDocumentParams):
+        ls.close(params.text_document.uri)
+
+    def lookup(ls: AlcServer, params):
+        found = ls.located(params)
+        if found is None:
+            return None
+        source, line, column = found
+        name = features.name_at(source, line, column, source.signature)
+        return (source, name) if name is not None else None
+
+    @server.feature(types.TEXT_DOCUMENT_HOVER)
+    def hover(ls: AlcServer, params: types.HoverParams):
+        found = lookup(ls, params)
+        if found is None:
+            return None
+        source, name = found
+        sorts = None
+        if name.kind == "variable":
+            model = source.model_of(name.item, ls.domain_of(source))
+            sorts = next((dict(c.sorts) for c in _checked(model) if c.node == name.item), None)
+        text = features.hover_text(name, source.signature, sorts)
+        if text is None:
+            return None
+        return types.Hover(types.MarkupContent(types.MarkupKind.Markdown, text),
+                           ls.positions(source).range(name.span))
+
+    @server.feature(types.TEXT_DOCUMENT_DEFINITION)
+    def definition(ls: AlcServer, params: types.DefinitionParams):
+        found = lookup(ls, params)
+        if found is None:
+            return None
+        source, name = found
+        domain = ls.domain_of(source)
+        span = features.declaration(name, source.signature, [source] + ([domain] if domain else []))
+        if span is None:
+            return None
+        target = source if span.path == source.path else ls.source_for(span.path, source)
+        uri = ls.uris.get(span.path) or from_fs_path(span.path)
+        return types.Location(uri, ls.positions(target).range(span))
+
+    @server.feature(types.TEXT_DOCUMENT_COMPLETION)
+    def completion(ls: AlcServer, params: types.CompletionParams):
+        found = ls.located(params)
+        if found is None:
+            return None
+        source, line, _ = found
+        items = [types.CompletionItem(label, kind=_COMPLETION.get(kind), detail=detail)
+                 for label, kind, detail in features.completions(source, line, source.signature)]
+        return types.CompletionList(is_incomplete=False, items=items)
+
+    @server.feature(types.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
+    def document_symbol(ls: AlcServer, params: types.DocumentSymbolParams):
+        path = to_fs_path(params.text_document.uri) or params.text_document.uri
+        source = ls.open.get(path)
+        if source is None:
+            return None
+        positions = ls.positions(source)
+
+        def convert(symbol: features.Symbol) -> types.DocumentSymbol:
+            return types.DocumentSymbol(
+                symbol.name or "?", _SYMBOL[symbol.kind], positions.range(symbol.span),
+                positions.range(symbol.selection), detail=symbol.detail or None,
+                children=[convert(c) for c in symbol.children] or None)
+
+        return [convert(s) for s in features.symbols(source)]
+
+    return server
+
+
+def _checked(model):
+    for name in ("statics", "causal_laws", "constraints", "impossibles", "denials", "cr_rules",
+                 "defaults", "initial", "observations", "happenings", "goals"):
+        yield from getattr(model, name)
+
+
+def serve() -> None:
+    """Run the language server over stdin and stdout until the client ends it."""
+    linter = Linter() if _linter() is not None else None  # before any thread starts
+    try:
+        make_server(linter).start_io()
+    finally:
+        if linter is not None:
+            linter.close()
