@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 from alc import ast
 from alc.diagnostics import Diagnostics, suggest
+from alc.parse import KEYWORDS
 from alc.signature import (AGENT, BASIC, DEFINED, EXOGENOUS, STATIC, Constant, Predicate,
                            Signature, Sort)
 
@@ -109,17 +110,26 @@ class _Checker:
 
     # --- declarations ------------------------------------------------------
 
+    def _allowed(self, ident: ast.Ident) -> bool:
+        """Not a reserved name; reported if it is."""
+        name = ident.name
+        if not (name.startswith(RESERVED_PREFIX) or name in RESERVED_NAMES or name in KEYWORDS):
+            return True
+        if name.startswith(RESERVED_PREFIX):
+            why = "the prefix `alc_` is reserved for names the compiler invents"
+        elif name == "t":
+            why = "`t` is the step parameter of the compiled program's parts (`#program step(t).`)"
+        elif name in KEYWORDS:
+            why = f"`{name}` is a keyword of AL"
+        else:
+            why = f"`{name}` is a name of the ASP translation or of clingo"
+        self.diagnostics.report("reserved-name", ident.span, f"`{name}` cannot be declared: {why}",
+                                help=f"rename it, e.g. `my_{name}`")
+        return False
+
     def _claim(self, ident: ast.Ident, constant: bool = False) -> bool:
         name = ident.name
-        if name.startswith(RESERVED_PREFIX) or name in RESERVED_NAMES:
-            if name.startswith(RESERVED_PREFIX):
-                why = "the prefix `alc_` is reserved for names the compiler invents"
-            elif name == "t":
-                why = "`t` is the step parameter of the compiled program's parts (`#program step(t).`)"
-            else:
-                why = f"`{name}` is a name of the ASP translation or of clingo"
-            self.diagnostics.report("reserved-name", ident.span, f"`{name}` cannot be declared: {why}",
-                                    help=f"rename it, e.g. `my_{name}`")
+        if not self._allowed(ident):
             return False
         previous = self.signature.declared(name, constant)
         if previous is not None:
@@ -145,14 +155,14 @@ class _Checker:
                 parents = tuple(p.name for p in item.parents)
                 for ident in item.names:
                     known = sig.sorts.get(ident.name)
-                    if known is not None and parents and known.range is None:
+                    if known is not None and parents:
                         # A sort may be placed under further parents by a later statement.
                         repeated = [p for p in parents if p in known.parents]
                         if repeated:
                             self.diagnostics.report("duplicate-declaration", ident.span,
                                                     f"`{ident.name}` is already a subsort of `{repeated[0]}`")
                         merged = known.parents + tuple(p for p in parents if p not in known.parents)
-                        sig.sorts[ident.name] = Sort(ident.name, merged, known.span)
+                        sig.sorts[ident.name] = Sort(ident.name, merged, known.span, known.range)
                     elif self._claim(ident):
                         sig.sorts[ident.name] = Sort(ident.name, parents, ident.span)
             elif isinstance(item, ast.RangeSort):
@@ -324,9 +334,7 @@ class _Checker:
                                     f"the rule name `{item.name.name}` is already used at {self.rule_names[item.name.name]}")
             return
         self.rule_names[item.name.name] = item.name.span
-        if item.name.name.startswith(RESERVED_PREFIX):
-            self.diagnostics.report("reserved-name", item.name.span,
-                                    "the prefix `alc_` is reserved for names the compiler invents")
+        if not self._allowed(item.name):
             return
         scope = _Scope()
         head = self._literal(item.head, "head", scope, binding=False)

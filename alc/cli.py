@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import sys
+from contextlib import contextmanager
 from enum import Enum
 from pathlib import Path
 from typing import Optional
@@ -39,6 +40,21 @@ def _fail(diagnostics, sources: dict[str, str], format: Format) -> None:
         errors = sum(1 for d in items if d.severity == "error")
         typer.echo(f"alc: {errors} error(s)", err=True)
     raise typer.Exit(1)
+
+
+@contextmanager
+def _clingo_errors(compiled: Compiled, format: Format):
+    """clingo refusing a compiled program is reported as P103, not a traceback."""
+    from alc.solve import SolveError
+
+    try:
+        yield
+    except SolveError as error:
+        diagnostics = Diagnostics()
+        for message in error.messages or [str(error)]:
+            diagnostics.report("clingo-message", None, message,
+                               help="this is a bug in alc's translation: please report it with the files")
+        _fail(diagnostics, compiled.sources, format)
 
 
 def _compile(domain: Path, scenario: Optional[Path], format: Format) -> Compiled:
@@ -117,10 +133,11 @@ def plan_command(
     agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
     start = compiled.lowered_scenario.current_step
     mode = Mode(not concurrent, semantics.value, None, restoring(compiled))
-    result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
-    if result.status == "inconsistent":
-        mode = Mode(not concurrent, semantics.value, MINIMAL, mode.restoring)
+    with _clingo_errors(compiled, format):
         result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
+        if result.status == "inconsistent":
+            mode = Mode(not concurrent, semantics.value, MINIMAL, mode.restoring)
+            result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
     if result.status == "inconsistent":
         _unexplainable(compiled, scenario, semantics, format)
     if format is Format.json:
@@ -172,7 +189,8 @@ def explain_command(
     from alc.explain import explain
 
     compiled = _compile(domain, scenario, format)
-    result = explain(compiled, every, semantics.value)
+    with _clingo_errors(compiled, format):
+        result = explain(compiled, every, semantics.value)
     if result.status == "unexplainable":
         _unexplainable(compiled, scenario, semantics, format)
     if format is Format.json:
@@ -232,7 +250,8 @@ def query_command(
                            f"step {at} is beyond the history, which runs up to step {now}",
                            help="query a step of the history; `alc plan` looks ahead")
         _fail(diagnostics, sources, format)
-    result = query(compiled, parsed, at, semantics.value)
+    with _clingo_errors(compiled, format):
+        result = query(compiled, parsed, at, semantics.value)
     if result is None:
         _unexplainable(compiled, scenario, semantics, format)
     if format is Format.json:
@@ -294,6 +313,36 @@ def schema_command(
                                "schemas": schemas}, indent=2, sort_keys=True))
     else:
         typer.echo(render_text(schemas, compiled.calibration or DEFAULT), nl=False)
+
+
+@app.command("lint")
+def lint_command(
+    paths: list[Path] = typer.Argument(..., exists=True, readable=True,
+                                       help="files, or folders to lint every .al file below"),
+    format: str = typer.Option("text", "--format", help="text, json or github"),
+    select: Optional[str] = typer.Option(None, "--select", help="code prefixes to apply, e.g. W2,W301"),
+    ignore: Optional[str] = typer.Option(None, "--ignore", help="code prefixes to leave out, e.g. W201"),
+    max_steps: Optional[int] = typer.Option(None, "--max-steps", min=0,
+                                            help="the longest plan W501 looks for (default 12)"),
+    domain: Optional[Path] = typer.Option(None, "--domain", exists=True, dir_okay=False,
+                                          help="the domain of the scenarios (default: the one beside each)"),
+    config: Optional[Path] = typer.Option(None, "--config", exists=True, dir_okay=False,
+                                          help="a pyproject.toml to read [tool.alc.lint] from"),
+) -> None:
+    """Lint domains and scenarios: the compiler's checks and the W rules of docs/lint.md."""
+    from alc.lint.formats import run
+
+    raise typer.Exit(run(paths, format, select, ignore, max_steps, domain, config,
+                         echo=typer.echo, echo_err=lambda text: typer.echo(text, err=True)))
+
+
+@app.command("lsp")
+def lsp_command() -> None:
+    """Run the language server for .al files over stdin and stdout (for editors;
+    see docs/editors.md)."""
+    from alc.lsp import serve
+
+    serve()
 
 
 def main() -> None:

@@ -63,7 +63,6 @@ _RULES = [
     Rule("C140", "invalid-default-head", ERROR, "a default whose head is not a static or an initial basic fluent"),
     Rule("C141", "invalid-cr-head", ERROR, "a CR rule whose head is not a static or an initial basic fluent"),
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),
-    Rule("H101", "negative-step", ERROR, "a step before the initial state"),
     Rule("H102", "step-beyond-history", ERROR, "a step after the history's current step"),
     Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),

@@ -77,7 +77,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
         out.declarations.append(Block(predicate.span, _quote(text, predicate.span), (rule,)))
     out.statics.extend(_statics(model, model.domain, fluents))
     _restorable(model, model.domain, out, fluents)
-    for name in sorted(_closed_statics(model)):
+    for name in sorted(_closed_statics(model, model.domain.path)):
         predicate = sig.predicates[name]
         term, guards = _schema(predicate)
         body = ", ".join(guards + [f"not {term}"])
@@ -117,6 +117,12 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
     out.sorts.extend(_objects(document, model))
     out.statics.extend(_statics(model, document, fluents))
     _restorable(model, document, out, fluents)
+    sig = model.signature
+    for name in sorted(_closed_statics(model, document.path) - _closed_statics(model, model.domain.path)):
+        term, guards = _schema(sig.predicates[name])
+        body = ", ".join(guards + [f"not {term}"])
+        out.static_closure.append(Block(None, f"closed world for the static {name}",
+                                        (f"-{term} :- {body}.",)))
     for index, (checked, fact) in enumerate(history_facts(model)):
         block = _block(checked, text, fact)
         out.history.append(relax_block(block, f"record({index})") if relaxed else block)
@@ -324,11 +330,12 @@ def _schema(predicate: Predicate) -> tuple[str, list[str]]:
     return f"{predicate.name}({', '.join(variables)})", guards
 
 
-def _closed_statics(model: Model) -> set[str]:
-    """Statics under the closed world assumption: those whose negation some rule
-    consults (a negated body literal, an exception, a default's complement) and
-    that no rule concludes negatively. A static with a negative head, or with a
-    default on it, is open: its negation holds only where it is stated."""
+def _closed_statics(model: Model, path: str) -> set[str]:
+    """Statics under the closed world assumption: those whose negation some rule of
+    the file ``path`` consults (a negated body literal, an exception, a default's
+    complement) and that no rule of any file concludes negatively. A static with a
+    negative head, or with a default on it, is open: its negation holds only where
+    it is stated."""
     statics = {p.name for p in model.signature.statics()}
     consulted, open_ = set(), set()
     groups = (model.statics, model.constraints, model.causal_laws, model.impossibles,
@@ -336,11 +343,13 @@ def _closed_statics(model: Model) -> set[str]:
     for group in groups:
         for checked in group:
             node = checked.node
+            here = node.span.path == path
             for condition in getattr(node, "body", ()):
-                if isinstance(condition, ast.Literal) and condition.negated:
+                if here and isinstance(condition, ast.Literal) and condition.negated:
                     consulted.add(condition.atom.name)
             for literal in getattr(node, "unless", ()):
-                consulted.add(literal.atom.name)
+                if here:
+                    consulted.add(literal.atom.name)
             head = getattr(node, "head", None)
             if isinstance(node, ast.Default):
                 open_.add(head.atom.name)
@@ -425,6 +434,10 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         else:
             rules.append(_rule(f"{{ alc_appl({instance}) }}", body + at0, inner))
             rules.append(f"{head} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
+            if initial:
+                # Left to awareness the fluent would take either value for free, and
+                # the rule would never restore anything: it is unknown unless assumed.
+                rules.append(_rule(f"alc_defaulted({term_text(node.head.atom)})", body + at0, inner))
         target = out.restore_initial if initial else out.restore_static
         target.append(Block(node.span, _quote(text, node.span), tuple(rules)))
         domain = [f"{sort}({name})" for name, sorts in checked.sorts if name in names for sort in sorts]

@@ -124,10 +124,14 @@ class Session:
             self.timing.ground_seconds += time.perf_counter() - started
 
     def grow(self, horizon: int) -> None:
-        """Ground the mode's parts for every step up to ``horizon``."""
-        while self.horizon < horizon:
-            self.horizon += 1
-            self._ground(self.mode.parts(self.horizon))
+        """Ground the mode's parts for every step up to ``horizon``, in one call:
+        clingo's work per ground call grows with the program already there, so a
+        history of n steps grounds several times faster at once than step by step."""
+        if self.horizon >= horizon:
+            return
+        parts = [part for t in range(self.horizon + 1, horizon + 1) for part in self.mode.parts(t)]
+        self.horizon = horizon
+        self._ground(parts)
 
     def models(self, query: int | None = None) -> list[list[clingo.Symbol]]:
         """The atoms of every model found (only proven-optimal ones when optimising)."""
