@@ -11,19 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from alc import ast
+from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
 from alc.diagnostics import Diagnostics, suggest
-from alc.parse import KEYWORDS
-from alc.signature import (AGENT, BASIC, DEFINED, EXOGENOUS, STATIC, Constant, Predicate,
-                           Signature, Sort)
+from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, STATIC, Predicate, Signature
 
-RESERVED_PREFIX = "alc_"
-# Names of the standard translation (the textbook's and the paper's) and of clingo.
-RESERVED_NAMES = frozenset({
-    "holds", "occurs", "obs", "hpd", "fluent", "action", "step", "goal", "success",
-    "expl", "query", "appl", "not", "base", "check", "sequential", "true", "false",
-    "inf", "sup", "ab", "t",
-})
-DOMAIN, SCENARIO = "domain", "scenario"
+__all__ = ["Checked", "Guard", "Model", "check", "check_query", "RESERVED_NAMES", "RESERVED_PREFIX"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -102,136 +94,8 @@ def check_query(model: Model, literal: ast.Literal, diagnostics: Diagnostics) ->
     return predicate is not None and len(diagnostics) == before
 
 
-class _Checker:
-    def __init__(self, diagnostics: Diagnostics):
-        self.diagnostics = diagnostics
-        self.signature = Signature()
-        self.rule_names: dict[str, ast.Span] = {}
-
-    # --- declarations ------------------------------------------------------
-
-    def _allowed(self, ident: ast.Ident) -> bool:
-        """Not a reserved name; reported if it is."""
-        name = ident.name
-        if not (name.startswith(RESERVED_PREFIX) or name in RESERVED_NAMES or name in KEYWORDS):
-            return True
-        if name.startswith(RESERVED_PREFIX):
-            why = "the prefix `alc_` is reserved for names the compiler invents"
-        elif name == "t":
-            why = "`t` is the step parameter of the compiled program's parts (`#program step(t).`)"
-        elif name in KEYWORDS:
-            why = f"`{name}` is a keyword of AL"
-        else:
-            why = f"`{name}` is a name of the ASP translation or of clingo"
-        self.diagnostics.report("reserved-name", ident.span, f"`{name}` cannot be declared: {why}",
-                                help=f"rename it, e.g. `my_{name}`")
-        return False
-
-    def _claim(self, ident: ast.Ident, constant: bool = False) -> bool:
-        name = ident.name
-        if not self._allowed(ident):
-            return False
-        previous = self.signature.declared(name, constant)
-        if previous is not None:
-            self.diagnostics.report("duplicate-declaration", ident.span,
-                                    f"`{name}` is already declared at {previous}")
-            return False
-        return True
-
-    def declare(self, document: ast.Document, role: str) -> None:
-        sig = self.signature
-        for item in document.items:
-            if role == SCENARIO and isinstance(item, (ast.SortDecl, ast.RangeSort, ast.SignatureDecl)):
-                self.diagnostics.report("misplaced-statement", item.span,
-                                        "a scenario may declare objects, but not sorts, statics, fluents or actions",
-                                        help="move the declaration into the domain file")
-                continue
-            if role == DOMAIN and isinstance(item, ast.SCENARIO_ITEMS):
-                self.diagnostics.report("misplaced-statement", item.span,
-                                        "initial facts, history and goals belong in a scenario file",
-                                        help="move this into a scenario file and pass it after the domain")
-                continue
-            if isinstance(item, ast.SortDecl):
-                parents = tuple(p.name for p in item.parents)
-                for ident in item.names:
-                    known = sig.sorts.get(ident.name)
-                    if known is not None and parents:
-                        # A sort may be placed under further parents by a later statement.
-                        repeated = [p for p in parents if p in known.parents]
-                        if repeated:
-                            self.diagnostics.report("duplicate-declaration", ident.span,
-                                                    f"`{ident.name}` is already a subsort of `{repeated[0]}`")
-                        merged = known.parents + tuple(p for p in parents if p not in known.parents)
-                        sig.sorts[ident.name] = Sort(ident.name, merged, known.span, known.range)
-                    elif self._claim(ident):
-                        sig.sorts[ident.name] = Sort(ident.name, parents, ident.span)
-            elif isinstance(item, ast.RangeSort):
-                if item.low > item.high:
-                    self.diagnostics.report("empty-range", item.span,
-                                            f"the range {item.low}..{item.high} has no values",
-                                            help=f"write {item.high}..{item.low}")
-                if self._claim(item.name):
-                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
-                                                     (item.low, item.high))
-        for item in document.items:
-            if isinstance(item, ast.ObjectDecl):
-                for ident in item.names:
-                    if self._claim(ident, constant=True):
-                        sig.constants[ident.name] = Constant(ident.name, item.sort.name, ident.span)
-            elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
-                if self._claim(item.name):
-                    sig.predicates[item.name.name] = Predicate(
-                        item.name.name, item.kind, tuple(a.name for a in item.args), item.name.span)
-        self._pending_sort_refs = getattr(self, "_pending_sort_refs", [])
-        for item in document.items:
-            if isinstance(item, ast.SortDecl):
-                self._pending_sort_refs.extend(item.parents)
-            elif isinstance(item, ast.ObjectDecl):
-                self._pending_sort_refs.append(item.sort)
-            elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
-                self._pending_sort_refs.extend(item.args)
-
-    def finish_signature(self) -> None:
-        sig = self.signature
-        for ident in getattr(self, "_pending_sort_refs", []):
-            if ident.name not in sig.sorts:
-                self.diagnostics.report("undeclared-sort", ident.span, f"`{ident.name}` is not a declared sort",
-                                        help=suggest(ident.name, sig.sorts))
-        # Only declared parents are kept, so a reported mistake does not cascade.
-        for name, sort in list(sig.sorts.items()):
-            kept = tuple(p for p in sort.parents if p in sig.sorts)
-            if kept != sort.parents:
-                sig.sorts[name] = Sort(sort.name, kept, sort.span, sort.range)
-        self._break_cycles()
-        for name, constant in list(sig.constants.items()):
-            if constant.sort not in sig.sorts:
-                del sig.constants[name]
-            elif sig.sorts[constant.sort].range is not None:
-                self.diagnostics.report("wrong-sort", constant.span,
-                                        f"`{constant.sort}` is an integer range; its objects are its integers")
-                del sig.constants[name]
-
-    def _break_cycles(self) -> None:
-        sig = self.signature
-        state: dict[str, int] = {}
-
-        def visit(name: str, path: list[str]) -> None:
-            state[name] = 1
-            sort = sig.sorts[name]
-            for parent in sort.parents:
-                if state.get(parent) == 1:
-                    cycle = path[path.index(parent):] + [name, parent] if parent in path else [name, parent]
-                    self.diagnostics.report("sort-cycle", sort.span,
-                                            "the sort hierarchy has a cycle: " + " :: ".join(cycle))
-                    sig.sorts[name] = Sort(sort.name, tuple(p for p in sort.parents if p != parent),
-                                           sort.span, sort.range)
-                elif state.get(parent) is None:
-                    visit(parent, path + [name])
-            state[name] = 2
-
-        for name in sorted(sig.sorts):
-            if state.get(name) is None:
-                visit(name, [])
+class _Checker(Declarations):
+    """The laws and scenario statements, over the signature ``Declarations`` built."""
 
     # --- laws --------------------------------------------------------------
 
