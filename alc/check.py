@@ -138,7 +138,7 @@ class _Checker(Declarations):
             return
         scope = _Scope()
         self._atom(item.action, "action", scope, binding=True)
-        head = self._literal(item.head, "head", scope, binding=False)
+        head = self._literal(item.head, "effect", scope, binding=False)
         if head is not None and head.kind != BASIC:
             what = "a static: statics cannot change" if head.kind == STATIC else f"a {head.kind} fluent"
             if head.is_fluent or head.kind == STATIC:
@@ -294,12 +294,12 @@ class _Checker(Declarations):
                 return None
             self._term(literal.atom.args[0], name, scope, binding=True)
             return Predicate(name, "sort", (name,), sig.sorts[name].span)
-        if place == "head" and name in sig.sorts:
+        if place in ("head", "effect") and name in sig.sorts:
             self.diagnostics.report("misplaced-statement", literal.span,
                                     f"`{name}` is a sort; objects are declared in the `objects` section",
                                     help=f"write `objects` then `x : {name}.`")
             return None
-        return self._atom(literal.atom, "head" if place == "head" else "condition", scope, binding)
+        return self._atom(literal.atom, place if place in ("head", "effect") else "condition", scope, binding)
 
     def _atom(self, atom: ast.Atom, expected: str, scope: "_Scope", binding: bool):
         """Resolve a name used as an action, fluent, or condition (fluent or static)."""
@@ -314,7 +314,7 @@ class _Checker(Declarations):
         if expected == "action" and not predicate.is_action:
             self.diagnostics.report("not-an-action", atom.span,
                                     f"`{atom.name}` is a {_kind_words(predicate)}, not an action")
-        elif expected == "head" and predicate.is_action:
+        elif expected in ("head", "effect") and predicate.is_action:
             self.diagnostics.report("misplaced-action", atom.span,
                                     f"`{atom.name}` is an action; a law's head is a fluent or static literal",
                                     help="to state an effect, write `action causes literal`")
@@ -339,6 +339,8 @@ class _Checker(Declarations):
 
     def _undeclared(self, atom: ast.Atom, expected: str) -> None:
         sig = self.signature
+        if expected == "effect":  # the effect of a causal law can only be a fluent
+            expected = "fluent"
         pool = {"action": [p.name for p in sig.actions()],
                 "fluent": [p.name for p in sig.fluents()]}.get(expected, list(sig.predicates))
         code = {"action": "undeclared-action", "fluent": "undeclared-fluent"}.get(expected, "undeclared-predicate")

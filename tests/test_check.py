@@ -139,7 +139,7 @@ def test_typo_in_a_causal_head_suggests_the_fluent():
     text = laws("move(R, L) causes has_locaton(R, L).")
     _, diagnostics = check_text(text)
     [diagnostic] = diagnostics.items
-    assert diagnostic.code in ("C103", "C104")
+    assert diagnostic.code == "C103"  # the effect of a causal law can only be a fluent
     assert (diagnostic.span.line, diagnostic.span.column) == at(text, "has_locaton")
     assert diagnostic.help == "did you mean `has_location`?"
 
@@ -409,12 +409,12 @@ def test_goal_may_have_variables():
 # --- every error, and no cascades -------------------------------------------------
 
 def test_every_error_in_a_file_is_reported():
-    text = laws("move(R, L) causes has_locaton(R, L).",       # C104
+    text = laws("move(R, L) causes has_locaton(R, L).",       # C103
                 "impossible mve(R).",                          # C102
                 "connected(l1, rob1).",                        # C111
                 "-can_go(R, L) if has_location(R, L).",        # C122
                 "move(R, L) causes has_location(R, L) if L != L2.")  # C112
-    assert [x[0] for x in errors(text)] == ["C104", "C102", "C111", "C122", "C112"]
+    assert [x[0] for x in errors(text)] == ["C103", "C102", "C111", "C122", "C112"]
 
 
 def test_errors_in_domain_and_scenario_are_all_reported():
