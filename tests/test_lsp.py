@@ -150,8 +150,8 @@ def test_diagnostics_have_codes_and_utf16_ranges(lsp, tmp_path):
     path.write_text(BROKEN, encoding="utf-8")
     found = lsp.open(path)
     by_code = {d.code: d for d in found}
-    assert set(by_code) == {"C104", "S102"}
-    undeclared = by_code["C104"]
+    assert set(by_code) == {"C103", "S102"}
+    undeclared = by_code["C103"]
     # `att` stands after a comment holding one character outside the BMP: two
     # UTF-16 code units, so the column is one more than Python's index.
     index = BROKEN.splitlines()[10].index("att")
@@ -176,7 +176,7 @@ def test_an_edit_is_rechecked(lsp, tmp_path):
     assert found == []
     index = BROKEN.splitlines()[10].replace("att", "at").index("at(R, P).") + 1
     found = lsp.change(path, (13, index), (13, index + 2), "a")  # causes at(R, P) -> a(R, P)
-    assert [(d.code, d.range.start.line) for d in found] == [("C104", 13)]
+    assert [(d.code, d.range.start.line) for d in found] == [("C103", 13)]
 
 
 def test_hover_shows_the_declaration(lsp):
