@@ -10,6 +10,7 @@ initial state.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from alc import ast
 from alc.check import Checked, Guard, Model
@@ -303,8 +304,7 @@ def _block(checked: Checked, text: str, rule: str) -> Block:
 
 def _quote(text: str, span: ast.Span) -> str:
     """The statement's own text on one line, for the comment above its rules."""
-    lines = text.splitlines()
-    chunk = lines[span.line - 1:span.end_line]
+    chunk = list(_lines(text)[span.line - 1:span.end_line])
     if not chunk:
         return ""
     if len(chunk) == 1:
@@ -313,6 +313,13 @@ def _quote(text: str, span: ast.Span) -> str:
         chunk[0] = chunk[0][span.column - 1:]
         chunk[-1] = chunk[-1][:span.end_column - 1]
     return " ".join(" ".join(chunk).split())
+
+
+@lru_cache(maxsize=4)
+def _lines(text: str) -> tuple[str, ...]:
+    """A source's lines, split once per source rather than once per statement
+    (which made lowering quadratic in the size of the file)."""
+    return tuple(text.splitlines())
 
 
 def _rule(head: str, body: list[str], guards: tuple[Guard, ...]) -> str:

@@ -303,7 +303,7 @@ def test_bad_file_gives_located_diagnostics(tmp_path):
         result = run(*command)
         assert result.exit_code == 1
         assert f"{domain}:4:12: C101 " in result.stderr
-        assert f"{domain}:8:16: C104 " in result.stderr
+        assert f"{domain}:8:16: C103 " in result.stderr
         assert "alc: 2 error(s)" in result.stderr
         assert result.stdout == ""
     assert not (tmp_path / "out").exists()
