@@ -160,7 +160,7 @@ def relax_block(block: Block, key: str) -> Block:
     for rule in block.rules:
         if rule.startswith("#"):
             rules.append(rule)
-        elif " :- " in rule:
+        elif rule.startswith(":- ") or " :- " in rule:
             rules.append(f"{rule[:-1]}, not alc_off({key}).")
         else:
             rules.append(f"{rule[:-1]} :- not alc_off({key}).")

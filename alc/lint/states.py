@@ -1,0 +1,416 @@
+"""W3xx and W401-W403: what clingo finds in the states of a domain.
+
+One probe per context, a context being the domain with its own objects, or with
+the objects and static facts of one scenario beside it (scenarios that add
+nothing are the same context). The probe is the compiled domain program with
+``base`` and ``step(0)`` grounded (the initial state, where awareness leaves every
+basic fluent free, so its answer sets are every state the laws allow), and a few
+rules that name what is asked; clingo enumerates its brave consequences (what
+holds in some answer set), so one solve answers every question:
+
+- no answer set at all: no state satisfies the state constraints (W302); the
+  fewest laws to drop are found with each law made droppable, as alc/relax.py
+  does for scenarios;
+- an action that an executability condition blocks in every answer set: no
+  state lets it happen (W301);
+- every instance of a basic fluent keeping the value it has in a first answer
+  set, the reference state, in every answer set (W303);
+- a default in force (its body holds, no exception, not defeated) in none (W401);
+- an exception that may hold where its default's body does, in none (W402);
+- an exogenous action with a causal law that fires while its head is false, in
+  none (W403);
+- two causal laws of one action that fire together in no state (W201 dropped).
+
+A rule is reported only if it holds in every context where the sorts involved
+have objects, and in at least one: a domain whose objects come from its
+scenarios (blocks) is judged by them, and not at all if it has none.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import clingo
+
+from alc import ast
+from alc.check import Model, check
+from alc.diagnostics import Diagnostics
+from alc.emit import render_domain
+from alc.lower import Block, instance_variables, lower_domain, lower_scenario, relax_block, term_text
+from alc.signature import BASIC, EXOGENOUS
+from alc.solve import MESSAGE_LIMIT, ClingoMessages
+
+from alc.lint.shape import Conflict, report_conflict
+
+CONTEXT_ITEMS = (ast.ObjectDecl, ast.StateConstraint, ast.Default, ast.CrRule, ast.Preference)
+RELAXED = ("statics", "restore_static", "constraints", "denials", "restore_initial")
+
+
+@dataclass
+class Context:
+    label: str
+    model: Model
+
+
+@dataclass
+class Probe:
+    context: Context
+    consistent: bool
+    executable: set[str] = field(default_factory=set)
+    changes: set[str] = field(default_factory=set)
+    reference: dict[str, tuple[str, bool]] = field(default_factory=dict)   # fluent -> (instance, value)
+    varies: set[str] = field(default_factory=set)
+    bodies: set[str] = field(default_factory=set)
+    applies: set[str] = field(default_factory=set)
+    exceptions: set[tuple[str, int]] = field(default_factory=set)
+    conflicts: set[int] = field(default_factory=set)
+    culprits: list[ast.Span] = field(default_factory=list)
+
+
+class ProbeError(Exception):
+    def __init__(self, messages: list[str]):
+        super().__init__("; ".join(messages) or "clingo failed")
+        self.messages = messages
+
+
+def contexts(domain: ast.Document, model: Model, scenarios) -> list[Context]:
+    """The domain alone, then the domain with each scenario's objects and static
+    facts (once per distinct set, and only if they check without errors)."""
+    found = [Context("the domain's own objects", model)]
+    seen = {()}
+    for document in scenarios:
+        items = tuple(i for i in document.items if isinstance(i, CONTEXT_ITEMS))
+        key = tuple(_snippet(document.text, i.span) for i in items)
+        if key in seen:
+            continue
+        seen.add(key)
+        diagnostics = Diagnostics()
+        combined = check(domain, ast.Document(document.path, document.text, items), diagnostics)
+        if not diagnostics.has_errors:
+            name = document.path.replace("\\", "/").rsplit("/", 1)[-1]
+            found.append(Context(f"the objects of {name}", combined))
+    return found
+
+
+def _snippet(text: str, span: ast.Span) -> str:
+    lines = text.splitlines()[span.line - 1:span.end_line]
+    if not lines:
+        return ""
+    if len(lines) == 1:
+        return lines[0][span.column - 1:span.end_column - 1]
+    return " ".join([lines[0][span.column - 1:], *lines[1:-1], lines[-1][:span.end_column - 1]])
+
+
+# --- the probe program --------------------------------------------------------
+
+def _rules(blocks) -> str:
+    return "".join(rule + "\n" for block in blocks for rule in block.rules)
+
+
+def _program(model: Model, lowered, extra: str) -> str:
+    parts = [render_domain(model, lowered).text]
+    if model.has_scenario:
+        scenario = lower_scenario(model)
+        parts.append("#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static))
+        parts.append("#program step(t).\n" + _rules(scenario.restore_initial))
+    if extra:
+        parts.append("#program alc_lint.\n" + extra)
+    return "\n".join(parts)
+
+
+def _condition(condition, fluents: frozenset[str], sorts) -> str:
+    if isinstance(condition, ast.Comparison):
+        return f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}"
+    atom = term_text(condition.atom)
+    sign = "-" if condition.negated else ""
+    if condition.atom.name in fluents:
+        return f"{sign}holds({atom}, 0)"
+    return sign + atom
+
+
+def _guards(sorts, names=None) -> list[str]:
+    return [f"{sort}({name})" for name, ss in sorts for sort in ss if names is None or name in names]
+
+
+def _instance(node) -> str:
+    names = instance_variables(node)
+    return f"{node.name.name}({', '.join(names)})" if names else node.name.name
+
+
+def _questions(model: Model, conflicts: list[Conflict]) -> str:
+    """The rules that name what is asked, on the state at step 0. An action is
+    executable where no executability condition of it alone blocks it; an
+    exogenous action changes something where one of its causal laws fires while
+    its head is false."""
+    fluents = frozenset(p.name for p in model.signature.fluents())
+    lines = ["#external alc_lint_reference."]
+    for predicate in model.signature.actions():
+        action = _schema(predicate)
+        lines.append(f"alc_lint_can({predicate.name}) :- action(K, {action}), not alc_lint_blocked({action}).")
+    for checked in model.impossibles:
+        node = checked.node
+        if len(node.actions) != 1:
+            continue  # a concurrent executability condition never blocks a lone action
+        body = [_condition(c, fluents, ()) for c in node.body] + _guards(checked.sorts)
+        lines.append(f"alc_lint_blocked({term_text(node.actions[0])})"
+                     + (f" :- {', '.join(body)}." if body else "."))
+    exogenous = {p.name for p in model.signature.actions() if p.kind == EXOGENOUS}
+    for checked in model.causal_laws:
+        node = checked.node
+        if node.action.name not in exogenous:
+            continue
+        action = term_text(node.action)
+        flipped = ast.Literal(node.head.span, node.head.atom, not node.head.negated)
+        body = [f"action(exogenous, {action})", _condition(flipped, fluents, ())]
+        body += [_condition(c, fluents, ()) for c in node.body] + _guards(checked.sorts)
+        lines.append(f"alc_lint_changes({node.action.name}) :- {', '.join(body)}, not alc_lint_blocked({action}).")
+    for checked in model.defaults:
+        node = checked.node
+        instance, name = _instance(node), node.name.name
+        lines.append(f"alc_lint_body({name}) :- alc_body({instance}).")
+        lines.append(f"alc_lint_applies({name}) :- alc_body({instance}), not alc_ab({instance}), "
+                     f"not alc_appl({instance}).")
+        inner = set(instance_variables(node))
+        for k, literal in enumerate(node.unless):
+            flipped = ast.Literal(literal.span, literal.atom, not literal.negated)
+            complement = _condition(flipped, fluents if node.initially else frozenset(), ())
+            extra = {v.name for v in ast.variables(literal)} - inner
+            guards = _guards(checked.sorts, extra)
+            lines.append(f"alc_lint_exception({name}, {k}) :- "
+                         + ", ".join([f"alc_body({instance})", f"not {complement}", *guards]) + ".")
+    for index, conflict in enumerate(conflicts):
+        action = term_text(conflict.action)
+        body = [f"action(K, {action})"] + [_condition(c, fluents, ()) for c in conflict.body]
+        body += _guards(conflict.sorts) + [f"not alc_lint_blocked({action})"]
+        lines.append(f"alc_lint_conflict({index}) :- {', '.join(body)}.")
+    lines.append("#show.")
+    # The reference state (the first solve only): every basic fluent's value.
+    lines.append("#show alc_lint_value(F, 1) : holds(F, 0), fluent(basic, F), alc_lint_reference.")
+    lines.append("#show alc_lint_value(F, 0) : -holds(F, 0), fluent(basic, F), alc_lint_reference.")
+    for name, arity in SHOWN:
+        lines.append(f"#show {name}/{arity}.")
+        # Brave consequences come at least one new atom per model: ask for as
+        # many as possible in each.
+        variables = ", ".join(f"X{i}" for i in range(arity))
+        lines.append(f"#heuristic {name}({variables}). [1, true]")
+    return "\n".join(lines) + "\n"
+
+
+def _schema(predicate) -> str:
+    if not predicate.args:
+        return predicate.name
+    return f"{predicate.name}({', '.join(f'X{i}' for i in range(1, len(predicate.args) + 1))})"
+
+
+def _differs(model: Model, reference: list[clingo.Symbol]) -> str:
+    """The reference state as facts, and per basic fluent a rule that holds in
+    the states where some instance has the other value."""
+    lines = [f"alc_lint_ref({s.arguments[0]}, {s.arguments[1]})." for s in reference]
+    for predicate in model.signature.fluents():
+        if predicate.kind != BASIC:
+            continue
+        fluent = _schema(predicate)
+        lines.append(f"alc_lint_differs({predicate.name}) :- alc_lint_ref({fluent}, 1), -holds({fluent}, 0).")
+        lines.append(f"alc_lint_differs({predicate.name}) :- alc_lint_ref({fluent}, 0), holds({fluent}, 0).")
+    return "\n".join(lines) + "\n"
+
+
+SHOWN = (("alc_lint_can", 1), ("alc_lint_changes", 1), ("alc_lint_differs", 1),
+         ("alc_lint_body", 1), ("alc_lint_applies", 1), ("alc_lint_exception", 2),
+         ("alc_lint_conflict", 1))
+
+
+def _control(arguments: list[str], text: str, parts) -> tuple[clingo.Control, ClingoMessages]:
+    messages = ClingoMessages()
+    control = clingo.Control(arguments, logger=messages, message_limit=MESSAGE_LIMIT)
+    try:
+        control.add("base", [], text)
+        control.ground(parts)
+    except RuntimeError:
+        raise ProbeError(messages.errors) from None
+    return control, messages
+
+
+STEPS = [("base", []), ("step", [clingo.Number(0)])]
+
+
+def probe(context: Context, conflicts: list[Conflict]) -> Probe:
+    """Two solves of the context's probe program: one state, for reference; then
+    the brave consequences, among them whether each basic fluent differs from
+    the reference in some state. Questions are asked per name (not per ground
+    instance), so that few models answer them all."""
+    model = context.model
+    text = _program(model, lower_domain(model), _questions(model, conflicts))
+    control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])])
+    reference_flag = clingo.Function("alc_lint_reference")
+    found: list[list[clingo.Symbol]] = []
+
+    def on_model(m: clingo.Model) -> None:
+        found[:] = [list(m.symbols(shown=True))]
+
+    try:
+        control.assign_external(reference_flag, True)
+        control.solve(on_model=on_model)
+        if not found:
+            return Probe(context, False, culprits=_culprits(model))
+        reference = [s for s in found[0] if s.name == "alc_lint_value"]
+        control.add("alc_lint_ref", [], _differs(model, reference))
+        control.ground([("alc_lint_ref", [])])
+        control.assign_external(reference_flag, False)
+        control.configuration.solve.enum_mode = "brave"
+        control.configuration.solve.models = "0"
+        control.solve(on_model=on_model)
+    except RuntimeError:
+        raise ProbeError(messages.errors) from None
+    result = Probe(context, True)
+    for symbol in reference:
+        fluent, value = symbol.arguments
+        result.reference.setdefault(fluent.name, (str(fluent), value.number == 1))
+    for symbol in found[0]:
+        name, args = symbol.name, symbol.arguments
+        if name == "alc_lint_can":
+            result.executable.add(args[0].name)
+        elif name == "alc_lint_changes":
+            result.changes.add(args[0].name)
+        elif name == "alc_lint_differs":
+            result.varies.add(args[0].name)
+        elif name == "alc_lint_body":
+            result.bodies.add(args[0].name)
+        elif name == "alc_lint_applies":
+            result.applies.add(args[0].name)
+        elif name == "alc_lint_exception":
+            result.exceptions.add((args[0].name, args[1].number))
+        elif name == "alc_lint_conflict":
+            result.conflicts.add(args[0].number)
+    return result
+
+
+def _culprits(model: Model) -> list[ast.Span]:
+    """The fewest laws (state constraints, `false if`, statics, defaults) whose
+    removal lets some state satisfy the rest."""
+    lowered = lower_domain(model)
+    spans: dict[str, ast.Span] = {}
+
+    def relax(blocks: list[Block]) -> list[Block]:
+        out = []
+        for block in blocks:
+            if block.span is None:
+                out.append(block)
+                continue
+            key = f"law({len(spans)})"
+            spans[key] = block.span
+            out.append(relax_block(block, key))
+        return out
+
+    relaxed = replace(lowered, **{name: relax(getattr(lowered, name)) for name in RELAXED})
+    if model.has_scenario:
+        scenario = lower_scenario(model)
+        relaxed_scenario = replace(scenario, statics=relax(scenario.statics),
+                                   restore_static=relax(scenario.restore_static),
+                                   restore_initial=relax(scenario.restore_initial))
+        text = _relaxed_program(model, relaxed, relaxed_scenario)
+    else:
+        text = render_domain(model, relaxed).text
+    control, messages = _control(["--opt-mode=opt", "--models=0"], text, STEPS)
+    best: list[list[clingo.Symbol]] = []
+    control.solve(on_model=lambda m: best.__setitem__(slice(None), [list(m.symbols(atoms=True))]))
+    if not best:
+        return []
+    keys = sorted(str(a.arguments[0]) for a in best[0] if a.name == "alc_off")
+    return sorted({spans[k] for k in keys if k in spans}, key=lambda s: (s.path, s.line, s.column))
+
+
+def _relaxed_program(model: Model, lowered, scenario) -> str:
+    return "\n".join([render_domain(model, lowered).text,
+                      "#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static),
+                      "#program step(t).\n" + _rules(scenario.restore_initial)])
+
+
+# --- from probes to diagnostics -----------------------------------------------
+
+def _inhabited(model: Model, sorts) -> bool:
+    return all(model.signature.members(sort) for sort in sorts)
+
+
+def check_states(domain: ast.Document, model: Model, scenarios, conflicts: list[Conflict],
+                 diagnostics: Diagnostics) -> None:
+    """W201 (confirmation), W301-W303 and W401-W403 for a checked domain."""
+    probes = [probe(c, conflicts) for c in contexts(domain, model, scenarios)]
+    reported: set[ast.Span] = set()
+    for p in probes:
+        if p.consistent:
+            continue
+        where = p.context.label
+        spans = [s for s in p.culprits if s not in reported] if p.culprits else []
+        if not p.culprits:
+            first = next((c.node.span for c in model.constraints + model.denials + model.statics), None)
+            diagnostics.report("unsatisfiable-state-constraints", first,
+                               f"no state satisfies the laws of the domain with {where}")
+        for span in spans:
+            reported.add(span)
+            others = [f"line {s.line}" for s in p.culprits if s != span]
+            diagnostics.report("unsatisfiable-state-constraints", span,
+                               f"no state satisfies the laws of the domain with {where}; without this law "
+                               + (f"(and the one(s) at {', '.join(others)}) " if others else "")
+                               + "some state does",
+                               help="the laws exclude each other: weaken one, or give it a condition")
+    good = [p for p in probes if p.consistent]
+    if not good:
+        return
+    sig = model.signature
+    for predicate in sig.predicates.values():
+        relevant = [p for p in good if _inhabited(p.context.model, predicate.args)]
+        if not relevant:
+            continue
+        name = predicate.name
+        if predicate.is_action and not any(name in p.executable for p in relevant):
+            diagnostics.report("never-executable-action", predicate.span,
+                               f"`{name}` can never happen: in every state of {_labels(relevant)}, "
+                               "one of its executability conditions forbids it",
+                               help="check the conditions of its `impossible` laws against the state constraints")
+        elif predicate.kind == EXOGENOUS and any(name in p.executable for p in relevant) \
+                and not any(name in p.changes for p in relevant) \
+                and any(c.node.action.name == name for c in model.causal_laws):
+            diagnostics.report("unobservable-exogenous-action", predicate.span,
+                               f"no observation could reveal `{name}`: wherever it can happen, "
+                               "it changes no fluent",
+                               help="its causal laws only cause what already holds: check their conditions")
+        elif predicate.kind == BASIC:
+            fixed = [p for p in relevant if name in p.reference]
+            if fixed and not any(name in p.varies for p in fixed):
+                example, value = fixed[0].reference[name]
+                diagnostics.report("fixed-basic-fluent", predicate.span,
+                                   f"the state constraints fix every instance of `{name}` in every state of "
+                                   f"{_labels(fixed)} (e.g. `{example}` is always {str(value).lower()}): "
+                                   "it is not free to change",
+                                   help="make it a static or a defined fluent, or weaken the constraints that fix it")
+    for checked in model.defaults:
+        node = checked.node
+        names = set(instance_variables(node))
+        relevant = [p for p in good if _inhabited(p.context.model, [s for v, ss in checked.sorts
+                                                                    if v in names for s in ss])]
+        if not relevant:
+            continue
+        name = node.name.name
+        if not any(name in p.applies for p in relevant):
+            diagnostics.report("inapplicable-default", node.name.span,
+                               f"the default `{name}` can never apply: in no state of {_labels(relevant)} "
+                               "does its body hold with no exception or preferred default defeating it",
+                               help="check its body, its exceptions and the preferences over it")
+            continue
+        bodies = [p for p in relevant if name in p.bodies]
+        for k, literal in enumerate(node.unless):
+            if bodies and not any((name, k) in p.exceptions for p in bodies):
+                diagnostics.report("unobservable-exception", literal.span,
+                                   f"this exception can never defeat `{name}`: wherever its body holds, "
+                                   "the complement of the exception is known",
+                                   help="drop the exception, or check what it tests")
+    for index, conflict in enumerate(conflicts):
+        relevant = [p for p in good if _inhabited(p.context.model, [s for _, ss in conflict.sorts for s in ss])]
+        if not relevant or any(index in p.conflicts for p in relevant):
+            report_conflict(conflict, diagnostics)
+
+
+def _labels(probes) -> str:
+    labels = [p.context.label for p in probes]
+    return labels[0] if len(labels) == 1 else ", ".join(labels[:-1]) + " and " + labels[-1]

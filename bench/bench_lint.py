@@ -1,0 +1,150 @@
+"""Lint time: the shipped domains, a generated domain of 10,000 laws, and the
+re-check of one edited file as the language server asks for it.
+
+    python -m bench.bench_lint              # 10,000 laws, median of 3 (the big CLI run once)
+    python -m bench.bench_lint --quick      # 1,000 laws, one run
+    python -m bench.bench_lint --laws 3000  # another size
+
+Figures:
+
+- CLI: the wall time of `alc lint` in a new process (interpreter start and
+  imports included), on domains/ and on the generated file (bench/gen.py);
+- in process, the generated file by stage: parse, check, the syntactic rules
+  (W1, W2), and the clingo probe (W201's confirmation, W3, W401-W403: lowering
+  and rendering, grounding, solving);
+- the server's re-check: ``alc.lint.lint_source`` on the text of one file with one
+  law changed, with and without the rules that run clingo (``semantic``), for
+  restaurant.al (linted with the 7 scenarios beside it), one scenario of it
+  (planned, as W501 does), and the generated domain.
+
+Targets: under 3 s on the CLI for 10,000 laws; under 300 ms for a re-check.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from alc.check import check
+from alc.diagnostics import Diagnostics
+from alc.lint import lint_paths, lint_source
+from alc.lint.project import parse_text
+from alc.lint.shape import check_singletons, conflicts
+from alc.lint.states import STEPS, _control, _program, _questions, contexts
+from alc.lint.usage import check_declarations
+from alc.lower import lower_domain
+
+from bench.bench_compile import provenance
+from bench.gen import domain
+
+ROOT = Path(__file__).resolve().parent.parent
+DOMAINS = ROOT / "domains"
+RESTAURANT = DOMAINS / "restaurant" / "restaurant.al"
+SCENARIO = DOMAINS / "restaurant" / "return_dish.al"
+CLI_TARGET, SERVER_TARGET = 3.0, 0.300
+
+
+def _timed(function, *args, **kwargs):
+    gc.collect()
+    started = time.perf_counter()
+    value = function(*args, **kwargs)
+    return value, time.perf_counter() - started
+
+
+def cli_seconds(*paths) -> float:
+    alc = Path(sys.executable).with_name("alc")
+    command = [str(alc)] if alc.exists() else [sys.executable, "-m", "alc"]
+    started = time.perf_counter()
+    subprocess.run(command + ["lint", *map(str, paths)], capture_output=True, check=False)
+    return time.perf_counter() - started
+
+
+def stages(path: Path) -> dict[str, float]:
+    """The generated file, stage by stage, in this process."""
+    seconds = {}
+    text = path.read_text(encoding="utf-8")
+    from alc.lint.project import _parse
+    _parse.cache_clear()
+    source, seconds["parse"] = _timed(parse_text, text, str(path))
+    diagnostics = Diagnostics()
+    model, seconds["check"] = _timed(check, source.document, None, diagnostics)
+    started = time.perf_counter()
+    check_declarations(model, [], diagnostics)
+    check_singletons(source.document, model.signature, diagnostics)
+    found = conflicts(model)
+    seconds["W1 + W2 (syntactic)"] = time.perf_counter() - started
+    (context,) = contexts(source.document, model, [])
+    program, seconds["probe: lower and render"] = _timed(
+        lambda: _program(model, lower_domain(model), _questions(model, found)))
+    (control, _), seconds["probe: ground"] = _timed(
+        _control, ["--models=1", "--heuristic=Domain"], program, STEPS + [("alc_lint", [])])
+    import clingo
+    control.assign_external(clingo.Function("alc_lint_reference"), True)
+    _, first = _timed(control.solve)
+    control.assign_external(clingo.Function("alc_lint_reference"), False)
+    control.configuration.solve.enum_mode = "brave"
+    control.configuration.solve.models = "0"
+    _, brave = _timed(control.solve)
+    seconds["probe: solve (reference and brave)"] = first + brave
+    seconds["total in process"] = _timed(lint_paths, [path])[1]
+    return seconds
+
+
+def edit(text: str, n: int) -> str:
+    """The text with its last causal law changed in place (a comment after it),
+    differently each time, so that nothing is cached from the previous run."""
+    index = text.rindex(" causes ")
+    end = text.index("\n", index)
+    return text[:end] + f"  % edited {n}" + text[end:]
+
+
+def recheck(path: Path, semantic: bool, repeat: int, domain_path: Path | None = None) -> float:
+    text = path.read_text(encoding="utf-8")
+    runs = []
+    for n in range(repeat):
+        edited = edit(text, n) if " causes " in text else text + f"% edited {n}\n"
+        runs.append(_timed(lint_source, edited, str(path), None,
+                           str(domain_path) if domain_path else None, None, semantic)[1])
+    return statistics.median(runs)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--laws", type=int, default=None)
+    args = parser.parse_args()
+    laws = args.laws or (1_000 if args.quick else 10_000)
+    repeat = 1 if args.quick else 3
+    print(provenance())
+    with tempfile.TemporaryDirectory(prefix="alc-bench-lint-") as folder:
+        big = Path(folder) / "generated.al"
+        big.write_text(domain(laws), encoding="utf-8")
+        lint_paths([DOMAINS])  # warm the caches of this process for the in-process rows
+        shipped = statistics.median(cli_seconds(DOMAINS) for _ in range(repeat))
+        found = lint_paths([DOMAINS])
+        print(f"alc lint domains/ (CLI, new process): {shipped:.2f} s, {len(found)} diagnostic(s)"
+              f" [target {CLI_TARGET:.0f} s: {shipped / CLI_TARGET:.2f}]")
+        generated = cli_seconds(big)
+        print(f"alc lint of {laws:,} generated laws (CLI, new process): {generated:.2f} s"
+              f" [target {CLI_TARGET:.0f} s: {generated / CLI_TARGET:.2f}]")
+        print(f"in process, {laws:,} laws, by stage:")
+        for name, value in stages(big).items():
+            print(f"  {name:<38} {value:7.3f} s")
+        print("re-check of one edited file (lint_source), median of", repeat)
+        for label, path, domain_path in (("restaurant.al", RESTAURANT, None),
+                                         ("return_dish.al", SCENARIO, RESTAURANT),
+                                         (f"generated, {laws:,} laws", big, None)):
+            for semantic in (False, True):
+                value = recheck(path, semantic, repeat, domain_path)
+                print(f"  {label:<24} semantic={str(semantic):<5} {value * 1000:8.0f} ms"
+                      f" [target {SERVER_TARGET * 1000:.0f} ms: {value / SERVER_TARGET:.2f}]")
+
+
+if __name__ == "__main__":
+    main()
