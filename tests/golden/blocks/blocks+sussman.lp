@@ -1,0 +1,213 @@
+% Compiled by alc 0.1.0 from blocks.al (sha256 068e6fbc708f417040ad78bb158dfff93cd59336864565425b6cc2133af1e239).
+% The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
+% ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
+% initial state); assign query(t) true to ask for the goal at horizon t.
+% Consistency-restoring rules are minimised by cardinality(t), or kept
+% subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
+% diagnose(t) explains the history by a minimal set of exogenous actions,
+% diagnose_all(t) by every set that restores consistency.
+
+#program base.
+
+% --- sorts, their hierarchy and objects
+% blocks.al:20:3: block
+thing(X) :- block(X).
+% blocks.al:20:10: table
+thing(X) :- table(X).
+% blocks.al:23:3: tab : table.
+table(tab).
+
+% --- fluents and actions
+% blocks.al:26:9: on
+fluent(basic, on(X1, X2)) :- block(X1), thing(X2).
+% blocks.al:27:11: covered
+fluent(defined, covered(X1)) :- thing(X1).
+% blocks.al:30:9: put
+action(agent, put(X1, X2)) :- block(X1), thing(X2).
+
+% --- statics
+
+
+% --- defaults, consistency-restoring rules and constraints on statics
+
+#program step(t).
+
+step(t).
+
+% --- state constraints at step t
+% blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
+alc_unique(0, (B,), t) :- holds(on(B, L1), t), thing(L1).
+-holds(on(B, L2), t) :- alc_unique(0, (B,), t), thing(L2), not holds(on(B, L2), t).
+:- alc_unique(0, (B,), t), #count { L1 : holds(on(B, L1), t), thing(L1) } > 1.
+% blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
+alc_unique(1, (X,), t) :- holds(on(B1, X), t), block(B1), block(X).
+-holds(on(B2, X), t) :- alc_unique(1, (X,), t), block(B2), not holds(on(B2, X), t).
+:- alc_unique(1, (X,), t), #count { B1 : holds(on(B1, X), t), block(B1) } > 1.
+% blocks.al:42:3: covered(X) if on(B, X), block(X).
+holds(covered(X), t) :- holds(on(B, X), t), block(X).
+
+% --- constraints: `false if ...`
+
+% --- closed world for defined fluents
+-holds(F, t) :- fluent(defined, F), not holds(F, t).
+
+% --- the initial state: what is observed holds; defaults fill in what is not;
+% awareness gives every other basic fluent a value
+holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
+-holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+
+% --- causal laws: effects of the actions at t-1
+% blocks.al:34:3: put(B, L) causes on(B, L).
+holds(on(B, L), t) :- occurs(put(B, L), t-1), t > 0.
+
+% --- inertia for basic fluents
+holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
+-holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+
+% --- executability conditions
+% blocks.al:45:3: impossible put(B, L) if covered(B).
+-occurs(put(B, L), t-1) :- holds(covered(B), t-1), t > 0, block(B), thing(L).
+% blocks.al:46:3: impossible put(B, L) if covered(L).
+-occurs(put(B, L), t-1) :- holds(covered(L), t-1), t > 0, block(B).
+% blocks.al:47:3: impossible put(B, B).
+-occurs(put(B, B), t-1) :- t > 0, block(B).
+% blocks.al:48:3: impossible put(B, L) if on(B, L).
+-occurs(put(B, L), t-1) :- holds(on(B, L), t-1), t > 0.
+
+% --- the history: what happened occurred; observations are reality checks
+occurs(A, t-1) :- hpd(A, t-1), t > 0.
+:- obs(F, true, t), -holds(F, t).
+:- obs(F, false, t), holds(F, t).
+
+% --- planning: agent actions from the current step on, until the goal holds
+{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% no gaps: a planned action follows an action at the step before it
+:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
+
+% --- explanations: exogenous actions that occurred with no record of them
+expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
+
+% --- closed world for actions
+-occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
+
+#program sequential(t).
+% one agent action at a time in planned steps (ground this part unless actions may run concurrently)
+:- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.
+
+#program diagnose(t).
+% minimal explanations: a CR rule per exogenous action and step before the current one
+{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
+occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
+
+#program diagnose_all(t).
+% every explanation: any exogenous actions before the current step
+{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
+
+#program cardinality(t).
+% CR rules: the fewest applications restore consistency (the paper's choice)
+#minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
+
+#program subset(t).
+% CR rules: subset-minimal applications, as in CR-Prolog
+#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+
+#program check(t).
+#external query(t).
+success(t) :- goal(t).
+:- query(t), not success(t).
+
+#program relevance(t).
+% Ground relevance (REBA) of the transition from step t-1 to step t, for reading
+% off an answer set: ground this part for t = 1..horizon after step(t). The
+% planner never grounds it.
+
+alc_transition(t-1) :- step(t), t > 0.
+
+% Every state is complete (awareness, inertia, closed world), so a fluent that
+% does not hold is false: `not holds` is a lookup, where `-holds` with free
+% arguments would make gringo index every false fluent, once per rule.
+
+% --- (2) fluents whose value differs between the two states
+alc_changed(F, t-1) :- holds(F, t-1), not holds(F, t), t > 0.
+alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
+alc_mentioned(F, t-1) :- alc_changed(F, t-1).
+
+% --- (3) fluent literals of the executability conditions that hold before the action
+% blocks.al:45:3: impossible put(B, L) if covered(B).
+alc_condition(covered(B), t-1) :- occurs(put(B, L), t-1), holds(covered(B), t-1), block(B), thing(L), t > 0.
+% blocks.al:46:3: impossible put(B, L) if covered(L).
+alc_condition(covered(L), t-1) :- occurs(put(B, L), t-1), holds(covered(L), t-1), block(B), thing(L), t > 0.
+% blocks.al:48:3: impossible put(B, L) if on(B, L).
+alc_condition(on(B, L), t-1) :- occurs(put(B, L), t-1), holds(on(B, L), t-1), block(B), thing(L), t > 0.
+
+alc_mentioned(F, t-1) :- alc_condition(F, t-1).
+
+% --- (1) the constants of the actions
+% the constants of put
+alc_relevant_object(X1, t-1) :- occurs(put(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(put(X1, X2), t-1), t > 0.
+
+% --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
+% the arguments of covered
+alc_relevant_object(X1, t-1) :- alc_mentioned(covered(X1), t-1).
+alc_relevant_fluent(covered(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, covered(X1)).
+% the arguments of on
+alc_relevant_object(X1, t-1) :- alc_mentioned(on(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(on(X1, X2), t-1).
+alc_relevant_fluent(on(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, on(X1, X2)).
+
+
+#program state(t).
+% A state given from outside (a runtime's own estimate) as facts holds(F, t) for
+% its true basic fluents: the state constraints with a positive head complete
+% it, and every fluent not derived true is false. Ground it, not step(t), to ask
+% what is relevant between two such states; the planner never grounds it.
+
+step(t).
+% blocks.al:42:3: covered(X) if on(B, X), block(X).
+holds(covered(X), t) :- holds(on(B, X), t), block(X).
+
+% --- false: the negative literals the constraints above use
+
+% Compiled by alc 0.1.0 from sussman.al (sha256 a18f6c240053660e98fe21c76a9d1b94986aae9a44d8c7f0a60a16dd8c176d8f), a scenario of blocks.al.
+% Load it with the domain's program; the history runs up to step 0.
+
+#program base.
+
+alc_now(0).
+
+% --- objects and static facts of the scenario
+% sussman.al:6:3: a, b, c : block.
+block(a;b;c).
+
+
+
+% --- defaults and consistency-restoring rules of the scenario
+
+% --- history: initial facts are observations at step 0
+% sussman.al:9:3: on(c, a).
+obs(on(c, a), true, 0).
+% sussman.al:10:3: on(a, tab).
+obs(on(a, tab), true, 0).
+% sussman.al:11:3: on(b, tab).
+obs(on(b, tab), true, 0).
+
+#program step(t).
+
+
+
+% --- the goal
+% sussman.al:14:3: on(a, b), on(b, c).
+alc_goal(1, t) :- holds(on(a, b), t), holds(on(b, c), t).
+% the goal: every goal statement holds
+goal(t) :- alc_goal(1, t).
+
+
+#program cardinality(t).
+
+#program subset(t).
+

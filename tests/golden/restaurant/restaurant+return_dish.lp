@@ -1,0 +1,544 @@
+% Compiled by alc 0.1.0 from restaurant.al (sha256 d6717b33b97e943d4ef0d7800060e6cb09386e75a7097f0fdf610b3ba7796586).
+% The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
+% ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
+% initial state); assign query(t) true to ask for the goal at horizon t.
+% Consistency-restoring rules are minimised by cardinality(t), or kept
+% subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
+% diagnose(t) explains the history by a minimal set of exogenous actions,
+% diagnose_all(t) by every set that restores consistency.
+
+#program base.
+
+% --- sorts, their hierarchy and objects
+% restaurant.al:32:3: animate
+thing(X) :- animate(X).
+% restaurant.al:35:9: area
+location(X) :- area(X).
+place(X) :- area(X).
+% restaurant.al:38:10: chair
+object(X) :- chair(X).
+% restaurant.al:38:17: dish
+object(X) :- dish(X).
+% restaurant.al:35:15: door
+location(X) :- door(X).
+place(X) :- door(X).
+% restaurant.al:35:21: floor
+location(X) :- floor(X).
+% restaurant.al:32:12: inanimate
+thing(X) :- inanimate(X).
+% restaurant.al:31:3: location
+entity(X) :- location(X).
+% restaurant.al:34:3: object
+inanimate(X) :- object(X).
+% restaurant.al:33:3: person
+animate(X) :- person(X).
+% restaurant.al:36:3: place
+location(X) :- place(X).
+% restaurant.al:33:11: robot
+animate(X) :- robot(X).
+% restaurant.al:35:3: room
+location(X) :- room(X).
+% restaurant.al:38:3: table
+object(X) :- table(X).
+% restaurant.al:31:13: thing
+entity(X) :- thing(X).
+% restaurant.al:42:3: wheel_count
+wheel_count(0..4).
+% restaurant.al:45:3: rob1 : robot.
+robot(rob1).
+% restaurant.al:46:3: p1 : person.
+person(p1).
+% restaurant.al:47:3: dining, kitchen : room.
+room(dining;kitchen).
+% restaurant.al:48:3: f1 : floor.
+floor(f1).
+% restaurant.al:49:3: a1, a2, a3, a4 : area.
+area(a1;a2;a3;a4).
+% restaurant.al:50:3: d2 : door.
+door(d2).
+% restaurant.al:51:3: t1, t2 : table.
+table(t1;t2).
+% restaurant.al:52:3: c1 : chair.
+chair(c1).
+% restaurant.al:53:3: ds1 : dish.
+dish(ds1).
+% restaurant.al:54:3: table, chair, dish, furniture : class.
+class(table;chair;dish;furniture).
+% restaurant.al:55:3: white, brown : color.
+color(white;brown).
+% restaurant.al:56:3: small, medium, large : size.
+size(small;medium;large).
+
+% --- fluents and actions
+% restaurant.al:67:9: has_location
+fluent(basic, has_location(X1, X2)) :- thing(X1), location(X2).
+% restaurant.al:68:9: in_hand
+fluent(basic, in_hand(X1, X2)) :- robot(X1), object(X2).
+% restaurant.al:69:9: is_open
+fluent(basic, is_open(X1)) :- door(X1).
+% restaurant.al:70:9: locked
+fluent(basic, locked(X1)) :- door(X1).
+% restaurant.al:71:9: located
+fluent(basic, located(X1, X2)) :- robot(X1), person(X2).
+% restaurant.al:72:11: can_move
+fluent(defined, can_move(X1, X2)) :- robot(X1), location(X2).
+% restaurant.al:73:11: has_color
+fluent(defined, has_color(X1, X2)) :- object(X1), color(X2).
+% restaurant.al:74:11: has_size
+fluent(defined, has_size(X1, X2)) :- object(X1), size(X2).
+% restaurant.al:75:11: has_wheels
+fluent(defined, has_wheels(X1, X2)) :- object(X1), wheel_count(X2).
+% restaurant.al:78:9: move
+action(agent, move(X1, X2)) :- robot(X1), location(X2).
+% restaurant.al:79:9: pickup
+action(agent, pickup(X1, X2)) :- robot(X1), object(X2).
+% restaurant.al:80:9: putdown
+action(agent, putdown(X1, X2)) :- robot(X1), object(X2).
+% restaurant.al:81:9: open
+action(agent, open(X1, X2)) :- robot(X1), door(X2).
+% restaurant.al:82:9: seat_person
+action(agent, seat_person(X1, X2, X3)) :- robot(X1), person(X2), table(X3).
+% restaurant.al:83:9: search_person
+action(agent, search_person(X1, X2)) :- robot(X1), area(X2).
+% restaurant.al:84:9: ask_unlock
+action(agent, ask_unlock(X1, X2)) :- robot(X1), door(X2).
+% restaurant.al:85:13: lock
+action(exogenous, lock(X1)) :- door(X1).
+
+% --- statics
+% restaurant.al:89:3: connected(a1, a2).
+connected(a1, a2).
+% restaurant.al:90:3: connected(a2, d2).
+connected(a2, d2).
+% restaurant.al:91:3: connected(d2, a3).
+connected(d2, a3).
+% restaurant.al:92:3: connected(a3, a4).
+connected(a3, a4).
+% restaurant.al:93:3: connected(X, Y) if connected(Y, X).
+connected(X, Y) :- connected(Y, X).
+% restaurant.al:94:3: belongs(a1, dining).
+belongs(a1, dining).
+% restaurant.al:95:3: belongs(a2, dining).
+belongs(a2, dining).
+% restaurant.al:96:3: belongs(a3, kitchen).
+belongs(a3, kitchen).
+% restaurant.al:97:3: belongs(a4, kitchen).
+belongs(a4, kitchen).
+% restaurant.al:98:3: belongs(dining, f1).
+belongs(dining, f1).
+% restaurant.al:99:3: belongs(kitchen, f1).
+belongs(kitchen, f1).
+% restaurant.al:100:3: belongs(X, Z) if belongs(X, Y), belongs(Y, Z).
+belongs(X, Z) :- belongs(X, Y), belongs(Y, Z).
+% restaurant.al:141:3: subclass(table, furniture).
+subclass(table, furniture).
+% restaurant.al:142:3: subclass(chair, furniture).
+subclass(chair, furniture).
+% restaurant.al:143:3: is_a(O, table) if table(O).
+is_a(O, table) :- table(O).
+% restaurant.al:144:3: is_a(O, chair) if chair(O).
+is_a(O, chair) :- chair(O).
+% restaurant.al:145:3: is_a(O, dish) if dish(O).
+is_a(O, dish) :- dish(O).
+% restaurant.al:146:3: member(O, C) if is_a(O, C).
+member(O, C) :- is_a(O, C).
+% restaurant.al:147:3: member(O, C2) if member(O, C1), subclass(C1, C2).
+member(O, C2) :- member(O, C1), subclass(C1, C2).
+% restaurant.al:148:3: class_known(O) if is_a(O, C).
+class_known(O) :- is_a(O, C).
+
+% closed world for the static class_known
+-class_known(X1) :- object(X1), not class_known(X1).
+
+% --- defaults, consistency-restoring rules and constraints on statics
+% restaurant.al:158:3: false if object(O), -class_known(O).
+:- object(O), -class_known(O).
+% restaurant.al:159:3: classify: is_a(O, C) :+ object(O).
+{ alc_appl(classify(O, C)) } :- object(O), class(C).
+is_a(O, C) :- alc_appl(classify(O, C)).
+
+#program step(t).
+
+step(t).
+
+% --- state constraints at step t
+% restaurant.al:114:3: has_location(O, L) if has_location(R, L), in_hand(R, O).
+holds(has_location(O, L), t) :- holds(has_location(R, L), t), holds(in_hand(R, O), t).
+% restaurant.al:115:3: has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2).
+holds(has_location(Th, L2), t) :- holds(has_location(Th, L1), t), belongs(L1, L2).
+% restaurant.al:116:3: -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.
+alc_unique(2, (Th,), t) :- holds(has_location(Th, L1), t), place(L1).
+-holds(has_location(Th, L2), t) :- alc_unique(2, (Th,), t), place(L2), not holds(has_location(Th, L2), t).
+:- alc_unique(2, (Th,), t), #count { L1 : holds(has_location(Th, L1), t), place(L1) } > 1.
+% restaurant.al:117:3: -has_location(Th, R2) if has_location(Th, R1), room(R1), room(R2), R1 != R2.
+alc_unique(3, (Th,), t) :- holds(has_location(Th, R1), t), room(R1).
+-holds(has_location(Th, R2), t) :- alc_unique(3, (Th,), t), room(R2), not holds(has_location(Th, R2), t).
+:- alc_unique(3, (Th,), t), #count { R1 : holds(has_location(Th, R1), t), room(R1) } > 1.
+% restaurant.al:118:3: -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.
+alc_unique(4, (Th,), t) :- holds(has_location(Th, F1), t), floor(F1).
+-holds(has_location(Th, F2), t) :- alc_unique(4, (Th,), t), floor(F2), not holds(has_location(Th, F2), t).
+:- alc_unique(4, (Th,), t), #count { F1 : holds(has_location(Th, F1), t), floor(F1) } > 1.
+% restaurant.al:119:3: -has_location(Th, R) if has_location(Th, D), door(D), room(R).
+-holds(has_location(Th, R), t) :- holds(has_location(Th, D), t), door(D), room(R).
+% restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
+alc_unique(6, (R,), t) :- holds(in_hand(R, O1), t), object(O1).
+-holds(in_hand(R, O2), t) :- alc_unique(6, (R,), t), object(O2), not holds(in_hand(R, O2), t).
+:- alc_unique(6, (R,), t), #count { O1 : holds(in_hand(R, O1), t), object(O1) } > 1.
+% restaurant.al:121:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
+holds(can_move(R, L2), t) :- holds(has_location(R, L1), t), connected(L1, L2), robot(R).
+% restaurant.al:149:3: has_color(O, white) if member(O, table).
+holds(has_color(O, white), t) :- member(O, table).
+% restaurant.al:150:3: has_size(O, medium) if member(O, table).
+holds(has_size(O, medium), t) :- member(O, table).
+% restaurant.al:151:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
+holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
+% restaurant.al:152:3: has_color(O, white) if member(O, chair).
+holds(has_color(O, white), t) :- member(O, chair).
+% restaurant.al:153:3: has_size(O, medium) if member(O, chair).
+holds(has_size(O, medium), t) :- member(O, chair).
+% restaurant.al:154:3: has_wheels(O, 0) if member(O, chair).
+holds(has_wheels(O, 0), t) :- member(O, chair).
+% restaurant.al:155:3: has_color(O, white) if member(O, dish).
+holds(has_color(O, white), t) :- member(O, dish).
+% restaurant.al:156:3: has_size(O, small) if member(O, dish).
+holds(has_size(O, small), t) :- member(O, dish).
+% restaurant.al:157:3: has_wheels(O, 0) if member(O, dish).
+holds(has_wheels(O, 0), t) :- member(O, dish).
+
+% --- constraints: `false if ...`
+
+% --- closed world for defined fluents
+-holds(F, t) :- fluent(defined, F), not holds(F, t).
+
+% --- the initial state: what is observed holds; defaults fill in what is not;
+% awareness gives every other basic fluent a value
+holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
+-holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+% restaurant.al:164:3: dish_at_table: initially has_location(D, a2) if dish(D).
+alc_body(dish_at_table(D)) :- dish(D), t = 0.
+holds(has_location(D, a2), t) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
+alc_defaulted(has_location(D, a2)) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
+{ alc_appl(dish_at_table(D)) } :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
+-holds(has_location(D, a2), t) :- alc_appl(dish_at_table(D)), t = 0.
+% restaurant.al:165:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+alc_body(dish_in_kitchen(D)) :- dish(D), t = 0.
+holds(has_location(D, kitchen), t) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), not alc_appl(dish_in_kitchen(D)), t = 0.
+alc_defaulted(has_location(D, kitchen)) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
+{ alc_appl(dish_in_kitchen(D)) } :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
+-holds(has_location(D, kitchen), t) :- alc_appl(dish_in_kitchen(D)), t = 0.
+% restaurant.al:166:3: prefer dish_at_table over dish_in_kitchen.
+alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
+
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+
+% --- causal laws: effects of the actions at t-1
+% restaurant.al:103:3: move(R, L) causes has_location(R, L).
+holds(has_location(R, L), t) :- occurs(move(R, L), t-1), t > 0.
+% restaurant.al:104:3: pickup(R, O) causes in_hand(R, O).
+holds(in_hand(R, O), t) :- occurs(pickup(R, O), t-1), t > 0.
+% restaurant.al:105:3: putdown(R, O) causes -in_hand(R, O).
+-holds(in_hand(R, O), t) :- occurs(putdown(R, O), t-1), t > 0.
+% restaurant.al:106:3: open(R, D) causes is_open(D) if -locked(D).
+holds(is_open(D), t) :- occurs(open(R, D), t-1), -holds(locked(D), t-1), t > 0.
+% restaurant.al:107:3: seat_person(R, P, T) causes has_location(P, L) if has_location(T, L).
+holds(has_location(P, L), t) :- occurs(seat_person(R, P, T), t-1), holds(has_location(T, L), t-1), t > 0.
+% restaurant.al:108:3: search_person(R, A) causes located(R, P) if has_location(P, A).
+holds(located(R, P), t) :- occurs(search_person(R, A), t-1), holds(has_location(P, A), t-1), t > 0, person(P).
+% restaurant.al:109:3: ask_unlock(R, D) causes -locked(D).
+-holds(locked(D), t) :- occurs(ask_unlock(R, D), t-1), t > 0.
+% restaurant.al:110:3: lock(D) causes locked(D).
+holds(locked(D), t) :- occurs(lock(D), t-1), t > 0.
+% restaurant.al:111:3: lock(D) causes -is_open(D).
+-holds(is_open(D), t) :- occurs(lock(D), t-1), t > 0.
+
+% --- inertia for basic fluents
+holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
+-holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+
+% --- executability conditions
+% restaurant.al:124:3: impossible move(R, L) if has_location(R, L).
+-occurs(move(R, L), t-1) :- holds(has_location(R, L), t-1), t > 0, robot(R).
+% restaurant.al:125:3: impossible move(R, L) if -can_move(R, L).
+-occurs(move(R, L), t-1) :- -holds(can_move(R, L), t-1), t > 0.
+% restaurant.al:126:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
+-occurs(move(R, L), t-1) :- holds(has_location(R, D), t-1), -holds(is_open(D), t-1), L != D, t > 0, robot(R), location(L).
+% restaurant.al:127:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
+-occurs(pickup(R, O), t-1) :- holds(has_location(R, L), t-1), -holds(has_location(O, L), t-1), place(L), t > 0, robot(R), object(O).
+% restaurant.al:128:3: impossible pickup(R, O) if in_hand(R, O).
+-occurs(pickup(R, O), t-1) :- holds(in_hand(R, O), t-1), t > 0.
+% restaurant.al:129:3: impossible pickup(R, O) if in_hand(R, O2).
+-occurs(pickup(R, O), t-1) :- holds(in_hand(R, O2), t-1), t > 0, object(O).
+% restaurant.al:130:3: impossible putdown(R, O) if -in_hand(R, O).
+-occurs(putdown(R, O), t-1) :- -holds(in_hand(R, O), t-1), t > 0.
+% restaurant.al:131:3: impossible open(R, D) if is_open(D).
+-occurs(open(R, D), t-1) :- holds(is_open(D), t-1), t > 0, robot(R).
+% restaurant.al:132:3: impossible open(R, D) if -has_location(R, D).
+-occurs(open(R, D), t-1) :- -holds(has_location(R, D), t-1), t > 0, robot(R), door(D).
+% restaurant.al:133:3: impossible ask_unlock(R, D) if -locked(D).
+-occurs(ask_unlock(R, D), t-1) :- -holds(locked(D), t-1), t > 0, robot(R).
+% restaurant.al:134:3: impossible ask_unlock(R, D) if -has_location(R, D).
+-occurs(ask_unlock(R, D), t-1) :- -holds(has_location(R, D), t-1), t > 0, robot(R), door(D).
+% restaurant.al:135:3: impossible search_person(R, A) if -has_location(R, A).
+-occurs(search_person(R, A), t-1) :- -holds(has_location(R, A), t-1), t > 0, robot(R), area(A).
+% restaurant.al:136:3: impossible seat_person(R, P, T) if -located(R, P).
+-occurs(seat_person(R, P, T), t-1) :- -holds(located(R, P), t-1), t > 0, table(T).
+% restaurant.al:137:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
+-occurs(seat_person(R, P, T), t-1) :- holds(has_location(R, L), t-1), -holds(has_location(P, L), t-1), place(L), t > 0, robot(R), person(P), table(T).
+% restaurant.al:138:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
+-occurs(seat_person(R, P, T), t-1) :- holds(has_location(P, L), t-1), holds(has_location(T, L), t-1), place(L), t > 0, robot(R), person(P), table(T).
+
+% --- the history: what happened occurred; observations are reality checks
+occurs(A, t-1) :- hpd(A, t-1), t > 0.
+:- obs(F, true, t), -holds(F, t).
+:- obs(F, false, t), holds(F, t).
+
+% --- planning: agent actions from the current step on, until the goal holds
+{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% no gaps: a planned action follows an action at the step before it
+:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
+
+% --- explanations: exogenous actions that occurred with no record of them
+expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
+
+% --- closed world for actions
+-occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
+
+#program sequential(t).
+% one agent action at a time in planned steps (ground this part unless actions may run concurrently)
+:- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.
+
+#program diagnose(t).
+% minimal explanations: a CR rule per exogenous action and step before the current one
+{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
+occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
+
+#program diagnose_all(t).
+% every explanation: any exogenous actions before the current step
+{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
+
+#program cardinality(t).
+% CR rules: the fewest applications restore consistency (the paper's choice)
+#minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
+% restaurant.al:164:3: dish_at_table: initially has_location(D, a2) if dish(D).
+#minimize { 1@1, dish_at_table(D) : alc_appl(dish_at_table(D)), t = 0 }.
+% restaurant.al:165:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+#minimize { 1@1, dish_in_kitchen(D) : alc_appl(dish_in_kitchen(D)), t = 0 }.
+% restaurant.al:159:3: classify: is_a(O, C) :+ object(O).
+#minimize { 1@1, classify(O, C) : alc_appl(classify(O, C)), t = 0 }.
+
+#program subset(t).
+% CR rules: subset-minimal applications, as in CR-Prolog
+#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+% restaurant.al:164:3: dish_at_table: initially has_location(D, a2) if dish(D).
+#heuristic alc_appl(dish_at_table(D)) : dish(D), t = 0. [1, false]
+% restaurant.al:165:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+#heuristic alc_appl(dish_in_kitchen(D)) : dish(D), t = 0. [1, false]
+% restaurant.al:159:3: classify: is_a(O, C) :+ object(O).
+#heuristic alc_appl(classify(O, C)) : class(C), object(O), t = 0. [1, false]
+
+#program check(t).
+#external query(t).
+success(t) :- goal(t).
+:- query(t), not success(t).
+
+#program relevance(t).
+% Ground relevance (REBA) of the transition from step t-1 to step t, for reading
+% off an answer set: ground this part for t = 1..horizon after step(t). The
+% planner never grounds it.
+
+alc_transition(t-1) :- step(t), t > 0.
+
+% Every state is complete (awareness, inertia, closed world), so a fluent that
+% does not hold is false: `not holds` is a lookup, where `-holds` with free
+% arguments would make gringo index every false fluent, once per rule.
+
+% --- (2) fluents whose value differs between the two states
+alc_changed(F, t-1) :- holds(F, t-1), not holds(F, t), t > 0.
+alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
+alc_mentioned(F, t-1) :- alc_changed(F, t-1).
+
+% --- (3) fluent literals of the executability conditions that hold before the action
+% restaurant.al:124:3: impossible move(R, L) if has_location(R, L).
+alc_condition(has_location(R, L), t-1) :- occurs(move(R, L), t-1), holds(has_location(R, L), t-1), location(L), robot(R), t > 0.
+% restaurant.al:125:3: impossible move(R, L) if -can_move(R, L).
+alc_condition(can_move(R, L), t-1) :- occurs(move(R, L), t-1), not holds(can_move(R, L), t-1), location(L), robot(R), t > 0.
+% restaurant.al:126:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
+alc_condition(has_location(R, D), t-1) :- occurs(move(R, L), t-1), holds(has_location(R, D), t-1), L != D, door(D), location(L), robot(R), t > 0.
+alc_condition(is_open(D), t-1) :- occurs(move(R, L), t-1), not holds(is_open(D), t-1), holds(has_location(R, D), t-1), L != D, door(D), location(L), robot(R), t > 0.
+% restaurant.al:127:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
+alc_condition(has_location(R, L), t-1) :- occurs(pickup(R, O), t-1), holds(has_location(R, L), t-1), place(L), place(L), object(O), robot(R), t > 0.
+alc_condition(has_location(O, L), t-1) :- occurs(pickup(R, O), t-1), not holds(has_location(O, L), t-1), holds(has_location(R, L), t-1), place(L), place(L), object(O), robot(R), t > 0.
+% restaurant.al:128:3: impossible pickup(R, O) if in_hand(R, O).
+alc_condition(in_hand(R, O), t-1) :- occurs(pickup(R, O), t-1), holds(in_hand(R, O), t-1), object(O), robot(R), t > 0.
+% restaurant.al:129:3: impossible pickup(R, O) if in_hand(R, O2).
+alc_condition(in_hand(R, O2), t-1) :- occurs(pickup(R, O), t-1), holds(in_hand(R, O2), t-1), object(O), object(O2), robot(R), t > 0.
+% restaurant.al:130:3: impossible putdown(R, O) if -in_hand(R, O).
+alc_condition(in_hand(R, O), t-1) :- occurs(putdown(R, O), t-1), not holds(in_hand(R, O), t-1), object(O), robot(R), t > 0.
+% restaurant.al:131:3: impossible open(R, D) if is_open(D).
+alc_condition(is_open(D), t-1) :- occurs(open(R, D), t-1), holds(is_open(D), t-1), door(D), robot(R), t > 0.
+% restaurant.al:132:3: impossible open(R, D) if -has_location(R, D).
+alc_condition(has_location(R, D), t-1) :- occurs(open(R, D), t-1), not holds(has_location(R, D), t-1), door(D), robot(R), t > 0.
+% restaurant.al:133:3: impossible ask_unlock(R, D) if -locked(D).
+alc_condition(locked(D), t-1) :- occurs(ask_unlock(R, D), t-1), not holds(locked(D), t-1), door(D), robot(R), t > 0.
+% restaurant.al:134:3: impossible ask_unlock(R, D) if -has_location(R, D).
+alc_condition(has_location(R, D), t-1) :- occurs(ask_unlock(R, D), t-1), not holds(has_location(R, D), t-1), door(D), robot(R), t > 0.
+% restaurant.al:135:3: impossible search_person(R, A) if -has_location(R, A).
+alc_condition(has_location(R, A), t-1) :- occurs(search_person(R, A), t-1), not holds(has_location(R, A), t-1), area(A), robot(R), t > 0.
+% restaurant.al:136:3: impossible seat_person(R, P, T) if -located(R, P).
+alc_condition(located(R, P), t-1) :- occurs(seat_person(R, P, T), t-1), not holds(located(R, P), t-1), person(P), robot(R), table(T), t > 0.
+% restaurant.al:137:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
+alc_condition(has_location(R, L), t-1) :- occurs(seat_person(R, P, T), t-1), holds(has_location(R, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
+alc_condition(has_location(P, L), t-1) :- occurs(seat_person(R, P, T), t-1), not holds(has_location(P, L), t-1), holds(has_location(R, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
+% restaurant.al:138:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
+alc_condition(has_location(P, L), t-1) :- occurs(seat_person(R, P, T), t-1), holds(has_location(P, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
+alc_condition(has_location(T, L), t-1) :- occurs(seat_person(R, P, T), t-1), holds(has_location(T, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
+
+alc_mentioned(F, t-1) :- alc_condition(F, t-1).
+
+% --- (1) the constants of the actions
+% the constants of ask_unlock
+alc_relevant_object(X1, t-1) :- occurs(ask_unlock(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(ask_unlock(X1, X2), t-1), t > 0.
+% the constants of lock
+alc_relevant_object(X1, t-1) :- occurs(lock(X1), t-1), t > 0.
+% the constants of move
+alc_relevant_object(X1, t-1) :- occurs(move(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(move(X1, X2), t-1), t > 0.
+% the constants of open
+alc_relevant_object(X1, t-1) :- occurs(open(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(open(X1, X2), t-1), t > 0.
+% the constants of pickup
+alc_relevant_object(X1, t-1) :- occurs(pickup(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(pickup(X1, X2), t-1), t > 0.
+% the constants of putdown
+alc_relevant_object(X1, t-1) :- occurs(putdown(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(putdown(X1, X2), t-1), t > 0.
+% the constants of search_person
+alc_relevant_object(X1, t-1) :- occurs(search_person(X1, X2), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(search_person(X1, X2), t-1), t > 0.
+% the constants of seat_person
+alc_relevant_object(X1, t-1) :- occurs(seat_person(X1, X2, X3), t-1), t > 0.
+alc_relevant_object(X2, t-1) :- occurs(seat_person(X1, X2, X3), t-1), t > 0.
+alc_relevant_object(X3, t-1) :- occurs(seat_person(X1, X2, X3), t-1), t > 0.
+
+% --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
+% the arguments of can_move
+alc_relevant_object(X1, t-1) :- alc_mentioned(can_move(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(can_move(X1, X2), t-1).
+alc_relevant_fluent(can_move(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, can_move(X1, X2)).
+% the arguments of has_color
+alc_relevant_object(X1, t-1) :- alc_mentioned(has_color(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(has_color(X1, X2), t-1).
+alc_relevant_fluent(has_color(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_color(X1, X2)).
+% the arguments of has_location
+alc_relevant_object(X1, t-1) :- alc_mentioned(has_location(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(has_location(X1, X2), t-1).
+alc_relevant_fluent(has_location(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_location(X1, X2)).
+% the arguments of has_size
+alc_relevant_object(X1, t-1) :- alc_mentioned(has_size(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(has_size(X1, X2), t-1).
+alc_relevant_fluent(has_size(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_size(X1, X2)).
+% the arguments of has_wheels
+alc_relevant_object(X1, t-1) :- alc_mentioned(has_wheels(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(has_wheels(X1, X2), t-1).
+alc_relevant_fluent(has_wheels(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_wheels(X1, X2)).
+% the arguments of in_hand
+alc_relevant_object(X1, t-1) :- alc_mentioned(in_hand(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(in_hand(X1, X2), t-1).
+alc_relevant_fluent(in_hand(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, in_hand(X1, X2)).
+% the arguments of is_open
+alc_relevant_object(X1, t-1) :- alc_mentioned(is_open(X1), t-1).
+alc_relevant_fluent(is_open(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, is_open(X1)).
+% the arguments of located
+alc_relevant_object(X1, t-1) :- alc_mentioned(located(X1, X2), t-1).
+alc_relevant_object(X2, t-1) :- alc_mentioned(located(X1, X2), t-1).
+alc_relevant_fluent(located(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, located(X1, X2)).
+% the arguments of locked
+alc_relevant_object(X1, t-1) :- alc_mentioned(locked(X1), t-1).
+alc_relevant_fluent(locked(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, locked(X1)).
+
+
+#program state(t).
+% A state given from outside (a runtime's own estimate) as facts holds(F, t) for
+% its true basic fluents: the state constraints with a positive head complete
+% it, and every fluent not derived true is false. Ground it, not step(t), to ask
+% what is relevant between two such states; the planner never grounds it.
+
+step(t).
+% restaurant.al:114:3: has_location(O, L) if has_location(R, L), in_hand(R, O).
+holds(has_location(O, L), t) :- holds(has_location(R, L), t), holds(in_hand(R, O), t).
+% restaurant.al:115:3: has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2).
+holds(has_location(Th, L2), t) :- holds(has_location(Th, L1), t), belongs(L1, L2).
+% restaurant.al:121:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
+holds(can_move(R, L2), t) :- holds(has_location(R, L1), t), connected(L1, L2), robot(R).
+% restaurant.al:149:3: has_color(O, white) if member(O, table).
+holds(has_color(O, white), t) :- member(O, table).
+% restaurant.al:150:3: has_size(O, medium) if member(O, table).
+holds(has_size(O, medium), t) :- member(O, table).
+% restaurant.al:151:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
+holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
+% restaurant.al:152:3: has_color(O, white) if member(O, chair).
+holds(has_color(O, white), t) :- member(O, chair).
+% restaurant.al:153:3: has_size(O, medium) if member(O, chair).
+holds(has_size(O, medium), t) :- member(O, chair).
+% restaurant.al:154:3: has_wheels(O, 0) if member(O, chair).
+holds(has_wheels(O, 0), t) :- member(O, chair).
+% restaurant.al:155:3: has_color(O, white) if member(O, dish).
+holds(has_color(O, white), t) :- member(O, dish).
+% restaurant.al:156:3: has_size(O, small) if member(O, dish).
+holds(has_size(O, small), t) :- member(O, dish).
+% restaurant.al:157:3: has_wheels(O, 0) if member(O, dish).
+holds(has_wheels(O, 0), t) :- member(O, dish).
+
+% --- false: the negative literals the constraints above use
+% restaurant.al:151:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
+-holds(has_location(O, kitchen), t) :- object(O), not holds(has_location(O, kitchen), t).
+
+% Compiled by alc 0.1.0 from return_dish.al (sha256 b8dfd42b3ad59b6c66cf7e3af3eb3cc7907ed669029313ad040e0142b86e2a41), a scenario of restaurant.al.
+% Load it with the domain's program; the history runs up to step 0.
+
+#program base.
+
+alc_now(0).
+
+% --- objects and static facts of the scenario
+
+
+
+% --- defaults and consistency-restoring rules of the scenario
+
+% --- history: initial facts are observations at step 0
+% return_dish.al:7:3: has_location(rob1, a1).
+obs(has_location(rob1, a1), true, 0).
+% return_dish.al:8:3: in_hand(rob1, ds1).
+obs(in_hand(rob1, ds1), true, 0).
+% return_dish.al:9:3: -is_open(d2).
+obs(is_open(d2), false, 0).
+% return_dish.al:10:3: -locked(d2).
+obs(locked(d2), false, 0).
+% return_dish.al:11:3: has_location(t1, a1).
+obs(has_location(t1, a1), true, 0).
+% return_dish.al:12:3: has_location(t2, a4).
+obs(has_location(t2, a4), true, 0).
+% return_dish.al:13:3: has_location(c1, a2).
+obs(has_location(c1, a2), true, 0).
+% return_dish.al:14:3: has_location(p1, a2).
+obs(has_location(p1, a2), true, 0).
+
+#program step(t).
+
+
+
+% --- the goal
+% return_dish.al:17:3: has_location(ds1, a3), -in_hand(rob1, ds1).
+alc_goal(1, t) :- holds(has_location(ds1, a3), t), -holds(in_hand(rob1, ds1), t).
+% the goal: every goal statement holds
+goal(t) :- alc_goal(1, t).
+
+
+#program cardinality(t).
+
+#program subset(t).
+

@@ -1,0 +1,220 @@
+% Compiled by alc 0.1.0 from circuit.al (sha256 bf9015a01b84f34fa760e8291d1b250ffa287f7ef709f45f5a3b658600d4e2b6).
+% The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
+% ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
+% initial state); assign query(t) true to ask for the goal at horizon t.
+% Consistency-restoring rules are minimised by cardinality(t), or kept
+% subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
+% diagnose(t) explains the history by a minimal set of exogenous actions,
+% diagnose_all(t) by every set that restores consistency.
+
+#program base.
+
+% --- sorts, their hierarchy and objects
+% circuit.al:10:3: s1 : switch.
+switch(s1).
+% circuit.al:11:3: b1 : bulb.
+bulb(b1).
+
+% --- fluents and actions
+% circuit.al:14:9: closed
+fluent(basic, closed(X1)) :- switch(X1).
+% circuit.al:15:9: broken
+fluent(basic, broken(X1)) :- bulb(X1).
+% circuit.al:16:9: power_on
+fluent(basic, power_on).
+% circuit.al:17:11: lit
+fluent(defined, lit(X1)) :- bulb(X1).
+% circuit.al:20:9: close
+action(agent, close(X1)) :- switch(X1).
+% circuit.al:21:9: replace
+action(agent, replace(X1)) :- bulb(X1).
+% circuit.al:22:13: break
+action(exogenous, break(X1)) :- bulb(X1).
+% circuit.al:23:13: power_failure
+action(exogenous, power_failure).
+
+% --- statics
+
+
+% --- defaults, consistency-restoring rules and constraints on statics
+
+#program step(t).
+
+step(t).
+
+% --- state constraints at step t
+% circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
+holds(lit(B), t) :- holds(closed(S), t), -holds(broken(B), t), holds(power_on, t).
+
+% --- constraints: `false if ...`
+
+% --- closed world for defined fluents
+-holds(F, t) :- fluent(defined, F), not holds(F, t).
+
+% --- the initial state: what is observed holds; defaults fill in what is not;
+% awareness gives every other basic fluent a value
+holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
+-holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+
+% --- causal laws: effects of the actions at t-1
+% circuit.al:26:3: close(S) causes closed(S).
+holds(closed(S), t) :- occurs(close(S), t-1), t > 0.
+% circuit.al:27:3: replace(B) causes -broken(B).
+-holds(broken(B), t) :- occurs(replace(B), t-1), t > 0.
+% circuit.al:28:3: break(B) causes broken(B).
+holds(broken(B), t) :- occurs(break(B), t-1), t > 0.
+% circuit.al:29:3: power_failure causes -power_on.
+-holds(power_on, t) :- occurs(power_failure, t-1), t > 0.
+
+% --- inertia for basic fluents
+holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
+-holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+
+% --- executability conditions
+% circuit.al:31:3: impossible close(S) if closed(S).
+-occurs(close(S), t-1) :- holds(closed(S), t-1), t > 0.
+% circuit.al:32:3: impossible replace(B) if -broken(B).
+-occurs(replace(B), t-1) :- -holds(broken(B), t-1), t > 0.
+
+% --- the history: what happened occurred; observations are reality checks
+occurs(A, t-1) :- hpd(A, t-1), t > 0.
+:- obs(F, true, t), -holds(F, t).
+:- obs(F, false, t), holds(F, t).
+
+% --- planning: agent actions from the current step on, until the goal holds
+{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% no gaps: a planned action follows an action at the step before it
+:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
+
+% --- explanations: exogenous actions that occurred with no record of them
+expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
+
+% --- closed world for actions
+-occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
+
+#program sequential(t).
+% one agent action at a time in planned steps (ground this part unless actions may run concurrently)
+:- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.
+
+#program diagnose(t).
+% minimal explanations: a CR rule per exogenous action and step before the current one
+{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
+occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
+
+#program diagnose_all(t).
+% every explanation: any exogenous actions before the current step
+{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
+
+#program cardinality(t).
+% CR rules: the fewest applications restore consistency (the paper's choice)
+#minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
+
+#program subset(t).
+% CR rules: subset-minimal applications, as in CR-Prolog
+#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+
+#program check(t).
+#external query(t).
+success(t) :- goal(t).
+:- query(t), not success(t).
+
+#program relevance(t).
+% Ground relevance (REBA) of the transition from step t-1 to step t, for reading
+% off an answer set: ground this part for t = 1..horizon after step(t). The
+% planner never grounds it.
+
+alc_transition(t-1) :- step(t), t > 0.
+
+% Every state is complete (awareness, inertia, closed world), so a fluent that
+% does not hold is false: `not holds` is a lookup, where `-holds` with free
+% arguments would make gringo index every false fluent, once per rule.
+
+% --- (2) fluents whose value differs between the two states
+alc_changed(F, t-1) :- holds(F, t-1), not holds(F, t), t > 0.
+alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
+alc_mentioned(F, t-1) :- alc_changed(F, t-1).
+
+% --- (3) fluent literals of the executability conditions that hold before the action
+% circuit.al:31:3: impossible close(S) if closed(S).
+alc_condition(closed(S), t-1) :- occurs(close(S), t-1), holds(closed(S), t-1), switch(S), t > 0.
+% circuit.al:32:3: impossible replace(B) if -broken(B).
+alc_condition(broken(B), t-1) :- occurs(replace(B), t-1), not holds(broken(B), t-1), bulb(B), t > 0.
+
+alc_mentioned(F, t-1) :- alc_condition(F, t-1).
+
+% --- (1) the constants of the actions
+% the constants of break
+alc_relevant_object(X1, t-1) :- occurs(break(X1), t-1), t > 0.
+% the constants of close
+alc_relevant_object(X1, t-1) :- occurs(close(X1), t-1), t > 0.
+% the constants of replace
+alc_relevant_object(X1, t-1) :- occurs(replace(X1), t-1), t > 0.
+
+% --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
+% the arguments of broken
+alc_relevant_object(X1, t-1) :- alc_mentioned(broken(X1), t-1).
+alc_relevant_fluent(broken(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, broken(X1)).
+% the arguments of closed
+alc_relevant_object(X1, t-1) :- alc_mentioned(closed(X1), t-1).
+alc_relevant_fluent(closed(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, closed(X1)).
+% the arguments of lit
+alc_relevant_object(X1, t-1) :- alc_mentioned(lit(X1), t-1).
+alc_relevant_fluent(lit(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, lit(X1)).
+% the arguments of power_on
+alc_relevant_fluent(power_on, t-1) :- alc_transition(t-1), fluent(K, power_on).
+
+
+#program state(t).
+% A state given from outside (a runtime's own estimate) as facts holds(F, t) for
+% its true basic fluents: the state constraints with a positive head complete
+% it, and every fluent not derived true is false. Ground it, not step(t), to ask
+% what is relevant between two such states; the planner never grounds it.
+
+step(t).
+% circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
+holds(lit(B), t) :- holds(closed(S), t), -holds(broken(B), t), holds(power_on, t).
+
+% --- false: the negative literals the constraints above use
+% circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
+-holds(broken(B), t) :- bulb(B), not holds(broken(B), t).
+
+% Compiled by alc 0.1.0 from dark_bulb.al (sha256 929b08dcdc189ebc1ff13561d0f51f8fcb5495d87b54965a55cf444d41090380), a scenario of circuit.al.
+% Load it with the domain's program; the history runs up to step 1.
+
+#program base.
+
+alc_now(1).
+
+% --- objects and static facts of the scenario
+
+
+
+% --- defaults and consistency-restoring rules of the scenario
+
+% --- history: initial facts are observations at step 0
+% dark_bulb.al:6:3: -closed(s1).
+obs(closed(s1), false, 0).
+% dark_bulb.al:7:3: -broken(b1).
+obs(broken(b1), false, 0).
+% dark_bulb.al:8:3: power_on.
+obs(power_on, true, 0).
+% dark_bulb.al:12:3: obs(lit(b1), false, 1).
+obs(lit(b1), false, 1).
+% dark_bulb.al:11:3: hpd(close(s1), 0).
+hpd(close(s1), 0).
+
+#program step(t).
+
+
+
+% --- the goal
+
+
+#program cardinality(t).
+
+#program subset(t).
+

@@ -1,0 +1,149 @@
+% Compiled by alc 0.1.0 from tweety.al (sha256 3c886afc9564b8abe08289b4fd49b7b427628a0912861bc9d33036562df2af5a).
+% The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
+% ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
+% initial state); assign query(t) true to ask for the goal at horizon t.
+% Consistency-restoring rules are minimised by cardinality(t), or kept
+% subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
+% diagnose(t) explains the history by a minimal set of exogenous actions,
+% diagnose_all(t) by every set that restores consistency.
+
+#program base.
+
+% --- sorts, their hierarchy and objects
+% tweety.al:12:3: tweety, sam, pat : animal.
+animal(tweety;sam;pat).
+
+% --- fluents and actions
+
+% --- statics
+% tweety.al:20:3: bird(tweety).
+bird(tweety).
+% tweety.al:21:3: bird(sam).
+bird(sam).
+% tweety.al:22:3: bird(pat).
+bird(pat).
+% tweety.al:23:3: penguin(tweety).
+penguin(tweety).
+% tweety.al:24:3: -penguin(sam).
+-penguin(sam).
+% tweety.al:25:3: -flies(X) if penguin(X).
+-flies(X) :- penguin(X).
+
+
+% --- defaults, consistency-restoring rules and constraints on statics
+% tweety.al:28:3: birds_fly: flies(X) if bird(X) unless penguin(X).
+alc_body(birds_fly(X)) :- bird(X).
+alc_ab(birds_fly(X)) :- alc_body(birds_fly(X)), not -penguin(X).
+flies(X) :- alc_body(birds_fly(X)), not alc_ab(birds_fly(X)), not -flies(X).
+{ alc_appl(birds_fly(X)) } :- alc_body(birds_fly(X)), not alc_ab(birds_fly(X)).
+-flies(X) :- alc_appl(birds_fly(X)).
+
+#program step(t).
+
+step(t).
+
+% --- state constraints at step t
+
+% --- constraints: `false if ...`
+
+% --- closed world for defined fluents
+-holds(F, t) :- fluent(defined, F), not holds(F, t).
+
+% --- the initial state: what is observed holds; defaults fill in what is not;
+% awareness gives every other basic fluent a value
+holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
+-holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+
+% --- causal laws: effects of the actions at t-1
+
+% --- inertia for basic fluents
+holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
+-holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+
+% --- executability conditions
+
+% --- the history: what happened occurred; observations are reality checks
+occurs(A, t-1) :- hpd(A, t-1), t > 0.
+:- obs(F, true, t), -holds(F, t).
+:- obs(F, false, t), holds(F, t).
+
+% --- planning: agent actions from the current step on, until the goal holds
+{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% no gaps: a planned action follows an action at the step before it
+:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
+
+% --- explanations: exogenous actions that occurred with no record of them
+expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
+
+% --- closed world for actions
+-occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
+
+#program sequential(t).
+% one agent action at a time in planned steps (ground this part unless actions may run concurrently)
+:- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.
+
+#program diagnose(t).
+% minimal explanations: a CR rule per exogenous action and step before the current one
+{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
+occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
+
+#program diagnose_all(t).
+% every explanation: any exogenous actions before the current step
+{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
+
+#program cardinality(t).
+% CR rules: the fewest applications restore consistency (the paper's choice)
+#minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
+% tweety.al:28:3: birds_fly: flies(X) if bird(X) unless penguin(X).
+#minimize { 1@1, birds_fly(X) : alc_appl(birds_fly(X)), t = 0 }.
+
+#program subset(t).
+% CR rules: subset-minimal applications, as in CR-Prolog
+#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+% tweety.al:28:3: birds_fly: flies(X) if bird(X) unless penguin(X).
+#heuristic alc_appl(birds_fly(X)) : animal(X), t = 0. [1, false]
+
+#program check(t).
+#external query(t).
+success(t) :- goal(t).
+:- query(t), not success(t).
+
+#program relevance(t).
+% Ground relevance (REBA) of the transition from step t-1 to step t, for reading
+% off an answer set: ground this part for t = 1..horizon after step(t). The
+% planner never grounds it.
+
+alc_transition(t-1) :- step(t), t > 0.
+
+% Every state is complete (awareness, inertia, closed world), so a fluent that
+% does not hold is false: `not holds` is a lookup, where `-holds` with free
+% arguments would make gringo index every false fluent, once per rule.
+
+% --- (2) fluents whose value differs between the two states
+alc_changed(F, t-1) :- holds(F, t-1), not holds(F, t), t > 0.
+alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
+alc_mentioned(F, t-1) :- alc_changed(F, t-1).
+
+% --- (3) fluent literals of the executability conditions that hold before the action
+
+alc_mentioned(F, t-1) :- alc_condition(F, t-1).
+
+% --- (1) the constants of the actions
+
+% --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
+
+
+#program state(t).
+% A state given from outside (a runtime's own estimate) as facts holds(F, t) for
+% its true basic fluents: the state constraints with a positive head complete
+% it, and every fluent not derived true is false. Ground it, not step(t), to ask
+% what is relevant between two such states; the planner never grounds it.
+
+step(t).
+
+% --- false: the negative literals the constraints above use
+

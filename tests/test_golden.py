@@ -1,0 +1,104 @@
+"""Golden files per stage: each shipped domain and scenario as AST, ASP program and
+manifest, and broken inputs as rendered diagnostics. Run pytest with
+--update-golden to rewrite them, and review the diff."""
+
+import dataclasses
+import json
+from pathlib import Path
+
+import pytest
+
+from alc import ast
+from alc.diagnostics import CompileFailed, Diagnostics, render_all
+from alc.parse import parse
+from alc.pipeline import compile_files
+
+ROOT = Path(__file__).resolve().parent.parent
+GOLDEN = Path(__file__).resolve().parent / "golden"
+DOMAINS = ROOT / "domains"
+
+CASES = [
+    ("restaurant", "restaurant.al", None),
+    ("restaurant", "restaurant.al", "return_dish.al"),
+    ("restaurant", "restaurant.al", "locked_door.al"),
+    ("restaurant", "restaurant.al", "scene_far.al"),
+    ("blocks", "blocks.al", None),
+    ("blocks", "blocks.al", "sussman.al"),
+    ("textbook", "tweety.al", None),
+    ("textbook", "circuit.al", "dark_bulb.al"),
+]
+
+
+def check_golden(request, path: Path, actual: str) -> None:
+    if request.config.getoption("--update-golden"):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(actual, encoding="utf-8")
+        return
+    assert path.exists(), f"no golden file {path}: run pytest --update-golden and review it"
+    expected = path.read_text(encoding="utf-8")
+    assert actual == expected, f"{path} differs: run pytest --update-golden and review the diff"
+
+
+def dump(node, indent: int = 0) -> str:
+    """A readable, stable rendering of an AST: node, span, fields; one per line."""
+    pad = "  " * indent
+    if isinstance(node, ast.Span):
+        return f"{node.line}:{node.column}-{node.end_line}:{node.end_column}"
+    if dataclasses.is_dataclass(node):
+        fields = [f for f in dataclasses.fields(node) if f.name != "span"]
+        simple = all(not dataclasses.is_dataclass(getattr(node, f.name))
+                     and not isinstance(getattr(node, f.name), tuple) for f in fields)
+        head = f"{type(node).__name__} @{dump(node.span)}"
+        if simple:
+            return pad + head + "".join(f" {f.name}={getattr(node, f.name)!r}" for f in fields)
+        lines = [pad + head]
+        for f in fields:
+            value = getattr(node, f.name)
+            if isinstance(value, tuple):
+                lines.append(f"{pad}  {f.name}:" + ("" if value else " ()"))
+                lines += [dump(v, indent + 2) for v in value]
+            elif dataclasses.is_dataclass(value):
+                lines.append(f"{pad}  {f.name}:")
+                lines.append(dump(value, indent + 2))
+            else:
+                lines.append(f"{pad}  {f.name}={value!r}")
+        return "\n".join(lines)
+    return pad + repr(node)
+
+
+def case_id(case) -> str:
+    folder, domain, scenario = case
+    return f"{Path(domain).stem}+{Path(scenario).stem}" if scenario else Path(domain).stem
+
+
+@pytest.mark.parametrize("case", CASES, ids=case_id)
+def test_ast(request, case):
+    folder, domain, scenario = case
+    name = scenario or domain
+    text = (DOMAINS / folder / name).read_text(encoding="utf-8")
+    diagnostics = Diagnostics()
+    document = parse(text, name, diagnostics)
+    assert not diagnostics.items
+    actual = "\n".join(dump(item) for item in document.items) + "\n"
+    check_golden(request, GOLDEN / folder / f"{Path(name).stem}.ast", actual)
+
+
+@pytest.mark.parametrize("case", CASES, ids=case_id)
+def test_program_and_manifest(request, case, monkeypatch):
+    folder, domain, scenario = case
+    monkeypatch.chdir(DOMAINS / folder)   # paths as a user in that folder gives them
+    compiled = compile_files(domain, scenario)
+    stem = case_id(case)
+    check_golden(request, GOLDEN / folder / f"{stem}.lp",
+                 "".join(compiled.programs()))
+    manifest = json.dumps(compiled.manifest(), indent=2, sort_keys=True) + "\n"
+    check_golden(request, GOLDEN / folder / f"{stem}.json", manifest)
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in (GOLDEN / "errors").glob("*.al")))
+def test_diagnostics(request, name, monkeypatch):
+    monkeypatch.chdir(GOLDEN / "errors")
+    with pytest.raises(CompileFailed) as failure:
+        compile_files(name)
+    rendered = render_all(failure.value.diagnostics.sorted(), failure.value.sources) + "\n"
+    check_golden(request, GOLDEN / "errors" / f"{Path(name).stem}.diagnostics", rendered)
