@@ -226,3 +226,17 @@ def test_an_observation_of_an_undeclared_fluent_is_a_diagnostic(tmp_path):
     scenario.write_text("history\n  obs(is_opn(d2), false, 1).\n", encoding="utf-8")
     result = run("explain", RESTAURANT / "restaurant.al", scenario)
     assert result.exit_code == 1 and f"{scenario}:2:7: C103" in result.stderr
+
+
+# --- seating a person at a table -------------------------------------------------------
+
+@pytest.mark.parametrize("scenario, expected", [
+    ("seat_guest", ["move(rob1,a1)", "search_person(rob1,a1)", "seat_person(rob1,p1,t1)"]),
+    ("seat_guest_kitchen", ["move(rob1,a2)", "move(rob1,d2)", "open(rob1,d2)", "move(rob1,a3)",
+                            "search_person(rob1,a3)", "seat_person(rob1,p1,t1)"]),
+])
+def test_seating_a_guest(scenario, expected):
+    result = run("plan", RESTAURANT / "restaurant.al", RESTAURANT / f"{scenario}.al", "--all",
+                 "--format", "json")
+    data = json.loads(result.stdout)
+    assert [[a for s in plan for a in s["actions"]] for plan in data["plans"]] == [expected]

@@ -118,6 +118,8 @@ laws
   -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.   % adapted
   -has_location(Th, R) if has_location(Th, D), door(D), room(R).   % a door lies between rooms
   -in_hand(R, O2) if in_hand(R, O1), O1 != O2.           % one object in hand at a time
+  -in_hand(R, T) if robot(R), table(T).                  % furniture is not carried
+  -in_hand(R, C) if robot(R), chair(C).
   can_move(R, L2) if has_location(R, L1), connected(L1, L2).
 
   % --- executability conditions

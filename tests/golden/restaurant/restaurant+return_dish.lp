@@ -1,4 +1,4 @@
-% Compiled by alc 0.1.0 from restaurant.al (sha256 d6717b33b97e943d4ef0d7800060e6cb09386e75a7097f0fdf610b3ba7796586).
+% Compiled by alc 0.1.0 from restaurant.al (sha256 d2f3f030f08db01e931511b2cc1293e7cce77c43de9243682a36d71eba73ba13).
 % The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
 % ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
 % initial state); assign query(t) true to ask for the goal at horizon t.
@@ -130,30 +130,30 @@ belongs(dining, f1).
 belongs(kitchen, f1).
 % restaurant.al:100:3: belongs(X, Z) if belongs(X, Y), belongs(Y, Z).
 belongs(X, Z) :- belongs(X, Y), belongs(Y, Z).
-% restaurant.al:141:3: subclass(table, furniture).
+% restaurant.al:143:3: subclass(table, furniture).
 subclass(table, furniture).
-% restaurant.al:142:3: subclass(chair, furniture).
+% restaurant.al:144:3: subclass(chair, furniture).
 subclass(chair, furniture).
-% restaurant.al:143:3: is_a(O, table) if table(O).
+% restaurant.al:145:3: is_a(O, table) if table(O).
 is_a(O, table) :- table(O).
-% restaurant.al:144:3: is_a(O, chair) if chair(O).
+% restaurant.al:146:3: is_a(O, chair) if chair(O).
 is_a(O, chair) :- chair(O).
-% restaurant.al:145:3: is_a(O, dish) if dish(O).
+% restaurant.al:147:3: is_a(O, dish) if dish(O).
 is_a(O, dish) :- dish(O).
-% restaurant.al:146:3: member(O, C) if is_a(O, C).
+% restaurant.al:148:3: member(O, C) if is_a(O, C).
 member(O, C) :- is_a(O, C).
-% restaurant.al:147:3: member(O, C2) if member(O, C1), subclass(C1, C2).
+% restaurant.al:149:3: member(O, C2) if member(O, C1), subclass(C1, C2).
 member(O, C2) :- member(O, C1), subclass(C1, C2).
-% restaurant.al:148:3: class_known(O) if is_a(O, C).
+% restaurant.al:150:3: class_known(O) if is_a(O, C).
 class_known(O) :- is_a(O, C).
 
 % closed world for the static class_known
 -class_known(X1) :- object(X1), not class_known(X1).
 
 % --- defaults, consistency-restoring rules and constraints on statics
-% restaurant.al:158:3: false if object(O), -class_known(O).
+% restaurant.al:160:3: false if object(O), -class_known(O).
 :- object(O), -class_known(O).
-% restaurant.al:159:3: classify: is_a(O, C) :+ object(O).
+% restaurant.al:161:3: classify: is_a(O, C) :+ object(O).
 { alc_appl(classify(O, C)) } :- object(O), class(C).
 is_a(O, C) :- alc_appl(classify(O, C)).
 
@@ -184,25 +184,29 @@ alc_unique(4, (Th,), t) :- holds(has_location(Th, F1), t), floor(F1).
 alc_unique(6, (R,), t) :- holds(in_hand(R, O1), t), object(O1).
 -holds(in_hand(R, O2), t) :- alc_unique(6, (R,), t), object(O2), not holds(in_hand(R, O2), t).
 :- alc_unique(6, (R,), t), #count { O1 : holds(in_hand(R, O1), t), object(O1) } > 1.
-% restaurant.al:121:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
+% restaurant.al:121:3: -in_hand(R, T) if robot(R), table(T).
+-holds(in_hand(R, T), t) :- robot(R), table(T).
+% restaurant.al:122:3: -in_hand(R, C) if robot(R), chair(C).
+-holds(in_hand(R, C), t) :- robot(R), chair(C).
+% restaurant.al:123:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
 holds(can_move(R, L2), t) :- holds(has_location(R, L1), t), connected(L1, L2), robot(R).
-% restaurant.al:149:3: has_color(O, white) if member(O, table).
+% restaurant.al:151:3: has_color(O, white) if member(O, table).
 holds(has_color(O, white), t) :- member(O, table).
-% restaurant.al:150:3: has_size(O, medium) if member(O, table).
+% restaurant.al:152:3: has_size(O, medium) if member(O, table).
 holds(has_size(O, medium), t) :- member(O, table).
-% restaurant.al:151:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
+% restaurant.al:153:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
 holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
-% restaurant.al:152:3: has_color(O, white) if member(O, chair).
+% restaurant.al:154:3: has_color(O, white) if member(O, chair).
 holds(has_color(O, white), t) :- member(O, chair).
-% restaurant.al:153:3: has_size(O, medium) if member(O, chair).
+% restaurant.al:155:3: has_size(O, medium) if member(O, chair).
 holds(has_size(O, medium), t) :- member(O, chair).
-% restaurant.al:154:3: has_wheels(O, 0) if member(O, chair).
+% restaurant.al:156:3: has_wheels(O, 0) if member(O, chair).
 holds(has_wheels(O, 0), t) :- member(O, chair).
-% restaurant.al:155:3: has_color(O, white) if member(O, dish).
+% restaurant.al:157:3: has_color(O, white) if member(O, dish).
 holds(has_color(O, white), t) :- member(O, dish).
-% restaurant.al:156:3: has_size(O, small) if member(O, dish).
+% restaurant.al:158:3: has_size(O, small) if member(O, dish).
 holds(has_size(O, small), t) :- member(O, dish).
-% restaurant.al:157:3: has_wheels(O, 0) if member(O, dish).
+% restaurant.al:159:3: has_wheels(O, 0) if member(O, dish).
 holds(has_wheels(O, 0), t) :- member(O, dish).
 
 % --- constraints: `false if ...`
@@ -214,19 +218,19 @@ holds(has_wheels(O, 0), t) :- member(O, dish).
 % awareness gives every other basic fluent a value
 holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
 -holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
-% restaurant.al:164:3: dish_at_table: initially has_location(D, a2) if dish(D).
+% restaurant.al:166:3: dish_at_table: initially has_location(D, a2) if dish(D).
 alc_body(dish_at_table(D)) :- dish(D), t = 0.
 holds(has_location(D, a2), t) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
 alc_defaulted(has_location(D, a2)) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
 { alc_appl(dish_at_table(D)) } :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
 -holds(has_location(D, a2), t) :- alc_appl(dish_at_table(D)), t = 0.
-% restaurant.al:165:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+% restaurant.al:167:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
 alc_body(dish_in_kitchen(D)) :- dish(D), t = 0.
 holds(has_location(D, kitchen), t) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), not alc_appl(dish_in_kitchen(D)), t = 0.
 alc_defaulted(has_location(D, kitchen)) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
 { alc_appl(dish_in_kitchen(D)) } :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
 -holds(has_location(D, kitchen), t) :- alc_appl(dish_in_kitchen(D)), t = 0.
-% restaurant.al:166:3: prefer dish_at_table over dish_in_kitchen.
+% restaurant.al:168:3: prefer dish_at_table over dish_in_kitchen.
 alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
 
 alc_observed(F, t) :- obs(F, V, t), t = 0.
@@ -257,35 +261,35 @@ holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
 -holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
 
 % --- executability conditions
-% restaurant.al:124:3: impossible move(R, L) if has_location(R, L).
+% restaurant.al:126:3: impossible move(R, L) if has_location(R, L).
 -occurs(move(R, L), t-1) :- holds(has_location(R, L), t-1), t > 0, robot(R).
-% restaurant.al:125:3: impossible move(R, L) if -can_move(R, L).
+% restaurant.al:127:3: impossible move(R, L) if -can_move(R, L).
 -occurs(move(R, L), t-1) :- -holds(can_move(R, L), t-1), t > 0.
-% restaurant.al:126:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
+% restaurant.al:128:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
 -occurs(move(R, L), t-1) :- holds(has_location(R, D), t-1), -holds(is_open(D), t-1), L != D, t > 0, robot(R), location(L).
-% restaurant.al:127:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
+% restaurant.al:129:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
 -occurs(pickup(R, O), t-1) :- holds(has_location(R, L), t-1), -holds(has_location(O, L), t-1), place(L), t > 0, robot(R), object(O).
-% restaurant.al:128:3: impossible pickup(R, O) if in_hand(R, O).
+% restaurant.al:130:3: impossible pickup(R, O) if in_hand(R, O).
 -occurs(pickup(R, O), t-1) :- holds(in_hand(R, O), t-1), t > 0.
-% restaurant.al:129:3: impossible pickup(R, O) if in_hand(R, O2).
+% restaurant.al:131:3: impossible pickup(R, O) if in_hand(R, O2).
 -occurs(pickup(R, O), t-1) :- holds(in_hand(R, O2), t-1), t > 0, object(O).
-% restaurant.al:130:3: impossible putdown(R, O) if -in_hand(R, O).
+% restaurant.al:132:3: impossible putdown(R, O) if -in_hand(R, O).
 -occurs(putdown(R, O), t-1) :- -holds(in_hand(R, O), t-1), t > 0.
-% restaurant.al:131:3: impossible open(R, D) if is_open(D).
+% restaurant.al:133:3: impossible open(R, D) if is_open(D).
 -occurs(open(R, D), t-1) :- holds(is_open(D), t-1), t > 0, robot(R).
-% restaurant.al:132:3: impossible open(R, D) if -has_location(R, D).
+% restaurant.al:134:3: impossible open(R, D) if -has_location(R, D).
 -occurs(open(R, D), t-1) :- -holds(has_location(R, D), t-1), t > 0, robot(R), door(D).
-% restaurant.al:133:3: impossible ask_unlock(R, D) if -locked(D).
+% restaurant.al:135:3: impossible ask_unlock(R, D) if -locked(D).
 -occurs(ask_unlock(R, D), t-1) :- -holds(locked(D), t-1), t > 0, robot(R).
-% restaurant.al:134:3: impossible ask_unlock(R, D) if -has_location(R, D).
+% restaurant.al:136:3: impossible ask_unlock(R, D) if -has_location(R, D).
 -occurs(ask_unlock(R, D), t-1) :- -holds(has_location(R, D), t-1), t > 0, robot(R), door(D).
-% restaurant.al:135:3: impossible search_person(R, A) if -has_location(R, A).
+% restaurant.al:137:3: impossible search_person(R, A) if -has_location(R, A).
 -occurs(search_person(R, A), t-1) :- -holds(has_location(R, A), t-1), t > 0, robot(R), area(A).
-% restaurant.al:136:3: impossible seat_person(R, P, T) if -located(R, P).
+% restaurant.al:138:3: impossible seat_person(R, P, T) if -located(R, P).
 -occurs(seat_person(R, P, T), t-1) :- -holds(located(R, P), t-1), t > 0, table(T).
-% restaurant.al:137:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
+% restaurant.al:139:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
 -occurs(seat_person(R, P, T), t-1) :- holds(has_location(R, L), t-1), -holds(has_location(P, L), t-1), place(L), t > 0, robot(R), person(P), table(T).
-% restaurant.al:138:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
+% restaurant.al:140:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
 -occurs(seat_person(R, P, T), t-1) :- holds(has_location(P, L), t-1), holds(has_location(T, L), t-1), place(L), t > 0, robot(R), person(P), table(T).
 
 % --- the history: what happened occurred; observations are reality checks
@@ -321,21 +325,21 @@ occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)
 #minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
-% restaurant.al:164:3: dish_at_table: initially has_location(D, a2) if dish(D).
+% restaurant.al:166:3: dish_at_table: initially has_location(D, a2) if dish(D).
 #minimize { 1@1, dish_at_table(D) : alc_appl(dish_at_table(D)), t = 0 }.
-% restaurant.al:165:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+% restaurant.al:167:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
 #minimize { 1@1, dish_in_kitchen(D) : alc_appl(dish_in_kitchen(D)), t = 0 }.
-% restaurant.al:159:3: classify: is_a(O, C) :+ object(O).
+% restaurant.al:161:3: classify: is_a(O, C) :+ object(O).
 #minimize { 1@1, classify(O, C) : alc_appl(classify(O, C)), t = 0 }.
 
 #program subset(t).
 % CR rules: subset-minimal applications, as in CR-Prolog
 #heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
-% restaurant.al:164:3: dish_at_table: initially has_location(D, a2) if dish(D).
+% restaurant.al:166:3: dish_at_table: initially has_location(D, a2) if dish(D).
 #heuristic alc_appl(dish_at_table(D)) : dish(D), t = 0. [1, false]
-% restaurant.al:165:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+% restaurant.al:167:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
 #heuristic alc_appl(dish_in_kitchen(D)) : dish(D), t = 0. [1, false]
-% restaurant.al:159:3: classify: is_a(O, C) :+ object(O).
+% restaurant.al:161:3: classify: is_a(O, C) :+ object(O).
 #heuristic alc_appl(classify(O, C)) : class(C), object(O), t = 0. [1, false]
 
 #program check(t).
@@ -360,38 +364,38 @@ alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
 alc_mentioned(F, t-1) :- alc_changed(F, t-1).
 
 % --- (3) fluent literals of the executability conditions that hold before the action
-% restaurant.al:124:3: impossible move(R, L) if has_location(R, L).
+% restaurant.al:126:3: impossible move(R, L) if has_location(R, L).
 alc_condition(has_location(R, L), t-1) :- occurs(move(R, L), t-1), holds(has_location(R, L), t-1), location(L), robot(R), t > 0.
-% restaurant.al:125:3: impossible move(R, L) if -can_move(R, L).
+% restaurant.al:127:3: impossible move(R, L) if -can_move(R, L).
 alc_condition(can_move(R, L), t-1) :- occurs(move(R, L), t-1), not holds(can_move(R, L), t-1), location(L), robot(R), t > 0.
-% restaurant.al:126:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
+% restaurant.al:128:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
 alc_condition(has_location(R, D), t-1) :- occurs(move(R, L), t-1), holds(has_location(R, D), t-1), L != D, door(D), location(L), robot(R), t > 0.
 alc_condition(is_open(D), t-1) :- occurs(move(R, L), t-1), not holds(is_open(D), t-1), holds(has_location(R, D), t-1), L != D, door(D), location(L), robot(R), t > 0.
-% restaurant.al:127:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
+% restaurant.al:129:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
 alc_condition(has_location(R, L), t-1) :- occurs(pickup(R, O), t-1), holds(has_location(R, L), t-1), place(L), place(L), object(O), robot(R), t > 0.
 alc_condition(has_location(O, L), t-1) :- occurs(pickup(R, O), t-1), not holds(has_location(O, L), t-1), holds(has_location(R, L), t-1), place(L), place(L), object(O), robot(R), t > 0.
-% restaurant.al:128:3: impossible pickup(R, O) if in_hand(R, O).
+% restaurant.al:130:3: impossible pickup(R, O) if in_hand(R, O).
 alc_condition(in_hand(R, O), t-1) :- occurs(pickup(R, O), t-1), holds(in_hand(R, O), t-1), object(O), robot(R), t > 0.
-% restaurant.al:129:3: impossible pickup(R, O) if in_hand(R, O2).
+% restaurant.al:131:3: impossible pickup(R, O) if in_hand(R, O2).
 alc_condition(in_hand(R, O2), t-1) :- occurs(pickup(R, O), t-1), holds(in_hand(R, O2), t-1), object(O), object(O2), robot(R), t > 0.
-% restaurant.al:130:3: impossible putdown(R, O) if -in_hand(R, O).
+% restaurant.al:132:3: impossible putdown(R, O) if -in_hand(R, O).
 alc_condition(in_hand(R, O), t-1) :- occurs(putdown(R, O), t-1), not holds(in_hand(R, O), t-1), object(O), robot(R), t > 0.
-% restaurant.al:131:3: impossible open(R, D) if is_open(D).
+% restaurant.al:133:3: impossible open(R, D) if is_open(D).
 alc_condition(is_open(D), t-1) :- occurs(open(R, D), t-1), holds(is_open(D), t-1), door(D), robot(R), t > 0.
-% restaurant.al:132:3: impossible open(R, D) if -has_location(R, D).
+% restaurant.al:134:3: impossible open(R, D) if -has_location(R, D).
 alc_condition(has_location(R, D), t-1) :- occurs(open(R, D), t-1), not holds(has_location(R, D), t-1), door(D), robot(R), t > 0.
-% restaurant.al:133:3: impossible ask_unlock(R, D) if -locked(D).
+% restaurant.al:135:3: impossible ask_unlock(R, D) if -locked(D).
 alc_condition(locked(D), t-1) :- occurs(ask_unlock(R, D), t-1), not holds(locked(D), t-1), door(D), robot(R), t > 0.
-% restaurant.al:134:3: impossible ask_unlock(R, D) if -has_location(R, D).
+% restaurant.al:136:3: impossible ask_unlock(R, D) if -has_location(R, D).
 alc_condition(has_location(R, D), t-1) :- occurs(ask_unlock(R, D), t-1), not holds(has_location(R, D), t-1), door(D), robot(R), t > 0.
-% restaurant.al:135:3: impossible search_person(R, A) if -has_location(R, A).
+% restaurant.al:137:3: impossible search_person(R, A) if -has_location(R, A).
 alc_condition(has_location(R, A), t-1) :- occurs(search_person(R, A), t-1), not holds(has_location(R, A), t-1), area(A), robot(R), t > 0.
-% restaurant.al:136:3: impossible seat_person(R, P, T) if -located(R, P).
+% restaurant.al:138:3: impossible seat_person(R, P, T) if -located(R, P).
 alc_condition(located(R, P), t-1) :- occurs(seat_person(R, P, T), t-1), not holds(located(R, P), t-1), person(P), robot(R), table(T), t > 0.
-% restaurant.al:137:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
+% restaurant.al:139:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
 alc_condition(has_location(R, L), t-1) :- occurs(seat_person(R, P, T), t-1), holds(has_location(R, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
 alc_condition(has_location(P, L), t-1) :- occurs(seat_person(R, P, T), t-1), not holds(has_location(P, L), t-1), holds(has_location(R, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
-% restaurant.al:138:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
+% restaurant.al:140:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
 alc_condition(has_location(P, L), t-1) :- occurs(seat_person(R, P, T), t-1), holds(has_location(P, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
 alc_condition(has_location(T, L), t-1) :- occurs(seat_person(R, P, T), t-1), holds(has_location(T, L), t-1), place(L), place(L), person(P), robot(R), table(T), t > 0.
 
@@ -471,29 +475,29 @@ step(t).
 holds(has_location(O, L), t) :- holds(has_location(R, L), t), holds(in_hand(R, O), t).
 % restaurant.al:115:3: has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2).
 holds(has_location(Th, L2), t) :- holds(has_location(Th, L1), t), belongs(L1, L2).
-% restaurant.al:121:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
+% restaurant.al:123:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
 holds(can_move(R, L2), t) :- holds(has_location(R, L1), t), connected(L1, L2), robot(R).
-% restaurant.al:149:3: has_color(O, white) if member(O, table).
+% restaurant.al:151:3: has_color(O, white) if member(O, table).
 holds(has_color(O, white), t) :- member(O, table).
-% restaurant.al:150:3: has_size(O, medium) if member(O, table).
+% restaurant.al:152:3: has_size(O, medium) if member(O, table).
 holds(has_size(O, medium), t) :- member(O, table).
-% restaurant.al:151:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
+% restaurant.al:153:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
 holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
-% restaurant.al:152:3: has_color(O, white) if member(O, chair).
+% restaurant.al:154:3: has_color(O, white) if member(O, chair).
 holds(has_color(O, white), t) :- member(O, chair).
-% restaurant.al:153:3: has_size(O, medium) if member(O, chair).
+% restaurant.al:155:3: has_size(O, medium) if member(O, chair).
 holds(has_size(O, medium), t) :- member(O, chair).
-% restaurant.al:154:3: has_wheels(O, 0) if member(O, chair).
+% restaurant.al:156:3: has_wheels(O, 0) if member(O, chair).
 holds(has_wheels(O, 0), t) :- member(O, chair).
-% restaurant.al:155:3: has_color(O, white) if member(O, dish).
+% restaurant.al:157:3: has_color(O, white) if member(O, dish).
 holds(has_color(O, white), t) :- member(O, dish).
-% restaurant.al:156:3: has_size(O, small) if member(O, dish).
+% restaurant.al:158:3: has_size(O, small) if member(O, dish).
 holds(has_size(O, small), t) :- member(O, dish).
-% restaurant.al:157:3: has_wheels(O, 0) if member(O, dish).
+% restaurant.al:159:3: has_wheels(O, 0) if member(O, dish).
 holds(has_wheels(O, 0), t) :- member(O, dish).
 
 % --- false: the negative literals the constraints above use
-% restaurant.al:151:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
+% restaurant.al:153:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
 -holds(has_location(O, kitchen), t) :- object(O), not holds(has_location(O, kitchen), t).
 
 % Compiled by alc 0.1.0 from return_dish.al (sha256 b8dfd42b3ad59b6c66cf7e3af3eb3cc7907ed669029313ad040e0142b86e2a41), a scenario of restaurant.al.
