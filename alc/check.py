@@ -176,8 +176,8 @@ class _Checker(Declarations):
         if not self._no_fluent_laws_in_scenario(item, role):
             return
         scope = _Scope()
-        for index, atom in enumerate(item.actions):
-            self._atom(atom, "action", scope, binding=index > 0)
+        for atom in item.actions:  # lowered as `:- occurs(a1, I), ..., body.`: every action binds
+            self._atom(atom, "action", scope, binding=True)
         self._body(item.body, scope)
         model.impossibles.append(self._finish(item, "impossible", scope))
 

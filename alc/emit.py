@@ -20,6 +20,7 @@ PARTS = [
     {"name": "base", "params": [], "externals": []},
     {"name": "step", "params": ["t"], "externals": []},
     {"name": "sequential", "params": ["t"], "externals": []},
+    {"name": "concurrent", "params": ["t"], "externals": []},
     {"name": "check", "params": ["t"], "externals": ["query(t)"]},
     {"name": "cardinality", "params": ["t"], "externals": []},
     {"name": "subset", "params": ["t"], "externals": []},

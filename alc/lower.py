@@ -14,7 +14,7 @@ from functools import lru_cache
 
 from alc import ast
 from alc.check import Checked, Guard, Model
-from alc.signature import STATIC, Predicate
+from alc.signature import DEFINED, STATIC, Predicate
 
 NOW = "t"
 BEFORE = "t-1"
@@ -59,6 +59,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
     sig = model.signature
     text = model.domain.text
     fluents = frozenset(p.name for p in sig.fluents())
+    defined = frozenset(p.name for p in sig.fluents() if p.kind == DEFINED)
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
         rules = []
@@ -92,18 +93,19 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
                                          _unique_rules(unique, number, fluents)))
             continue
         out.constraints.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), _conditions(node.body, NOW, fluents), checked.guards)))
+            _holds(node.head, NOW), _conditions(node.body, NOW, fluents, defined), checked.guards)))
     for checked in model.causal_laws:
         node = checked.node
-        body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents)
+        body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents, defined)
         out.causal_laws.append(_block(checked, text, _rule(
             _holds(node.head, NOW), body + [f"{NOW} > 0"], checked.guards)))
     for checked in model.impossibles:
+        # The textbook's -occurs(a1, I) :- occurs(a2, I), ..., body. as a constraint:
+        # the closed world for actions derives -occurs(a1, I) wherever a1 does not
+        # occur, so the answer sets are the same, and the solver has fewer rules.
         node = checked.node
-        first, *rest = node.actions
-        body = [f"occurs({term_text(a)}, {BEFORE})" for a in rest] + _conditions(node.body, BEFORE, fluents)
-        out.impossibles.append(_block(checked, text, _rule(
-            f"-occurs({term_text(first)}, {BEFORE})", body + [f"{NOW} > 0"], checked.guards)))
+        body = [f"occurs({term_text(a)}, {BEFORE})" for a in node.actions] + _conditions(node.body, BEFORE, fluents, defined)
+        out.impossibles.append(_block(checked, text, _rule("", body + [f"{NOW} > 0"], checked.guards)))
     return out
 
 
@@ -474,13 +476,18 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         target.append(Block(node.span, _quote(text, node.span), (rule,)))
 
 
-def _conditions(body, step: str | None, fluents: frozenset[str]) -> list[str]:
+def _conditions(body, step: str | None, fluents: frozenset[str],
+                defined: frozenset[str] = frozenset()) -> list[str]:
     """A fluent literal becomes holds/-holds at the step; statics and sorts stay
-    atoms; comparisons stay as they are."""
+    atoms; comparisons stay as they are. A negated defined fluent in ``defined``
+    becomes `not holds(...)`: its closed world makes the two equivalent, and the
+    solver need not reach -holds through that rule."""
     out = []
     for condition in body:
         if isinstance(condition, ast.Comparison):
             out.append(f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}")
+        elif step is not None and condition.negated and condition.atom.name in defined:
+            out.append(f"not holds({term_text(condition.atom)}, {step})")
         elif step is not None and condition.atom.name in fluents:
             out.append(_holds(condition, step))
         else:

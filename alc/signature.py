@@ -120,12 +120,17 @@ class Signature:
         """Every constant (or integer) of the sort, its subsorts' included."""
         return self._members.get(sort, ())
 
+    @cached_property
+    def _integer_sorts(self) -> frozenset[str]:
+        constant_sorts = {c.sort for c in self.constants.values()}
+        return frozenset(
+            name for name in self.sorts
+            if any(self.sorts[s].range is not None for s in self.descendants(name) if s in self.sorts)
+            and not (self.descendants(name) & constant_sorts))
+
     def is_integer_sort(self, sort: str) -> bool:
         """A sort whose members, if any, are all integers (a range or a union of ranges)."""
-        below = [self.sorts[s] for s in self.descendants(sort) if s in self.sorts]
-        has_range = any(s.range is not None for s in below)
-        has_symbols = any(c.sort in self.descendants(sort) for c in self.constants.values())
-        return has_range and not has_symbols
+        return sort in self._integer_sorts
 
     def compatible(self, sorts: frozenset[str]) -> bool:
         """Whether some value may belong to every one of these sorts."""

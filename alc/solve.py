@@ -36,9 +36,7 @@ class Mode:
 
     def parts(self, t: int) -> list[tuple[str, list]]:
         number = [clingo.Number(t)]
-        parts = [("step", number)]
-        if self.sequential:
-            parts.append(("sequential", number))
+        parts = [("step", number), ("sequential" if self.sequential else "concurrent", number)]
         if self.diagnosis == MINIMAL:
             parts.append(("diagnose", number))
         elif self.diagnosis == EVERY:

@@ -498,13 +498,16 @@ def test_no_guard_where_a_binding_atom_guarantees_the_sort():
     assert guards(constraint) == []
 
 
-def test_first_action_of_an_impossibility_does_not_bind():
+def test_every_action_of_an_impossibility_binds():
+    # Executability conditions are lowered as `:- occurs(a1, I), ..., body.`, so the
+    # occurs atoms guarantee the sorts of their arguments.
     text = laws("impossible move(R, L) if has_location(R, L).",
-                "impossible move(R, L), move(R, L2) if L != L2.")
+                "impossible move(R, L), move(R, L2) if L != L2.",
+                "impossible move(R, R2).")
     model, _ = check_text(text)
     last = text.count("\n")
-    assert guards(find(model, "impossibles", last - 1)) == [("robot", "R")]
-    assert guards(find(model, "impossibles", last)) == [("location", "L")]
+    for line in (last - 2, last - 1, last):
+        assert guards(find(model, "impossibles", line)) == []
 
 
 def test_integer_range_with_arithmetic_guards_the_compound_term():

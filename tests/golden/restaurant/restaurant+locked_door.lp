@@ -262,43 +262,43 @@ holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
 
 % --- executability conditions
 % restaurant.al:126:3: impossible move(R, L) if has_location(R, L).
--occurs(move(R, L), t-1) :- holds(has_location(R, L), t-1), t > 0, robot(R).
+:- occurs(move(R, L), t-1), holds(has_location(R, L), t-1), t > 0.
 % restaurant.al:127:3: impossible move(R, L) if -can_move(R, L).
--occurs(move(R, L), t-1) :- -holds(can_move(R, L), t-1), t > 0.
+:- occurs(move(R, L), t-1), not holds(can_move(R, L), t-1), t > 0.
 % restaurant.al:128:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
--occurs(move(R, L), t-1) :- holds(has_location(R, D), t-1), -holds(is_open(D), t-1), L != D, t > 0, robot(R), location(L).
+:- occurs(move(R, L), t-1), holds(has_location(R, D), t-1), -holds(is_open(D), t-1), L != D, t > 0.
 % restaurant.al:129:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
--occurs(pickup(R, O), t-1) :- holds(has_location(R, L), t-1), -holds(has_location(O, L), t-1), place(L), t > 0, robot(R), object(O).
+:- occurs(pickup(R, O), t-1), holds(has_location(R, L), t-1), -holds(has_location(O, L), t-1), place(L), t > 0.
 % restaurant.al:130:3: impossible pickup(R, O) if in_hand(R, O).
--occurs(pickup(R, O), t-1) :- holds(in_hand(R, O), t-1), t > 0.
+:- occurs(pickup(R, O), t-1), holds(in_hand(R, O), t-1), t > 0.
 % restaurant.al:131:3: impossible pickup(R, O) if in_hand(R, O2).
--occurs(pickup(R, O), t-1) :- holds(in_hand(R, O2), t-1), t > 0, object(O).
+:- occurs(pickup(R, O), t-1), holds(in_hand(R, O2), t-1), t > 0.
 % restaurant.al:132:3: impossible putdown(R, O) if -in_hand(R, O).
--occurs(putdown(R, O), t-1) :- -holds(in_hand(R, O), t-1), t > 0.
+:- occurs(putdown(R, O), t-1), -holds(in_hand(R, O), t-1), t > 0.
 % restaurant.al:133:3: impossible open(R, D) if is_open(D).
--occurs(open(R, D), t-1) :- holds(is_open(D), t-1), t > 0, robot(R).
+:- occurs(open(R, D), t-1), holds(is_open(D), t-1), t > 0.
 % restaurant.al:134:3: impossible open(R, D) if -has_location(R, D).
--occurs(open(R, D), t-1) :- -holds(has_location(R, D), t-1), t > 0, robot(R), door(D).
+:- occurs(open(R, D), t-1), -holds(has_location(R, D), t-1), t > 0.
 % restaurant.al:135:3: impossible ask_unlock(R, D) if -locked(D).
--occurs(ask_unlock(R, D), t-1) :- -holds(locked(D), t-1), t > 0, robot(R).
+:- occurs(ask_unlock(R, D), t-1), -holds(locked(D), t-1), t > 0.
 % restaurant.al:136:3: impossible ask_unlock(R, D) if -has_location(R, D).
--occurs(ask_unlock(R, D), t-1) :- -holds(has_location(R, D), t-1), t > 0, robot(R), door(D).
+:- occurs(ask_unlock(R, D), t-1), -holds(has_location(R, D), t-1), t > 0.
 % restaurant.al:137:3: impossible search_person(R, A) if -has_location(R, A).
--occurs(search_person(R, A), t-1) :- -holds(has_location(R, A), t-1), t > 0, robot(R), area(A).
+:- occurs(search_person(R, A), t-1), -holds(has_location(R, A), t-1), t > 0.
 % restaurant.al:138:3: impossible seat_person(R, P, T) if -located(R, P).
--occurs(seat_person(R, P, T), t-1) :- -holds(located(R, P), t-1), t > 0, table(T).
+:- occurs(seat_person(R, P, T), t-1), -holds(located(R, P), t-1), t > 0.
 % restaurant.al:139:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
--occurs(seat_person(R, P, T), t-1) :- holds(has_location(R, L), t-1), -holds(has_location(P, L), t-1), place(L), t > 0, robot(R), person(P), table(T).
+:- occurs(seat_person(R, P, T), t-1), holds(has_location(R, L), t-1), -holds(has_location(P, L), t-1), place(L), t > 0.
 % restaurant.al:140:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
--occurs(seat_person(R, P, T), t-1) :- holds(has_location(P, L), t-1), holds(has_location(T, L), t-1), place(L), t > 0, robot(R), person(P), table(T).
+:- occurs(seat_person(R, P, T), t-1), holds(has_location(P, L), t-1), holds(has_location(T, L), t-1), place(L), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
 :- obs(F, true, t), -holds(F, t).
 :- obs(F, false, t), holds(F, t).
 
-% --- planning: agent actions from the current step on, until the goal holds
-{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+% --- planning: agent actions from the current step on, until the goal holds,
+% chosen in sequential(t) (one at a time) or concurrent(t)
 alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
 % no gaps: a planned action follows an action at the step before it
 :- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
@@ -310,8 +310,12 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 -occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
 
 #program sequential(t).
-% one agent action at a time in planned steps (ground this part unless actions may run concurrently)
-:- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.
+% planning, one agent action at a time
+{ occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+
+#program concurrent(t).
+% planning, any set of agent actions at once
+{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one

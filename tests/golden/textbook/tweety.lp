@@ -70,8 +70,8 @@ occurs(A, t-1) :- hpd(A, t-1), t > 0.
 :- obs(F, true, t), -holds(F, t).
 :- obs(F, false, t), holds(F, t).
 
-% --- planning: agent actions from the current step on, until the goal holds
-{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+% --- planning: agent actions from the current step on, until the goal holds,
+% chosen in sequential(t) (one at a time) or concurrent(t)
 alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
 % no gaps: a planned action follows an action at the step before it
 :- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
@@ -83,8 +83,12 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 -occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
 
 #program sequential(t).
-% one agent action at a time in planned steps (ground this part unless actions may run concurrently)
-:- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.
+% planning, one agent action at a time
+{ occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+
+#program concurrent(t).
+% planning, any set of agent actions at once
+{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one

@@ -1,0 +1,231 @@
+"""Compile time of a large generated AL system description.
+
+    python -m bench.bench_compile            # 1,000 and 10,000 laws, median of 3
+    python -m bench.bench_compile --quick    # 100 and 300 laws, one run
+
+For each size, bench/gen.py writes a domain of that many laws to a temporary
+folder, and the benchmark times, in the same process, after building the Lark
+parser and one untimed compile:
+
+- the floor: reading the file and parsing it with alc's Lark parser (the LALR
+  parser of grammar/al.lark, built once beforehand), nothing else; and, below it,
+  Lark's parse without propagate_positions and Lark's lexer alone;
+- each stage alone: read, ``alc.parse.parse`` (Lark plus the transformation to the
+  AST), ``alc.check.check``, ``alc.lower.lower_domain``, ``alc.emit.render_domain``;
+- the total: ``alc.pipeline.compile_files`` on the file, end to end, and the same
+  with Python's garbage collector off.
+
+Wall and process CPU time are printed; each figure is the median of the runs. The
+target is a total under 2 s for 10,000 laws; the ratios printed are total / target
+and total / floor.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import statistics
+import sys
+import tempfile
+import time
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import lark
+from lark import Lark
+
+from alc.check import check
+from alc.diagnostics import Diagnostics
+from alc.emit import render_domain
+from alc.lower import lower_domain
+from alc.parse import parse, parser
+from alc.pipeline import compile_files
+
+from bench.common import provenance
+from bench.gen import domain
+
+TARGET_SECONDS = 2.0
+TARGET_LAWS = 10_000
+STAGES = ("read", "parse", "check", "lower", "render")
+
+
+def _timed(function, *args):
+    """The value, the wall time and the process CPU time of one call."""
+    gc.collect()
+    started, cpu = time.perf_counter(), time.process_time()
+    value = function(*args)
+    return value, time.perf_counter() - started, time.process_time() - cpu
+
+
+def _read(path: Path) -> str:
+    return path.read_text(encoding="utf-8")
+
+
+def floor_once(path: Path) -> tuple[float, float]:
+    """Read the file and Lark-parse it: the least any compile must do (wall, cpu)."""
+    gc.collect()
+    started, cpu = time.perf_counter(), time.process_time()
+    parser().parse(_read(path), start="start")
+    return time.perf_counter() - started, time.process_time() - cpu
+
+
+@lru_cache(maxsize=1)
+def _bare_parser() -> Lark:
+    """alc's grammar in Lark's LALR parser without propagate_positions."""
+    grammar = resources.files("alc.grammar").joinpath("al.lark").read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr", lexer="contextual", maybe_placeholders=True)
+
+
+def below_floor_once(path: Path) -> tuple[float, float]:
+    """Two figures under the floor: Lark's lexer alone (the token stream), and
+    Lark's parse without the positions alc asks for."""
+    gc.collect()
+    started = time.perf_counter()
+    for _ in _bare_parser().lex(_read(path)):
+        pass
+    lex = time.perf_counter() - started
+    gc.collect()
+    started = time.perf_counter()
+    _bare_parser().parse(_read(path))
+    return lex, time.perf_counter() - started
+
+
+def stages_once(path: Path, n_laws: int) -> dict[str, float]:
+    diagnostics = Diagnostics()
+    seconds = {}
+    text, seconds["read"], seconds["read_cpu"] = _timed(_read, path)
+    document, seconds["parse"], seconds["parse_cpu"] = _timed(parse, text, str(path), diagnostics)
+    model, seconds["check"], seconds["check_cpu"] = _timed(check, document, None, diagnostics)
+    lowered, seconds["lower"], seconds["lower_cpu"] = _timed(lower_domain, model)
+    program, seconds["render"], seconds["render_cpu"] = _timed(render_domain, model, lowered)
+    if diagnostics.has_errors:
+        raise SystemExit(f"the generated domain has errors: {diagnostics.sorted()[:3]}")
+    laws = len(model.statics) + len(model.constraints) + len(model.causal_laws) + len(model.impossibles)
+    if laws != n_laws:
+        raise SystemExit(f"the generated domain has {laws} laws, not {n_laws}")
+    seconds["_lines"] = program.text.count("\n")
+    return seconds
+
+
+def total_once(path: Path) -> tuple[float, float]:
+    """compile_files end to end (wall, cpu)."""
+    gc.collect()
+    started, cpu = time.perf_counter(), time.process_time()
+    compile_files(path)
+    return time.perf_counter() - started, time.process_time() - cpu
+
+
+def total_without_gc_once(path: Path) -> tuple[float, float]:
+    """compile_files with Python's cyclic garbage collector switched off (wall, cpu)."""
+    gc.collect()
+    gc.disable()
+    try:
+        started, cpu = time.perf_counter(), time.process_time()
+        compile_files(path)
+        return time.perf_counter() - started, time.process_time() - cpu
+    finally:
+        gc.enable()
+
+
+def warm_up(folder: Path) -> None:
+    """Build the Lark parser and load the templates once, outside every timing,
+    and print what that costs (a one-time cost of each process)."""
+    _, build, _ = _timed(parser)
+    _bare_parser()
+    path = folder / "warmup.al"
+    path.write_text(domain(10), encoding="utf-8")
+    _, first, _ = _timed(compile_files, path)
+    _, second, _ = _timed(compile_files, path)
+    print(f"one-time: Lark parser build {build:.3f} s; first compile of 10 laws {first:.3f} s, "
+          f"second {second:.3f} s (template loading and other first-call costs: {first - second:.3f} s)")
+
+
+def run(sizes: list[int], repeat: int) -> list[dict]:
+    results = []
+    with tempfile.TemporaryDirectory(prefix="alc-bench-") as folder:
+        warm_up(Path(folder))
+        for n_laws in sizes:
+            path = Path(folder) / f"generated{n_laws}.al"
+            path.write_text(domain(n_laws), encoding="utf-8")
+            floors, stage_runs, totals, below, no_gc = [], [], [], [], []
+            for _ in range(repeat):
+                floors.append(floor_once(path))
+                below.append(below_floor_once(path))
+                stage_runs.append(stages_once(path, n_laws))
+                totals.append(total_once(path))
+                no_gc.append(total_without_gc_once(path))
+            row = {
+                "laws": n_laws,
+                "bytes": path.stat().st_size,
+                "asp_lines": stage_runs[0]["_lines"],
+                "floor": statistics.median(f[0] for f in floors),
+                "floor_cpu": statistics.median(f[1] for f in floors),
+                "total": statistics.median(t[0] for t in totals),
+                "total_cpu": statistics.median(t[1] for t in totals),
+                "total_no_gc": statistics.median(n[0] for n in no_gc),
+                "total_no_gc_cpu": statistics.median(n[1] for n in no_gc),
+                "lex": statistics.median(b[0] for b in below),
+                "parse_no_positions": statistics.median(b[1] for b in below),
+                "runs": repeat,
+            }
+            for stage in STAGES:
+                row[stage] = statistics.median(r[stage] for r in stage_runs)
+                row[stage + "_cpu"] = statistics.median(r[stage + "_cpu"] for r in stage_runs)
+            row["stages_sum"] = sum(row[s] for s in STAGES)
+            row["stages_sum_cpu"] = sum(row[s + "_cpu"] for s in STAGES)
+            results.append(row)
+            report(row)
+    return results
+
+
+def report(row: dict) -> None:
+    print(f"laws={row['laws']}  source={row['bytes']} bytes  output={row['asp_lines']} ASP lines"
+          f"  (median of {row['runs']})")
+    for stage in STAGES:
+        print(f"  {stage:<8} {row[stage]:9.3f} s   (cpu {row[stage + '_cpu']:.3f} s)")
+    print(f"  {'sum':<8} {row['stages_sum']:9.3f} s   (cpu {row['stages_sum_cpu']:.3f} s; the stages timed one by one)")
+    print(f"  total    {row['total']:9.3f} s   (compile_files, end to end; cpu {row['total_cpu']:.3f} s)")
+    print(f"  floor    {row['floor']:9.3f} s   (read + Lark parse only; cpu {row['floor_cpu']:.3f} s)")
+    print(f"  total/floor = {row['total'] / row['floor']:.2f}x wall, {row['total_cpu'] / row['floor_cpu']:.2f}x cpu")
+    print(f"  for comparison: total with the garbage collector off {row['total_no_gc']:.3f} s"
+          f" (cpu {row['total_no_gc_cpu']:.3f} s);"
+          f" Lark parse without propagate_positions {row['parse_no_positions']:.3f} s;"
+          f" Lark lexer alone {row['lex']:.3f} s")
+    if row["laws"] == TARGET_LAWS:
+        verdict = "met" if row["total"] < TARGET_SECONDS else "NOT met"
+        print(f"  total/target = {row['total'] / TARGET_SECONDS:.2f}x wall, {row['total_cpu'] / TARGET_SECONDS:.2f}x cpu"
+              f"  (target: under {TARGET_SECONDS:g} s for {TARGET_LAWS} laws): {verdict}")
+    else:
+        print(f"  (the target, under {TARGET_SECONDS:g} s, is for {TARGET_LAWS} laws)")
+    sys.stdout.flush()
+
+
+def scaling(results: list[dict]) -> None:
+    if len(results) < 2:
+        return
+    small, large = results[0], results[-1]
+    factor = large["laws"] / small["laws"]
+    print(f"scaling {small['laws']} -> {large['laws']} laws ({factor:g}x the laws):")
+    for key in (*STAGES, "total", "floor"):
+        if small[key] > 0 and small[key + "_cpu"] > 0:
+            print(f"  {key:<8} {large[key] / small[key]:8.1f}x wall, {large[key + '_cpu'] / small[key + '_cpu']:.1f}x cpu")
+
+
+def main(argv: list[str] | None = None) -> int:
+    options = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    options.add_argument("--quick", action="store_true", help="a tiny run: 100 and 300 laws, once")
+    options.add_argument("--sizes", type=int, nargs="+", help="law counts (default 1000 10000)")
+    options.add_argument("--repeat", type=int, help="runs per size; the median is reported (default 3)")
+    args = options.parse_args(argv)
+    sizes = args.sizes or ([100, 300] if args.quick else [1_000, TARGET_LAWS])
+    repeat = args.repeat or (1 if args.quick else 3)
+    print(f"bench_compile: {provenance(lark)}")
+    print(f"sizes {sizes}, {repeat} run(s) each")
+    results = run(sizes, repeat)
+    scaling(results)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,65 @@
+"""The benchmarks run: each with --quick, in a subprocess, exits 0 and prints its
+figures. (They are benchmarks, not timed tests: nothing here checks a target.)"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+NUMBER = r"\d+\.\d+"
+
+
+def run_quick(module: str) -> str:
+    result = subprocess.run([sys.executable, "-m", module, "--quick"], capture_output=True, text=True,
+                            timeout=60, cwd=ROOT)
+    assert result.returncode == 0, f"{module} --quick failed:\n{result.stdout}\n{result.stderr}"
+    return result.stdout
+
+
+def test_bench_compile_quick():
+    out = run_quick("bench.bench_compile")
+    for laws in (100, 300):
+        assert f"laws={laws} " in out
+    for stage in ("read", "parse", "check", "lower", "render", "total", "floor"):
+        assert re.search(rf"^\s+{stage}\s+{NUMBER} s", out, re.M), f"no {stage} figure:\n{out}"
+    assert re.search(rf"total/floor = {NUMBER}x", out)
+    assert "scaling 100 -> 300 laws" in out
+
+
+def test_bench_plan_quick():
+    out = run_quick("bench.bench_plan")
+    for name in ("restaurant/return_dish", "blocks/tower5_reverse"):
+        assert re.search(rf"^{re.escape(name)}: plan length \d+ on every side", out, re.M), out
+    for label in ("alc plan()", "alc program, same loop", "hand-written"):
+        assert re.search(rf"^\s+{re.escape(label)}\s+{NUMBER}\s+{NUMBER}", out, re.M), f"no {label}:\n{out}"
+    assert len(re.findall(rf"ratio alc/hand = {NUMBER}x wall, {NUMBER}x cpu", out)) == 2
+    assert "worst ratio alc/hand" in out
+
+
+@pytest.mark.parametrize("n_laws", [7, 120])
+def test_generated_domain_has_the_laws_asked_for(n_laws, tmp_path):
+    from alc.pipeline import compile_files
+    from bench.gen import count_laws, domain
+
+    text = domain(n_laws)
+    assert count_laws(text) == n_laws
+    assert domain(n_laws) == text  # the same text for the same arguments
+    path = tmp_path / "generated.al"
+    path.write_text(text, encoding="utf-8")
+    model = compile_files(path).model  # raises CompileFailed on any error
+    laws = len(model.statics) + len(model.constraints) + len(model.causal_laws) + len(model.impossibles)
+    assert laws == n_laws
+
+
+def test_hand_written_blocks_facts_follow_the_scenario():
+    from bench.bench_plan import scenario_facts
+
+    facts = scenario_facts(ROOT / "domains" / "blocks" / "tower5_reverse.al")
+    assert "block(b1)." in facts and "block(b5)." in facts
+    assert "init(on(b1,b2))." in facts and "init(on(b5,tab))." in facts
+    assert "goal(on(b1,tab))." in facts and "goal(on(b5,b4))." in facts
