@@ -15,9 +15,13 @@ RESTAURANT = DOMAINS / "restaurant" / "restaurant.al"
 RESTAURANT_SCENARIOS = sorted(p for p in (DOMAINS / "restaurant").glob("*.al") if p != RESTAURANT)
 BLOCKS = DOMAINS / "blocks" / "blocks.al"
 BLOCKS_INSTANCES = sorted(p for p in (DOMAINS / "blocks").glob("*.al") if p != BLOCKS)
+TEXTBOOK = DOMAINS / "textbook"
+TEXTBOOK_PAIRS = [(TEXTBOOK / "tweety.al", TEXTBOOK / "empty.al"),
+                  (TEXTBOOK / "circuit.al", TEXTBOOK / "dark_bulb.al"),
+                  (TEXTBOOK / "choices.al", TEXTBOOK / "empty.al")]
 # Every shipped (domain, scenario) pair; scenario None is the domain on its own.
 SHIPPED = ([(RESTAURANT, None)] + [(RESTAURANT, s) for s in RESTAURANT_SCENARIOS]
-           + [(BLOCKS, None)] + [(BLOCKS, s) for s in BLOCKS_INSTANCES])
+           + [(BLOCKS, None)] + [(BLOCKS, s) for s in BLOCKS_INSTANCES] + TEXTBOOK_PAIRS)
 
 DOMAIN_PATH = "domain.al"
 SCENARIO_PATH = "scenario.al"

@@ -390,3 +390,9 @@ def test_clingo_accepts_the_emitted_program(domain, scenario):
     if scenario is not None:
         # the history alone (no query assigned) is consistent
         assert control.solve().satisfiable
+
+
+def test_every_file_under_domains_is_exercised():
+    shipped = {d for d, _ in SHIPPED} | {s for _, s in SHIPPED if s is not None}
+    on_disk = set((RESTAURANT.parent.parent).glob("*/*.al"))
+    assert on_disk == shipped, f"not in tests/helpers.py SHIPPED: {sorted(on_disk - shipped)}"
