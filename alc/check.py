@@ -61,6 +61,11 @@ class Model:
     def has_scenario(self) -> bool:
         return len(self.documents) > 1
 
+    @property
+    def restoring(self) -> bool:
+        """Whether the program has CR rules or defaults, and so is optimised."""
+        return bool(self.defaults or self.cr_rules)
+
     def current_step(self) -> int:
         """The step the history has reached: after its last happening, or at its
         last observation, whichever is later."""

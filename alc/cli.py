@@ -17,7 +17,6 @@ import typer
 
 from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
 from alc.pipeline import Compiled, compile_files
-from alc.signature import AGENT
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Compile AL system descriptions to clingo ASP, plan, and explain.")
@@ -122,22 +121,15 @@ def plan_command(
 ) -> None:
     """Find a shortest plan from the scenario's current step to its goal, after
     explaining the history if it needs it."""
-    from alc.explain import restoring
-    from alc.solve import MINIMAL, Mode, plan
+    from alc.explain import plan_scenario
 
     compiled = _compile(domain, scenario, format)
     if not compiled.model.goals:
         diagnostics = Diagnostics()
         diagnostics.report("no-goal", None, f"{scenario} has no `goal` section: there is nothing to plan for")
         _fail(diagnostics, compiled.sources, format)
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
-    start = compiled.lowered_scenario.current_step
-    mode = Mode(not concurrent, semantics.value, None, restoring(compiled))
     with _clingo_errors(compiled, format):
-        result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
-        if result.status == "inconsistent":
-            mode = Mode(not concurrent, semantics.value, MINIMAL, mode.restoring)
-            result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
+        result = plan_scenario(compiled, max_steps, all_plans, not concurrent, semantics.value)
     if result.status == "inconsistent":
         _unexplainable(compiled, scenario, semantics, format)
     if format is Format.json:

@@ -19,14 +19,11 @@ import clingo
 from alc import ast
 from alc.lower import instance_variables, term_text
 from alc.pipeline import Compiled
-from alc.solve import CARDINALITY, EVERY, MINIMAL, Mode, Session, Timing
+from alc.signature import AGENT
+from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, Mode, PlanResult, Session,
+                       Timing, plan)
 
-PROJECTION = (
-    "#project alc_appl(X) : alc_appl(X).\n"
-    "#program step(t).\n"
-    "#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
-    "#project alc_appl(X) : alc_appl(X), t = 0.\n"
-)
+PROJECTION = PROJECT_APPLICATIONS + "#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
 
 
 @dataclass(frozen=True)
@@ -68,14 +65,25 @@ class ExplainResult:
         }
 
 
-def restoring(compiled: Compiled) -> bool:
-    return bool(compiled.model.defaults or compiled.model.cr_rules)
+def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
+                  sequential: bool = True, semantics: str = CARDINALITY) -> PlanResult:
+    """Shortest plans from the scenario's current step, as `alc plan` finds them:
+    with the history as recorded, or, if it is inconsistent, explained by a minimal
+    set of exogenous actions. Status "inconsistent" if even that fails."""
+    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
+    start = compiled.lowered_scenario.current_step
+    mode = Mode(sequential, semantics, None, compiled.model.restoring)
+    result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
+    if result.status == "inconsistent":
+        mode = Mode(sequential, semantics, MINIMAL, mode.restoring)
+        result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
+    return result
 
 
 def history_mode(compiled: Compiled, semantics: str = CARDINALITY, sequential: bool = True) -> Mode:
     """The mode in which the history holds: as recorded if it is consistent, else
     explained by a minimal set of exogenous actions."""
-    plain = Mode(sequential, semantics, None, restoring(compiled))
+    plain = Mode(sequential, semantics, None, compiled.model.restoring)
     now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
     session = Session(compiled.programs(), plain)
     session.grow(now)
@@ -89,7 +97,7 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
     result = ExplainResult("consistent", EVERY if every else MINIMAL, now)
     timing = result.timing
     for diagnosis in (None, EVERY if every else MINIMAL):
-        mode = Mode(True, semantics, diagnosis, restoring(compiled))
+        mode = Mode(True, semantics, diagnosis, compiled.model.restoring)
         session = Session(compiled.programs(), mode, every_model=True, extra=PROJECTION, project=True)
         session.grow(now)
         models = session.models()

@@ -171,22 +171,36 @@ def relax_block(block: Block, key: str) -> Block:
     return Block(block.span, block.source, tuple(rules))
 
 
-def relax_domain(lowered: Lowered) -> tuple[Lowered, dict[str, ast.Span]]:
-    """The laws made droppable: state constraints, causal laws, executability
-    conditions and `false if` constraints. Returns the new rules and the span of
-    each key."""
+LAWS = ("constraints", "causal_laws", "impossibles", "denials")
+
+
+def relax_laws(lowered: Lowered, parts: tuple[str, ...], spans: dict[str, ast.Span]) -> Lowered:
+    """The blocks of the given parts of ``lowered`` made droppable, each under a key
+    `law(K)` recorded with its span in ``spans`` (shared across calls, so that a
+    domain and its scenario number their laws apart). Generated blocks, with no
+    span, stay as they are."""
     from dataclasses import replace
 
-    spans: dict[str, ast.Span] = {}
     changed = {}
-    for name in ("constraints", "causal_laws", "impossibles", "denials"):
+    for name in parts:
         blocks = []
         for block in getattr(lowered, name):
+            if block.span is None:
+                blocks.append(block)
+                continue
             key = f"law({len(spans)})"
             spans[key] = block.span
             blocks.append(relax_block(block, key))
         changed[name] = blocks
-    return replace(lowered, **changed), spans
+    return replace(lowered, **changed)
+
+
+def relax_domain(lowered: Lowered) -> tuple[Lowered, dict[str, ast.Span]]:
+    """The laws made droppable: state constraints, causal laws, executability
+    conditions and `false if` constraints. Returns the new rules and the span of
+    each key."""
+    spans: dict[str, ast.Span] = {}
+    return relax_laws(lowered, LAWS, spans), spans
 
 
 @dataclass(frozen=True, slots=True)

@@ -120,10 +120,15 @@ def _compile_files(domain_path: str | Path, scenario_path: str | Path | None = N
             sources[str(calibration_path)] = text
         if diagnostics.has_errors:
             raise CompileFailed(diagnostics, sources)
+    return build(model, sources, calibration)
+
+
+def build(model: Model, sources: dict[str, str], calibration: Calibration | None = None) -> Compiled:
+    """The last stages, lower and render, of a checked model (a scenario's too)."""
     lowered = lower_domain(model)
     program = render_domain(model, lowered, lower_relevance(model, lowered))
     lowered_scenario = scenario_program = None
-    if scenario is not None:
+    if model.has_scenario:
         lowered_scenario = lower_scenario(model)
         scenario_program = render_scenario(model, lowered_scenario)
     return Compiled(model, program, scenario_program, lowered, lowered_scenario, sources, calibration)

@@ -241,8 +241,7 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     start = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
     horizon = max([start] + [s.step + 1 for s in steps])
     model = compiled.model
-    restoring = bool(getattr(model, "defaults", None) or getattr(model, "cr_rules", None))
-    session = Session(compiled.programs(), Mode(restoring=restoring), every_model=True,
+    session = Session(compiled.programs(), Mode(restoring=model.restoring), every_model=True,
                       extra=only_these_actions([(a, s.step) for s in steps for a in s.actions]))
     # Brave consequences, not every answer set: unknown initial fluents multiply those.
     session.control.configuration.solve.enum_mode = "brave"

@@ -15,6 +15,13 @@ from dataclasses import dataclass, field
 import clingo
 
 MESSAGE_LIMIT = 20
+# Projection onto the applications of CR rules (in base, and at step 0 for the
+# initial state): answer sets that differ elsewhere count once.
+PROJECT_APPLICATIONS = (
+    "#project alc_appl(X) : alc_appl(X).\n"
+    "#program step(t).\n"
+    "#project alc_appl(X) : alc_appl(X), t = 0.\n"
+)
 CARDINALITY, SUBSET = "cardinality", "subset"
 MINIMAL, EVERY = "minimal", "all"
 
@@ -99,6 +106,7 @@ class Session:
     def __init__(self, programs: list[str], mode: Mode = Mode(), every_model: bool = False,
                  extra: str = "", project: bool = False):
         self.messages = ClingoMessages()
+        self.programs = programs
         self.mode = mode
         self.control = clingo.Control(mode.arguments(every_model, project), logger=self.messages,
                                       message_limit=MESSAGE_LIMIT)
@@ -131,16 +139,15 @@ class Session:
         self.horizon = horizon
         self._ground(parts)
 
-    def models(self, query: int | None = None) -> list[list[clingo.Symbol]]:
-        """The atoms of every model found (only proven-optimal ones when optimising)."""
-        found: list[list[clingo.Symbol]] = []
-        optimising = self.mode.optimises
+    def _solve(self, keep, query: int | None = None) -> list:
+        """``keep(model)`` of every model found (only proven-optimal ones while
+        optimising), copied out inside the callback; timed."""
+        found = []
+        optimising = self.mode.optimises and self.control.configuration.solve.opt_mode != "ignore"
 
         def on_model(model: clingo.Model) -> None:
             if not optimising or model.optimality_proven:
-                found.append(list(model.symbols(atoms=True)))
-
-        optimising = optimising and self.control.configuration.solve.opt_mode != "ignore"
+                found.append(keep(model))
 
         if query is not None:
             self.control.assign_external(_query(query), True)
@@ -153,38 +160,32 @@ class Session:
                 self.control.release_external(_query(query))
         return found
 
+    def models(self, query: int | None = None) -> list[list[clingo.Symbol]]:
+        """The atoms of every model found (only proven-optimal ones when optimising)."""
+        return self._solve(lambda model: list(model.symbols(atoms=True)), query)
 
-    def settle(self, programs: list[str]) -> bool:
+    def settle(self) -> bool:
         """Solve the history grown so far on its own and fix its explanations for
         what follows: a plan may not explain the history differently to reach its
         goal. False if the history has no answer set."""
         if self.mode.semantics == SUBSET and (self.mode.restoring or self.mode.diagnosis == MINIMAL):
-            return self._settle_subset(programs)
-        first = []
-        optimising = self.mode.optimises
-
-        def on_model(model: clingo.Model) -> None:
-            if not optimising or model.optimality_proven:
-                first.append(list(model.cost))
-
+            return self._settle_subset()
         self.control.configuration.solve.models = "1"
-        started = time.perf_counter()
-        self.control.solve(on_model=on_model)
-        self.timing.solve_seconds += time.perf_counter() - started
+        first = self._solve(lambda model: list(model.cost))
         self.control.configuration.solve.models = self._models
         if not first:
             return False
-        if optimising:
+        if self.mode.optimises:
             bound = first[0][0] if first[0] else 0
             self._add_and_ground("alc_settled", f":- #sum {{ 1,X : alc_appl(X) }} > {bound}.\n")
             self.control.configuration.solve.opt_mode = "ignore"
         return True
 
-    def _settle_subset(self, programs: list[str]) -> bool:
+    def _settle_subset(self) -> bool:
         """Subset-minimal explanations: the plan keeps to one of them."""
-        probe = Session(programs, self.mode, every_model=True, project=True,
-                        extra="#project alc_appl(X) : alc_appl(X).\n"
-                              "#program step(t).\n#project alc_appl(X) : alc_appl(X), t >= 0.\n")
+        probe = Session(self.programs, self.mode, every_model=True, project=True,
+                        extra=PROJECT_APPLICATIONS
+                        + "#project alc_appl(X) : alc_appl(X), t > 0.\n")
         probe.grow(self.horizon)
         sets = {frozenset(str(a) for a in atoms if a.name == "alc_appl") for atoms in probe.models()}
         self.timing.ground_seconds += probe.timing.ground_seconds
@@ -256,7 +257,7 @@ def plan(programs: list[str], start: int, agent_actions: frozenset[str], max_ste
                       project=all_plans)
     result = PlanResult("no-plan", start, max_steps)
     session.grow(start)
-    if not session.settle(programs):
+    if not session.settle():
         result.status = "inconsistent"
         result.timing = session.timing
         return result

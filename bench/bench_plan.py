@@ -306,11 +306,10 @@ def _mode(compiled):
     """The solving mode `alc plan` uses (sequential, default CR semantics), where
     alc.solve has modes; None for the older plan() without them."""
     try:
-        from alc.explain import restoring
         from alc.solve import Mode
     except ImportError:
         return None
-    return Mode(sequential=True, restoring=restoring(compiled))
+    return Mode(sequential=True, restoring=compiled.model.restoring)
 
 
 def alc_parts(compiled) -> tuple[str, ...]:

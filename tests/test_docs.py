@@ -223,20 +223,11 @@ def _mode(block: Block) -> tuple[bool, str]:
 
 def _plan(compiled, block: Block, all_plans: bool):
     """As `alc plan` does: the history as it is, else explained minimally."""
-    from alc.explain import restoring
-    from alc.signature import AGENT
-    from alc.solve import MINIMAL, Mode, plan
+    from alc.explain import plan_scenario
 
     concurrent, semantics = _mode(block)
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
-    start = compiled.lowered_scenario.current_step
     max_steps = int(block.info.get("max-steps", 20))
-    mode = Mode(not concurrent, semantics, None, restoring(compiled))
-    result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
-    if result.status == "inconsistent":
-        mode = Mode(not concurrent, semantics, MINIMAL, mode.restoring)
-        result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
-    return result
+    return plan_scenario(compiled, max_steps, all_plans, not concurrent, semantics)
 
 
 def _run_checks(block: Block, compiled) -> None:

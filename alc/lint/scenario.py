@@ -15,23 +15,17 @@ from __future__ import annotations
 from alc import ast
 from alc.check import Model
 from alc.diagnostics import Diagnostics
-from alc.emit import render_domain, render_scenario
-from alc.explain import history_mode, restoring
-from alc.lower import lower_domain, lower_scenario
-from alc.pipeline import Compiled
+from alc.explain import history_mode, plan_scenario
+from alc.pipeline import Compiled, build
 from alc.relax import GOAL, LAW, RECORD, smallest_relaxation
-from alc.signature import AGENT
-from alc.solve import CARDINALITY, MINIMAL, Mode, Session, plan
+from alc.solve import Session
 
 from alc.lint.usage import changeable
 
 
 def compiled_of(model: Model) -> Compiled:
     """The compiled programs of a checked domain and scenario (from texts in memory)."""
-    lowered = lower_domain(model)
-    lowered_scenario = lower_scenario(model)
-    return Compiled(model, render_domain(model, lowered), render_scenario(model, lowered_scenario),
-                    lowered, lowered_scenario, {d.path: d.text for d in model.documents})
+    return build(model, {d.path: d.text for d in model.documents})
 
 
 def check_goals(model: Model, diagnostics: Diagnostics) -> None:
@@ -54,12 +48,7 @@ def check_outcome(model: Model, max_steps: int, diagnostics: Diagnostics) -> Non
     name = model.documents[-1].path.replace("\\", "/").rsplit("/", 1)[-1]
     start = compiled.lowered_scenario.current_step
     if model.goals:
-        agents = frozenset(p.name for p in model.signature.actions() if p.kind == AGENT)
-        mode = Mode(True, CARDINALITY, None, restoring(compiled))
-        result = plan(compiled.programs(), start, agents, max_steps, mode=mode)
-        if result.status == "inconsistent":
-            mode = Mode(True, CARDINALITY, MINIMAL, mode.restoring)
-            result = plan(compiled.programs(), start, agents, max_steps, mode=mode)
+        result = plan_scenario(compiled, max_steps)
         if result.status == "found":
             return
         if result.status == "no-plan":

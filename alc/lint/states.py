@@ -28,7 +28,7 @@ scenarios (blocks) is judged by them, and not at all if it has none.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import clingo
 
@@ -36,7 +36,7 @@ from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
-from alc.lower import Block, instance_variables, lower_domain, lower_scenario, relax_block, term_text
+from alc.lower import instance_variables, lower_domain, lower_scenario, relax_laws, term_text
 from alc.signature import BASIC, EXOGENOUS
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
@@ -288,26 +288,11 @@ def probe(context: Context, conflicts: list[Conflict]) -> Probe:
 def _culprits(model: Model) -> list[ast.Span]:
     """The fewest laws (state constraints, `false if`, statics, defaults) whose
     removal lets some state satisfy the rest."""
-    lowered = lower_domain(model)
     spans: dict[str, ast.Span] = {}
-
-    def relax(blocks: list[Block]) -> list[Block]:
-        out = []
-        for block in blocks:
-            if block.span is None:
-                out.append(block)
-                continue
-            key = f"law({len(spans)})"
-            spans[key] = block.span
-            out.append(relax_block(block, key))
-        return out
-
-    relaxed = replace(lowered, **{name: relax(getattr(lowered, name)) for name in RELAXED})
+    relaxed = relax_laws(lower_domain(model), RELAXED, spans)
     if model.has_scenario:
-        scenario = lower_scenario(model)
-        relaxed_scenario = replace(scenario, statics=relax(scenario.statics),
-                                   restore_static=relax(scenario.restore_static),
-                                   restore_initial=relax(scenario.restore_initial))
+        relaxed_scenario = relax_laws(lower_scenario(model), ("statics", "restore_static", "restore_initial"),
+                                      spans)
         text = _relaxed_program(model, relaxed, relaxed_scenario)
     else:
         text = render_domain(model, relaxed).text
