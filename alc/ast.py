@@ -50,6 +50,12 @@ class Span:
         return f"{self.path}:{self.line}:{self.column}"
 
 
+def file_name(path: str) -> str:
+    """The last component of a source path, with either separator: what compiled
+    programs, manifests and messages name a file by, wherever it was read from."""
+    return path.replace("\\", "/").rsplit("/", 1)[-1]
+
+
 @dataclass(frozen=True, slots=True)
 class Ident:
     span: Span

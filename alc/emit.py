@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import jinja2
 
 from alc import __version__
+from alc.ast import file_name
 from alc.check import Model
 from alc.lower import Lowered
 from alc.schema import manifest_fields
@@ -45,7 +46,7 @@ def _environment() -> jinja2.Environment:
 
 
 _ENV = _environment()
-_ENV.filters["basename"] = lambda path: path.replace("\\", "/").rsplit("/", 1)[-1]
+_ENV.filters["basename"] = file_name
 
 
 @dataclass(frozen=True)
@@ -65,7 +66,7 @@ def render_domain(model: Model, lowered: Lowered, relevance=None) -> Program:
     parts ``relevance(t)`` and ``state(t)``, which the planner never grounds."""
     document = model.domain
     text = _ENV.get_template("domain.lp.j2").render(
-        version=__version__, source=_name(document.path), sha256=sha256(document.text),
+        version=__version__, source=file_name(document.path), sha256=sha256(document.text),
         **_parts(lowered))
     if relevance is not None:
         text += _ENV.get_template("relevance.lp.j2").render(rules=relevance)
@@ -75,8 +76,8 @@ def render_domain(model: Model, lowered: Lowered, relevance=None) -> Program:
 def render_scenario(model: Model, lowered: Lowered) -> Program:
     document = model.documents[-1]
     text = _ENV.get_template("scenario.lp.j2").render(
-        version=__version__, source=_name(document.path), sha256=sha256(document.text),
-        domain=_name(model.domain.path), current_step=lowered.current_step, **_parts(lowered))
+        version=__version__, source=file_name(document.path), sha256=sha256(document.text),
+        domain=file_name(model.domain.path), current_step=lowered.current_step, **_parts(lowered))
     return Program(text, source_map(text, model))
 
 
@@ -87,19 +88,15 @@ def _parts(lowered: Lowered) -> dict:
         "denials", "minimize", "heuristics")}
 
 
-def _name(path: str) -> str:
-    return path.replace("\\", "/").rsplit("/", 1)[-1]
-
-
 def source_map(text: str, model: Model) -> list[dict]:
     """For each run of rules under an origin comment, the AL span it came from."""
     spans = {}
     for document in model.documents:
         for item in document.items:
-            spans[(_name(item.span.path), item.span.line, item.span.column)] = item.span
+            spans[(file_name(item.span.path), item.span.line, item.span.column)] = item.span
         for name in ("sorts", "constants", "predicates"):
             for entry in getattr(model.signature, name).values():
-                spans.setdefault((_name(entry.span.path), entry.span.line, entry.span.column), entry.span)
+                spans.setdefault((file_name(entry.span.path), entry.span.line, entry.span.column), entry.span)
     entries: list[dict] = []
     current = None
     for number, line in enumerate(text.splitlines(), start=1):
@@ -121,7 +118,7 @@ def source_map(text: str, model: Model) -> list[dict]:
 
 
 def _span_json(span) -> dict:
-    return {"path": _name(span.path), "line": span.line, "column": span.column,
+    return {"path": file_name(span.path), "line": span.line, "column": span.column,
             "end_line": span.end_line, "end_column": span.end_column}
 
 
@@ -149,7 +146,7 @@ def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[s
         "version": MANIFEST_VERSION,
         "compiler": f"alc {__version__}",
         "name": program_name,
-        "source": {"path": _name(document.path), "sha256": sha256(document.text)},
+        "source": {"path": file_name(document.path), "sha256": sha256(document.text)},
         "program": {"path": f"{program_name}.lp", "sha256": sha256(domain.text), "parts": PARTS},
         "signature": {
             "sorts": sorts,
@@ -165,7 +162,7 @@ def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[s
         name, program = scenario
         scenario_doc = model.documents[-1]
         result["scenario"] = {
-            "source": {"path": _name(scenario_doc.path), "sha256": sha256(scenario_doc.text)},
+            "source": {"path": file_name(scenario_doc.path), "sha256": sha256(scenario_doc.text)},
             "program": {"path": f"{name}.lp", "sha256": sha256(program.text)},
             "current_step": lowered_scenario.current_step if lowered_scenario else 0,
             "has_goal": bool(model.goals),

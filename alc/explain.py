@@ -80,16 +80,21 @@ def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
     return result
 
 
-def history_mode(compiled: Compiled, semantics: str = CARDINALITY, sequential: bool = True) -> Mode:
-    """The mode in which the history holds: as recorded if it is consistent, else
-    explained by a minimal set of exogenous actions."""
-    plain = Mode(sequential, semantics, None, compiled.model.restoring)
+def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
+                    extra: str = "") -> tuple[Session, list] | None:
+    """The history's answer sets, as recorded if it is consistent, else explained
+    by a minimal set of exogenous actions: the session grown to ``horizon`` (the
+    current step by default) in the first mode that has any, and its (projected,
+    with ``extra``) models. None if neither has one."""
     now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
-    session = Session(compiled.programs(), plain)
-    session.grow(now)
-    if session.models():
-        return plain
-    return Mode(sequential, semantics, MINIMAL, plain.restoring)
+    for diagnosis in (None, MINIMAL):
+        mode = Mode(True, semantics, diagnosis, compiled.model.restoring)
+        session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra))
+        session.grow(max(now, horizon or 0))
+        models = session.models()
+        if models:
+            return session, models
+    return None
 
 
 def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY) -> ExplainResult:
@@ -199,13 +204,12 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         positive, negative = atom, f"-{atom}"
         where, guard = "", ""
     extra = f"{where}#project {positive}{guard}.\n#project {negative}{guard}.\n"
-    mode = history_mode(compiled, semantics)
-    session = Session(compiled.programs(), mode, every_model=True, extra=extra, project=True)
-    session.grow(max(compiled.lowered_scenario.current_step, at or 0))
-    models = session.models()
-    if not models:
+    found = history_session(compiled, semantics, at, extra)
+    if found is None:
         return None
-    wanted = clingo.parse_term(positive) if at is None else clingo.parse_term(f"holds({atom}, {at})")
+    session, models = found
+    mode = session.mode
+    wanted = clingo.parse_term(positive)
     holds = [any(_same(a, wanted, False) for a in m) for m in models]
     against = [any(_same(a, wanted, True) for a in m) for m in models]
     answer = "true" if all(holds) else "false" if all(against) else "unknown"

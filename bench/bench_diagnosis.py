@@ -19,7 +19,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from alc.explain import explain, history_mode
+from alc.explain import explain, history_session
 from alc.pipeline import compile_files
 from bench.restaurant_gen import domain, walk
 
@@ -57,7 +57,7 @@ def main() -> None:
             assert result.status == "explained", result.status
             assert all(len(e.exogenous) == 1 for e in result.explanations)
             seconds = _timed(lambda: explain(compiled), repeat)
-            consistent = _timed(lambda: history_mode(baseline), repeat)
+            consistent = _timed(lambda: history_session(baseline), repeat)
             print(f"{steps:>5} {len(result.explanations):>12} {seconds:>10.3f} {consistent:>12.3f} "
                   f"{seconds / consistent:>6.1f}")
 

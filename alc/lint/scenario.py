@@ -15,10 +15,9 @@ from __future__ import annotations
 from alc import ast
 from alc.check import Model
 from alc.diagnostics import Diagnostics
-from alc.explain import history_mode, plan_scenario
+from alc.explain import history_session, plan_scenario
 from alc.pipeline import Compiled, build
 from alc.relax import GOAL, LAW, RECORD, smallest_relaxation
-from alc.solve import Session
 
 from alc.lint.usage import changeable
 
@@ -45,7 +44,7 @@ def check_goals(model: Model, diagnostics: Diagnostics) -> None:
 def check_outcome(model: Model, max_steps: int, diagnostics: Diagnostics) -> None:
     """W501 (no plan) or W502 (no consistent history), with the culprits."""
     compiled = compiled_of(model)
-    name = model.documents[-1].path.replace("\\", "/").rsplit("/", 1)[-1]
+    name = ast.file_name(model.documents[-1].path)
     start = compiled.lowered_scenario.current_step
     if model.goals:
         result = plan_scenario(compiled, max_steps)
@@ -58,10 +57,7 @@ def check_outcome(model: Model, max_steps: int, diagnostics: Diagnostics) -> Non
                     f"a plan of at most {max_steps} steps exists")
             return
     else:
-        mode = history_mode(compiled)
-        session = Session(compiled.programs(), mode)
-        session.grow(start)
-        if session.models():
+        if history_session(compiled) is not None:
             return
     culprits = smallest_relaxation(compiled, laws=True)
     first = (model.happenings + model.observations + model.initial)
@@ -78,7 +74,7 @@ def _report(diagnostics: Diagnostics, code: str, culprits, anchor, failure: str,
         return
     for culprit in culprits:
         what = {LAW: "this law", RECORD: "this record", GOAL: "this goal literal"}[culprit.kind]
-        others = [f"{c.span.path.replace(chr(92), '/').rsplit('/', 1)[-1]}:{c.span.line}"
+        others = [f"{ast.file_name(c.span.path)}:{c.span.line}"
                   for c in culprits if c is not culprit]
         together = f" together with {', '.join(others)}" if others else ""
         diagnostics.report(code, culprit.span,

@@ -87,7 +87,7 @@ def contexts(domain: ast.Document, model: Model, scenarios) -> list[Context]:
         diagnostics = Diagnostics()
         combined = check(domain, ast.Document(document.path, document.text, items), diagnostics)
         if not diagnostics.has_errors:
-            name = document.path.replace("\\", "/").rsplit("/", 1)[-1]
+            name = ast.file_name(document.path)
             found.append(Context(f"the objects of {name}", combined))
     return found
 
