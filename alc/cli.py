@@ -56,9 +56,10 @@ def _clingo_errors(compiled: Compiled, format: Format):
         _fail(diagnostics, compiled.sources, format)
 
 
-def _compile(domain: Path, scenario: Optional[Path], format: Format) -> Compiled:
+def _compile(domain: Path, scenario: Optional[Path], format: Format,
+             calibration: Optional[Path] = None) -> Compiled:
     try:
-        return compile_files(domain, scenario)
+        return compile_files(domain, scenario, calibration)
     except CompileFailed as failure:
         _fail(failure.diagnostics, failure.sources, format)
 
@@ -84,6 +85,10 @@ def compile_command(
 
 
 def _write(compiled: Compiled, folder: Path) -> list[Path]:
+    if compiled.scenario is not None and compiled.scenario_name == compiled.name:
+        typer.echo(f"alc: the scenario's program would overwrite the domain's {compiled.name}.lp: "
+                   "give the scenario a file name of its own", err=True)
+        raise typer.Exit(2)
     try:
         folder.mkdir(parents=True, exist_ok=True)
         files = [(folder / f"{compiled.name}.lp", compiled.domain.text)]
@@ -283,10 +288,7 @@ def schema_command(
     variables, expected outcome and observation model."""
     from alc.schema import DEFAULT, manifest_fields, render_text
 
-    try:
-        compiled = compile_files(domain, None, calibration)
-    except CompileFailed as failure:
-        _fail(failure.diagnostics, failure.sources, format)
+    compiled = _compile(domain, None, format, calibration)
     fields = manifest_fields(compiled.model, compiled.calibration)
     schemas = fields["schemas"]
     if action is not None:

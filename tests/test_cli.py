@@ -396,3 +396,16 @@ def test_every_file_under_domains_is_exercised():
     shipped = {d for d, _ in SHIPPED} | {s for _, s in SHIPPED if s is not None}
     on_disk = set((RESTAURANT.parent.parent).glob("*/*.al"))
     assert on_disk == shipped, f"not in tests/helpers.py SHIPPED: {sorted(on_disk - shipped)}"
+
+
+def test_compile_refuses_to_overwrite_the_domain_program_with_the_scenario(tmp_path):
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    domain = tmp_path / "a" / "x.al"
+    scenario = tmp_path / "b" / "x.al"
+    domain.write_text((BLOCKS).read_text(encoding="utf-8"), encoding="utf-8")
+    scenario.write_text((BLOCKS.parent / "sussman.al").read_text(encoding="utf-8"), encoding="utf-8")
+    result = run("compile", domain, scenario, "-o", tmp_path / "out")
+    assert result.exit_code == 2
+    assert "overwrite" in result.stderr
+    assert not (tmp_path / "out" / "x.lp").exists()
