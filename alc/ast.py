@@ -265,7 +265,3 @@ def variables(node) -> list[Variable]:
     if isinstance(node, Comparison):
         return variables(node.left) + variables(node.right)
     return []
-
-
-def is_ground(node) -> bool:
-    return not variables(node)

@@ -282,7 +282,6 @@ class _Checker(Declarations):
             if isinstance(condition, ast.Comparison):
                 self._term(condition.left, None, scope)
                 self._term(condition.right, None, scope)
-                scope.compared.extend(ast.variables(condition))
                 continue
             predicate = self._literal(condition, "body", scope, binding=True)
             if predicate is not None:
@@ -444,7 +443,6 @@ class _Scope:
         self.order: list[str] = []
         self.first: dict[str, ast.Variable] = {}
         self.uses: dict[str, list[tuple[str, bool, ast.Variable]]] = {}
-        self.compared: list[ast.Variable] = []
         self.arithmetic: list[ast.Variable] = []
         self.compound: list[Guard] = []
         self.excused: set[str] = set()

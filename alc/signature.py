@@ -151,10 +151,6 @@ class Signature:
         return tuple(sorted(s for s in sorts
                             if not any(o != s and self.is_subsort(o, s) for o in sorts)))
 
-    def sorts_of_value(self, value) -> frozenset[str]:
-        """The sorts a constant or integer belongs to, ancestors included."""
-        return frozenset(name for name in self.sorts if value in self.members(name))
-
     def fluents(self) -> list[Predicate]:
         return [p for p in self.predicates.values() if p.is_fluent]
 
@@ -163,6 +159,3 @@ class Signature:
 
     def statics(self) -> list[Predicate]:
         return [p for p in self.predicates.values() if p.kind == STATIC]
-
-    def roots(self) -> list[str]:
-        return sorted(name for name, sort in self.sorts.items() if not sort.parents)
