@@ -81,17 +81,22 @@ def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
 
 
 def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
-                    extra: str = "") -> tuple[Session, list] | None:
+                    extra: str = "", fallback: str = MINIMAL,
+                    timing: Timing | None = None) -> tuple[Session, list] | None:
     """The history's answer sets, as recorded if it is consistent, else explained
-    by a minimal set of exogenous actions: the session grown to ``horizon`` (the
-    current step by default) in the first mode that has any, and its (projected,
-    with ``extra``) models. None if neither has one."""
+    by exogenous actions (``fallback``: a minimal set, or every set): the session
+    grown to ``horizon`` (the current step by default) in the first mode that has
+    any, and its (projected, with ``extra``) models. None if neither has one. The
+    time of both attempts is added to ``timing``."""
     now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
-    for diagnosis in (None, MINIMAL):
+    for diagnosis in (None, fallback):
         mode = Mode(True, semantics, diagnosis, compiled.model.restoring)
         session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra))
         session.grow(max(now, horizon or 0))
         models = session.models()
+        if timing is not None:
+            timing.ground_seconds += session.timing.ground_seconds
+            timing.solve_seconds += session.timing.solve_seconds
         if models:
             return session, models
     return None
@@ -100,22 +105,18 @@ def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: i
 def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY) -> ExplainResult:
     now = compiled.lowered_scenario.current_step
     result = ExplainResult("consistent", EVERY if every else MINIMAL, now)
-    timing = result.timing
-    for diagnosis in (None, EVERY if every else MINIMAL):
-        mode = Mode(True, semantics, diagnosis, compiled.model.restoring)
-        session = Session(compiled.programs(), mode, every_model=True, extra=PROJECTION, project=True)
-        session.grow(now)
-        models = session.models()
-        _add(timing, session.timing)
-        if models:
-            found = {_explanation(compiled, atoms): None for atoms in models}
-            result.explanations = sorted(found, key=lambda e: (len(e.exogenous) + len(e.assumptions),
-                                                               e.exogenous, e.assumptions, e.defaults))
-            if diagnosis is not None or any(not e.empty for e in result.explanations):
-                result.status = "explained"
-            return result
-    result.status = "unexplainable"
-    result.conflicts = conflicts(compiled, semantics)
+    found = history_session(compiled, semantics, extra=PROJECTION, fallback=result.mode,
+                            timing=result.timing)
+    if found is None:
+        result.status = "unexplainable"
+        result.conflicts = conflicts(compiled, semantics)
+        return result
+    session, models = found
+    explanations = {_explanation(compiled, atoms): None for atoms in models}
+    result.explanations = sorted(explanations, key=lambda e: (len(e.exogenous) + len(e.assumptions),
+                                                              e.exogenous, e.assumptions, e.defaults))
+    if session.mode.diagnosis is not None or any(not e.empty for e in result.explanations):
+        result.status = "explained"
     return result
 
 
@@ -126,11 +127,6 @@ def conflicts(compiled: Compiled, semantics: str = CARDINALITY) -> list[ast.Span
 
     culprits = smallest_relaxation(compiled, laws=False, semantics=semantics) or []
     return [c.span for c in culprits]
-
-
-def _add(total: Timing, part: Timing) -> None:
-    total.ground_seconds += part.ground_seconds
-    total.solve_seconds += part.solve_seconds
 
 
 def _explanation(compiled: Compiled, atoms: list[clingo.Symbol]) -> Explanation:
