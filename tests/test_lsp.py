@@ -368,6 +368,12 @@ EDITS = [
     ("  object :: inanimate.", "  object :: inanimate, color."),
     ("  classify: is_a", "  classify: initially is_a"),
     ("  lock(D) causes -is_open(D).\n", "  lock(D) causes -is_open(D).\n  is_open(D) if"),
+    # the signature under laws that name neither the sort nor the object changed
+    ("  a1, a2, a3, a4 : area.", "  a1, a2, a3, a4 : color."),
+    ("  white, brown : color.", "  white, brown : size."),
+    ("  wheel_count = 0..4.", "  wheel_count = 0..3."),
+    ("  table, chair, dish :: object.", "  table, chair :: object.\n  dish."),
+    ("  area, door :: place. ", "  area :: place. "),
 ]
 
 

@@ -128,6 +128,7 @@ class Entry:
     items: tuple
     syntax: tuple[Diagnostic, ...]
     names: frozenset[str]         # the names of the atoms its statements use
+    constants: frozenset[str]     # the object constants its statements name
     core: bool
     height: int                   # the lines it covers
     checked: tuple | None = None  # (reads, what they gave, diagnostics at origin)
@@ -227,10 +228,12 @@ class Source:
 
     def _entry(self, key, origin: int, items: tuple, syntax: tuple) -> Entry:
         text = key[1]
-        names = frozenset(node.name for item in items for node in walk(item)
-                          if isinstance(node, ast.Atom))
+        nodes = [node for item in items for node in walk(item)]
+        names = frozenset(node.name for node in nodes if isinstance(node, ast.Atom))
+        constants = frozenset(node.name for node in nodes if isinstance(node, ast.Constant))
         height = text.count("\n") + (0 if text.endswith("\n") else 1)
-        return Entry(key, origin, items, syntax, names, any(isinstance(i, CORE) for i in items), height)
+        return Entry(key, origin, items, syntax, names, constants,
+                     any(isinstance(i, CORE) for i in items), height)
 
     # --- reading -----------------------------------------------------------
 
@@ -334,7 +337,7 @@ class Source:
     def _check_laws(self, core_items: list, todo: list, reads, collect_core: bool):
         """Check the core and the ``todo`` chunks; keep each chunk's diagnostics at
         its origin, and give back the core's (if ``collect_core``) and the model."""
-        laws = [item for entry, line in todo for item in shift(entry.items, line - entry.origin)]
+        laws = [item for entry, line in todo for item in self.real(entry, line)]
         collector = Diagnostics()
         model = check(ast.Document(self.path, "", tuple(core_items + laws)), None, collector)
         starts = [line for _, line in todo]
@@ -362,15 +365,19 @@ class Source:
 
 
 class _Dependencies:
-    """What checking a law reads of the signature: every sort and object (the
-    hierarchy decides which constants fit where), the statics, fluents and actions
-    it names, and, for a law with diagnostics, every name (for `did you mean`)."""
+    """What checking a law reads of the signature: the statics, fluents and actions
+    it names, the sorts it names or its predicates' arguments have (each with the
+    sorts below it and their members, which decide which constants fit where and
+    what a variable's sort is), the sorts of the objects it names, and, for a law
+    with diagnostics, every name (for `did you mean`)."""
 
     def __init__(self, signature: Signature):
+        self.signature = signature
         self.predicates = signature.predicates
         self.sorts = hash((tuple((s.name, s.parents, s.range) for s in signature.sorts.values()),
                            tuple((c.name, c.sort) for c in signature.constants.values())))
         self.all_names = hash(tuple((p.name, p.kind, p.args) for p in signature.predicates.values()))
+        self._below: dict[str, tuple] = {}
 
     def __eq__(self, other) -> bool:
         return isinstance(other, _Dependencies) and \
@@ -393,9 +400,33 @@ class _Dependencies:
         return True
 
     def of(self, entry: Entry, reported: bool) -> tuple:
-        named = tuple((name, p.kind, p.args) if (p := self.predicates.get(name)) else (name,)
-                      for name in sorted(entry.names))
-        return (self.sorts, named, self.all_names if reported else None)
+        named, sorts = [], set()
+        for name in sorted(entry.names):
+            predicate = self.predicates.get(name)
+            if predicate is None:
+                named.append((name,))
+                sorts.add(name)  # a sort used as an atom, or an undeclared name
+            else:
+                named.append((name, predicate.kind, predicate.args))
+                sorts.update(predicate.args)
+        constants = self.signature.constants
+        objects = tuple((name, constants[name].sort if name in constants else None)
+                        for name in sorted(entry.constants))
+        below = tuple(self._sort_below(sort) for sort in sorted(sorts))
+        return (tuple(named), objects, below,
+                (self.sorts, self.all_names) if reported else None)
+
+    def _sort_below(self, name: str) -> tuple:
+        """What the checker can ask of one sort: whether it is declared, its range,
+        the sorts below it, its members and whether they are all integers."""
+        found = self._below.get(name)
+        if found is None:
+            signature = self.signature
+            sort = signature.sorts.get(name)
+            found = self._below[name] = (name, None) if sort is None else (
+                name, sort.range, tuple(sorted(signature.descendants(name))),
+                signature.members(name), signature.is_integer_sort(name))
+        return found
 
 
 def _runs(indices: list[int]):
