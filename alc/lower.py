@@ -93,19 +93,22 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
                                          _unique_rules(unique, number, fluents)))
             continue
         out.constraints.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), _conditions(node.body, NOW, fluents, defined), checked.guards)))
+            _holds(node.head, NOW), _conditions(node.body, NOW, fluents, defined),
+            _safe_guards(checked, node.body, defined))))
     for checked in model.causal_laws:
         node = checked.node
         body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents, defined)
         out.causal_laws.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), body + [f"{NOW} > 0"], checked.guards)))
+            _holds(node.head, NOW), body + [f"{NOW} > 0"],
+            _safe_guards(checked, node.body, defined, (node.action,)))))
     for checked in model.impossibles:
         # The textbook's -occurs(a1, I) :- occurs(a2, I), ..., body. as a constraint:
         # the closed world for actions derives -occurs(a1, I) wherever a1 does not
         # occur, so the answer sets are the same, and the solver has fewer rules.
         node = checked.node
         body = [f"occurs({term_text(a)}, {BEFORE})" for a in node.actions] + _conditions(node.body, BEFORE, fluents, defined)
-        out.impossibles.append(_block(checked, text, _rule("", body + [f"{NOW} > 0"], checked.guards)))
+        out.impossibles.append(_block(checked, text, _rule(
+            "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, defined, node.actions))))
     return out
 
 
@@ -507,6 +510,28 @@ def _conditions(body, step: str | None, fluents: frozenset[str],
         else:
             out.append(("-" if condition.negated else "") + term_text(condition.atom))
     return out
+
+
+def _safe_guards(checked: Checked, body, defined: frozenset[str], actions=()) -> tuple[Guard, ...]:
+    """The checker's guards, and a sort guard for every variable that only a
+    negated defined fluent names: `_conditions` writes that literal as
+    `not holds(...)`, which binds nothing (the checker counts `-holds` as binding)."""
+    bound = {v.name for a in actions for v in ast.variables(a)}
+    loose: list[str] = []
+    for condition in body:
+        if not isinstance(condition, ast.Literal):
+            continue
+        names = [v.name for v in ast.variables(condition)]
+        if condition.negated and condition.atom.name in defined:
+            loose.extend(names)
+        else:
+            bound.update(names)
+    guarded = {v.name for g in checked.guards for v in ast.variables(g.term)}
+    sorts = dict(checked.sorts)
+    extra = tuple(Guard(sort, ast.Variable(checked.node.span, name))
+                  for name in dict.fromkeys(loose) if name not in bound and name not in guarded
+                  for sort in sorts.get(name, ()))
+    return checked.guards + extra
 
 
 def _holds(literal: ast.Literal, step: str) -> str:

@@ -59,3 +59,24 @@ def test_linear_uniqueness_keeps_the_answer_sets_of_the_restaurant():
     expected = answer_sets(textbook, 3, parts)
     assert len(expected) > 1
     assert answer_sets(linear, 3, parts) == expected
+
+
+def test_a_variable_named_only_by_a_negated_defined_fluent_gets_a_sort_guard(tmp_path):
+    # `-d(X)` is lowered as `not holds(d(X), t)`, which binds nothing: without a
+    # guard clingo refuses the rule as unsafe.
+    domain = tmp_path / "d.al"
+    domain.write_text(
+        "sorts\n  thing.\nobjects\n  a, b : thing.\n"
+        "fluents\n  basic f(thing).\n  basic g(thing).\n  defined d(thing).\n"
+        "actions\n  agent act(thing).\n"
+        "laws\n  act(X) causes g(X).\n  d(X) if g(X).\n  f(X) if -d(X).\n"
+        "  act(X) causes -f(Y) if -d(Y).\n  impossible act(X) if -d(Y), -f(Y).\n", encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text("initially\n  -g(a). g(b). -f(b).\nhistory\n  hpd(act(a), 0).\n", encoding="utf-8")
+    compiled = compile_files(domain, scenario)
+    assert "holds(f(X), t) :- not holds(d(X), t), thing(X)." in compiled.domain.text
+    found = {frozenset(a for a in answer if not a.startswith("-"))
+             for answer in answer_sets([compiled.domain.text, compiled.scenario.text], 1)}
+    assert found == {frozenset({"holds(g(b),0)", "holds(d(b),0)", "holds(f(a),0)",
+                                "occurs(act(a),0)", "holds(g(a),1)", "holds(g(b),1)",
+                                "holds(d(a),1)", "holds(d(b),1)"})}
