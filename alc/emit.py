@@ -85,7 +85,7 @@ def _parts(lowered: Lowered) -> dict:
     return {name: getattr(lowered, name) for name in (
         "sorts", "declarations", "statics", "static_closure", "constraints",
         "causal_laws", "impossibles", "history", "goals", "restore_static", "restore_initial",
-        "denials", "minimize", "heuristics")}
+        "denials", "minimize", "heuristics", "frame", "keyed", "framed")}
 
 
 def source_map(text: str, model: Model) -> list[dict]:

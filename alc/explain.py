@@ -191,15 +191,17 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
     fluents = {p.name for p in compiled.model.signature.fluents()}
     atom = term_text(literal.atom)
     if literal.atom.name in fluents:
+        # States are complete: a fluent is false where it does not hold (and in a
+        # framed program -holds is only a falsity some law causes).
         at = step if step is not None else compiled.lowered_scenario.current_step
-        positive, negative = f"holds({atom}, {at})", f"-holds({atom}, {at})"
-        where = "#program step(t).\n"
-        guard = f" : t = {at}"
+        positive = f"holds({atom}, {at})"
+        extra = f"#program step(t).\n#project {positive} : t = {at}.\n"
+        is_false = lambda model: not any(_same(a, wanted, False) for a in model)
     else:
         at = None
-        positive, negative = atom, f"-{atom}"
-        where, guard = "", ""
-    extra = f"{where}#project {positive}{guard}.\n#project {negative}{guard}.\n"
+        positive = atom
+        extra = f"#project {positive}.\n#project -{atom}.\n"
+        is_false = lambda model: any(_same(a, wanted, True) for a in model)
     found = history_session(compiled, semantics, at, extra)
     if found is None:
         return None
@@ -207,7 +209,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
     mode = session.mode
     wanted = clingo.parse_term(positive)
     holds = [any(_same(a, wanted, False) for a in m) for m in models]
-    against = [any(_same(a, wanted, True) for a in m) for m in models]
+    against = [is_false(m) for m in models]
     answer = "true" if all(holds) else "false" if all(against) else "unknown"
     if literal.negated:
         answer = {"true": "false", "false": "true"}.get(answer, answer)

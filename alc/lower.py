@@ -43,6 +43,9 @@ class Lowered:
     restore_static: list[Block] = field(default_factory=list)    # base: defaults, CR rules, denials on statics
     restore_initial: list[Block] = field(default_factory=list)   # step(t), t = 0: on the initial state
     denials: list[Block] = field(default_factory=list)           # step(t): `false if` with fluents
+    frame: list[Block] = field(default_factory=list)             # step(t): inertia of keyed fluents
+    keyed: list[Block] = field(default_factory=list)             # base: the fluents with their own inertia
+    framed: bool = False                                         # falsity by absence: see ``framing``
     minimize: list[Block] = field(default_factory=list)          # cardinality(t)
     heuristics: list[Block] = field(default_factory=list)        # subset(t)
     # scenario
@@ -51,15 +54,21 @@ class Lowered:
     current_step: int = 0
 
 
-def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
+def lower_domain(model: Model, linear_uniqueness: bool = True, framed: bool = True) -> Lowered:
     """The rules of the system description: signature, statics and laws.
     ``linear_uniqueness`` lowers uniqueness laws to a linear encoding with the same
-    answer sets (see ``uniqueness``); off, every law is lowered as the textbook does."""
+    answer sets (see ``uniqueness``); ``framed`` represents falsity by absence where
+    that keeps the answer sets (see ``framing``). With both off, every law is
+    lowered as the textbook does."""
     out = Lowered()
     sig = model.signature
     text = model.domain.text
     fluents = frozenset(p.name for p in sig.fluents())
-    defined = frozenset(p.name for p in sig.fluents() if p.kind == DEFINED)
+    frame = framing(model) if framed and linear_uniqueness else None
+    out.framed = frame is not None
+    # The fluents whose negation a body reads as `not holds`: defined fluents
+    # always (their closed world makes the two the same), basic ones when framed.
+    defined = frozenset(p.name for p in sig.fluents() if p.kind == DEFINED or out.framed)
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
         rules = []
@@ -89,18 +98,24 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
         node = checked.node
         unique = uniqueness(checked, sig.sorts) if linear_uniqueness else None
         if unique is not None:
+            keyed = frame is not None and number in frame.keyed
             out.constraints.append(Block(node.span, _quote(text, node.span),
-                                         _unique_rules(unique, number, fluents)))
+                                         _unique_rules(unique, number, fluents, keyed)))
+            if keyed:
+                out.frame.append(Block(node.span, _quote(text, node.span),
+                                       _moved_rules(unique, number, model, fluents, defined)))
             continue
         out.constraints.append(_block(checked, text, _rule(
             _holds(node.head, NOW), _conditions(node.body, NOW, fluents, defined),
-            _safe_guards(checked, node.body, defined))))
+            _safe_guards(checked, node.body, defined, sig))))
+    if frame is not None and frame.keyed:
+        _keyed_inertia(model, frame, out)
     for checked in model.causal_laws:
         node = checked.node
         body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents, defined)
         out.causal_laws.append(_block(checked, text, _rule(
             _holds(node.head, NOW), body + [f"{NOW} > 0"],
-            _safe_guards(checked, node.body, defined, (node.action,)))))
+            _safe_guards(checked, node.body, defined, sig, (node.action,)))))
     for checked in model.impossibles:
         # The textbook's -occurs(a1, I) :- occurs(a2, I), ..., body. as a constraint:
         # the closed world for actions derives -occurs(a1, I) wherever a1 does not
@@ -108,7 +123,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
         node = checked.node
         body = [f"occurs({term_text(a)}, {BEFORE})" for a in node.actions] + _conditions(node.body, BEFORE, fluents, defined)
         out.impossibles.append(_block(checked, text, _rule(
-            "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, defined, node.actions))))
+            "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, defined, sig, node.actions))))
     return out
 
 
@@ -118,6 +133,9 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
     smallest set dropped names what no explanation or plan reconciles."""
     out = Lowered(current_step=model.current_step())
     fluents = frozenset(p.name for p in model.signature.fluents())
+    # A goal is checked on complete states, where `-f` and "f does not hold" agree
+    # in every lowering; in a framed one `-holds` is only a caused falsity.
+    absent = fluents
     document = model.documents[-1]
     text = document.text
     out.sorts.extend(_objects(document, model))
@@ -141,7 +159,7 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
             # A ground goal statement is relaxed literal by literal.
             rules = []
             for position, condition in enumerate(node.body):
-                literal = _conditions((condition,), NOW, fluents)[0]
+                literal = _conditions((condition,), NOW, fluents, absent)[0]
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- {literal}.")
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- alc_off(goal({index}, {position})).")
                 rules.append(f"{{ alc_off(goal({index}, {position})) }}.")
@@ -150,7 +168,8 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
             rules.append(f"{head} :- {conjunction}.")
             out.goals.append(Block(node.span, _quote(text, node.span), tuple(rules)))
             continue
-        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, fluents), checked.guards))
+        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, fluents, absent),
+                                            _safe_guards(checked, node.body, absent, model.signature)))
         out.goals.append(relax_block(block, f"goal({index})") if relaxed else block)
     if parts:
         out.goals.append(Block(None, "the goal: every goal statement holds",
@@ -251,9 +270,12 @@ def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
     return Uniqueness(checked, head.name, position, inferred[y1], (y1, y2))
 
 
-def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str]) -> tuple[str, ...]:
+def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str],
+                  keyed: bool = False) -> tuple[str, ...]:
     """Linear in the number of values, where the textbook rule is quadratic: the
-    fluent has some value here, at most one, and is false at every other."""
+    fluent has some value here, at most one, and is false at every other. A
+    ``keyed`` law leaves the last to absence: ``_keyed_inertia`` stops the
+    inertia of the old value instead."""
     node = unique.checked.node
     y1, y2 = unique.distinct
     head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
@@ -266,11 +288,175 @@ def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str]) -> t
     held = _holds(ast.Literal(body.span, body.atom, False), NOW)
     conditions = _conditions(key_narrowing, NOW, fluents)
     false_elsewhere = _holds(ast.Literal(head.span, head, False), NOW)
-    return (
+    rules = (
         f"{some} :- {', '.join([held] + value(y1) + conditions)}.",
         f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
         f":- {some}, #count {{ {y1} : {', '.join([held] + value(y1))} }} > 1.",
     )
+    return (rules[0], rules[2]) if keyed else rules
+
+
+@dataclass(frozen=True, slots=True)
+class Framing:
+    """How a domain is lowered when falsity is represented by absence. ``keyed``:
+    the uniqueness laws (by their number among the state constraints) whose
+    falsity atoms are left out, the inertia of an old value being stopped when
+    another value is caused instead (``_keyed_inertia``)."""
+
+    keyed: frozenset[int]
+
+
+def framing(model: Model) -> Framing | None:
+    """Whether a fluent literal `-f` may be read as "f does not hold" at every step
+    after the first, and which uniqueness laws may be keyed; None where the
+    textbook lowering must stay.
+
+    In the textbook lowering a basic fluent is false at t by an atom `-holds(f, t)`
+    that inertia or a law derives. Every state of an answer set is complete, so
+    its falsity is also the absence of `holds(f, t)`: the program can do without
+    the inertia of falsity and the atoms for falsity that only uniqueness derives
+    (in the blocks world, half its atoms and most of its search). The two
+    programs have the same answer sets unless a fluent's falsity could support
+    itself: a state constraint whose head depends, through the state constraints
+    of the same step, on a negated basic fluent that depends back on that head
+    (`-f if -g.` with `-g if -f.`). The textbook program grounds such a loop in
+    nothing; read as absence, it would be a new answer set. A domain with such a
+    loop keeps the textbook lowering.
+
+    A uniqueness law on f is keyed when nothing of the same step decides whether
+    a value of f is caused: the state constraints that conclude f do not depend
+    on f, and the law narrows its keys by statics and sorts only. Then "another
+    value is caused" is known before inertia is, and stopping the old value's
+    inertia with it keeps the answer sets (the old and the caused value cannot
+    both have held the step before)."""
+    sig = model.signature
+    fluents = {p.name for p in sig.fluents()}
+    basic = {p.name for p in sig.fluents() if p.kind != DEFINED}
+    unique = {n: u for n, c in enumerate(model.constraints) if (u := uniqueness(c, sig.sorts))}
+    depends: dict[str, set[str]] = {}
+    negated = []
+    for number, checked in enumerate(model.constraints):
+        head = checked.node.head.atom.name
+        for condition in checked.node.body:
+            if isinstance(condition, ast.Literal) and condition.atom.name in fluents:
+                depends.setdefault(head, set()).add(condition.atom.name)
+                if condition.negated and condition.atom.name in basic:
+                    negated.append((head, condition.atom.name))
+    reach = _reachable(depends)
+    if any(head == name or head in reach[name] for head, name in negated):
+        return None
+    keyed = set()
+    for number, law in unique.items():
+        concluding = [c for c in model.constraints
+                      if not c.node.head.negated and c.node.head.atom.name == law.fluent]
+        read = {name for c in concluding for condition in c.node.body
+                if isinstance(condition, ast.Literal) and condition.atom.name in fluents
+                for name in ({condition.atom.name} | reach[condition.atom.name])}
+        narrowing = [c for c in law.checked.node.body if isinstance(c, ast.Literal)
+                     and c.atom.name != law.fluent]
+        if law.fluent not in read and not any(c.atom.name in fluents for c in narrowing):
+            keyed.add(number)
+    return Framing(frozenset(keyed))
+
+
+def _reachable(depends: dict[str, set[str]]) -> dict[str, set[str]]:
+    """For each name, every name it depends on, directly or not."""
+    reach: dict[str, set[str]] = {}
+    for start in depends:
+        seen, todo = set(), list(depends[start])
+        while todo:
+            name = todo.pop()
+            if name not in seen:
+                seen.add(name)
+                todo.extend(depends.get(name, ()))
+        reach[start] = seen
+    return _DefaultEmpty(reach)
+
+
+class _DefaultEmpty(dict):
+    def __missing__(self, key):
+        return set()
+
+
+def _moved_rules(unique: Uniqueness, number: int, model: Model, fluents: frozenset[str],
+                 absent: frozenset[str]) -> tuple[str, ...]:
+    """For a keyed uniqueness law: `alc_moved(N, K, t)` when a value of the fluent
+    within the law's sorts is caused at t for the keys K, by a causal law or a
+    state constraint that concludes it."""
+    rules = []
+    for checked in model.causal_laws:
+        law = checked.node
+        if law.head.negated or law.head.atom.name != unique.fluent:
+            continue
+        body = [f"occurs({term_text(law.action)}, {BEFORE})"] + _conditions(law.body, BEFORE, fluents, absent)
+        rules.append(_rule(_moved(unique, number, law.head.atom.args),
+                           body + _scope(unique, law.head.atom.args, fluents) + [f"{NOW} > 0"],
+                           _safe_guards(checked, law.body, absent, model.signature, (law.action,))))
+    for checked in model.constraints:
+        law = checked.node
+        if law.head.negated or law.head.atom.name != unique.fluent:
+            continue
+        body = _conditions(law.body, NOW, fluents, absent)
+        rules.append(_rule(_moved(unique, number, law.head.atom.args),
+                           body + _scope(unique, law.head.atom.args, fluents) + [f"{NOW} > 0"],
+                           _safe_guards(checked, law.body, absent, model.signature)))
+    return tuple(rules)
+
+
+def _keyed_inertia(model: Model, frame: Framing, out: Lowered) -> None:
+    """The inertia of each fluent with keyed uniqueness laws, which the generic
+    rule leaves out (`alc_keyed`): a value holds on unless a law makes it false
+    or, within a law's sorts, another value is caused for its keys. The condition
+    `not alc_moved(..) : scope` is a conditional literal over statics and sorts,
+    which the grounder settles for each value."""
+    sig = model.signature
+    fluents = frozenset(p.name for p in sig.fluents())
+    laws: dict[str, list[tuple[int, Uniqueness]]] = {}
+    for number in sorted(frame.keyed):
+        law = uniqueness(model.constraints[number], sig.sorts)
+        laws.setdefault(law.fluent, []).append((number, law))
+    for name, keyed in laws.items():
+        predicate = sig.predicates[name]
+        term, guards = _schema(predicate)
+        args = tuple(ast.Variable(predicate.span, f"X{i}") for i in range(1, len(predicate.args) + 1))
+        out.keyed.append(Block(None, f"{name} has keyed uniqueness laws: its own inertia",
+                               (f"alc_keyed({term})" + (f" :- {', '.join(guards)}." if guards else "."),)))
+        body = [f"holds({term}, {BEFORE})", f"not -holds({term}, {NOW})"]
+        for number, law in keyed:
+            body.append(f"not {_moved(law, number, args)} : {', '.join(_scope(law, args, fluents))}")
+        # `;` between body elements: a conditional literal's condition runs to the next one.
+        out.frame.append(Block(None, f"inertia of {name}", (f"holds({term}, {NOW}) :- {'; '.join(body + [f'{NOW} > 0'])}.",)))
+
+
+def _moved(unique: Uniqueness, number: int, args) -> str:
+    """`alc_moved` of a keyed law for the keys among ``args`` (the fluent's arguments)."""
+    keys = [term_text(a) for i, a in enumerate(args) if i != unique.position]
+    return f"alc_moved({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_moved({number}, {NOW})"
+
+
+def _scope(unique: Uniqueness, args, fluents: frozenset[str]) -> list[str]:
+    """The conditions under which a value, the fluent's arguments being ``args``,
+    falls under a uniqueness law: its value sorts, and the law's narrowing of the
+    keys (statics and sorts: see ``framing``)."""
+    head = unique.checked.node.head.atom
+    mapping = {a.name: args[i] for i, a in enumerate(head.args) if i != unique.position}
+    narrowing = [c for c in unique.checked.node.body if isinstance(c, ast.Literal)
+                 and c.atom.name != unique.fluent]
+    value = [f"{sort}({term_text(args[unique.position])})" for sort in unique.sorts]
+    return value + _conditions([_substitute(c, mapping) for c in narrowing], NOW, fluents)
+
+
+def _substitute(literal: ast.Literal, mapping: dict[str, ast.Term]) -> ast.Literal:
+    """The literal with the variables of ``mapping`` replaced by its terms."""
+    def term(t):
+        if isinstance(t, ast.Variable):
+            return mapping.get(t.name, t)
+        if isinstance(t, ast.BinaryOp):
+            return ast.BinaryOp(t.span, t.op, term(t.left), term(t.right))
+        return t
+    atom = literal.atom
+    return ast.Literal(literal.span, ast.Atom(atom.span, atom.name, tuple(term(a) for a in atom.args)),
+                       literal.negated)
 
 
 def history_facts(model: Model) -> list[tuple[Checked, str]]:
@@ -421,7 +607,9 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         node = checked.node
         on_fluents = any(isinstance(c, ast.Literal) and c.atom.name in fluents for c in node.body)
         step = NOW if on_fluents else None
-        rule = _rule("", _conditions(node.body, step, fluents), checked.guards).lstrip()
+        absent = fluents if on_fluents else frozenset()  # as for goals: complete states
+        rule = _rule("", _conditions(node.body, step, fluents, absent),
+                     _safe_guards(checked, node.body, absent, model.signature)).lstrip()
         (out.denials if on_fluents else out.restore_static).append(_block(checked, text, rule))
     for checked in filter(ours, model.defaults + model.cr_rules):
         node = checked.node
@@ -512,26 +700,40 @@ def _conditions(body, step: str | None, fluents: frozenset[str],
     return out
 
 
-def _safe_guards(checked: Checked, body, defined: frozenset[str], actions=()) -> tuple[Guard, ...]:
-    """The checker's guards, and a sort guard for every variable that only a
-    negated defined fluent names: `_conditions` writes that literal as
-    `not holds(...)`, which binds nothing (the checker counts `-holds` as binding)."""
-    bound = {v.name for a in actions for v in ast.variables(a)}
+def _safe_guards(checked: Checked, body, absent: frozenset[str], sig, actions=()) -> tuple[Guard, ...]:
+    """The checker's guards, and the sort guards that a negated fluent of
+    ``absent`` no longer gives: `_conditions` writes that literal as
+    `not holds(...)`, which binds nothing and narrows nothing, where the checker
+    counted it as binding its variables to its argument sorts (D is a door in
+    `has_location(R, D), -is_open(D)` only because of is_open)."""
+    bound: dict[str, list[str]] = {}
+
+    def bind(atom) -> None:
+        predicate = sig.predicates.get(atom.name)
+        sorts = predicate.args if predicate else (atom.name,) * len(atom.args)
+        for sort, arg in zip(sorts, atom.args):
+            if isinstance(arg, ast.Variable):
+                bound.setdefault(arg.name, []).append(sort)
+
+    for action in actions:
+        bind(action)
     loose: list[str] = []
     for condition in body:
         if not isinstance(condition, ast.Literal):
             continue
-        names = [v.name for v in ast.variables(condition)]
-        if condition.negated and condition.atom.name in defined:
-            loose.extend(names)
+        if condition.negated and condition.atom.name in absent:
+            loose.extend(v.name for v in ast.variables(condition))
         else:
-            bound.update(names)
-    guarded = {v.name for g in checked.guards for v in ast.variables(g.term)}
+            bind(condition.atom)
+    guarded = {(g.sort, g.term.name) for g in checked.guards if isinstance(g.term, ast.Variable)}
     sorts = dict(checked.sorts)
-    extra = tuple(Guard(sort, ast.Variable(checked.node.span, name))
-                  for name in dict.fromkeys(loose) if name not in bound and name not in guarded
-                  for sort in sorts.get(name, ()))
-    return checked.guards + extra
+    extra = []
+    for name in dict.fromkeys(loose):
+        for sort in sorts.get(name, ()):
+            if (sort, name) in guarded or any(sig.is_subsort(b, sort) for b in bound.get(name, ())):
+                continue
+            extra.append(Guard(sort, ast.Variable(checked.node.span, name)))
+    return checked.guards + tuple(extra)
 
 
 def _holds(literal: ast.Literal, step: str) -> str:

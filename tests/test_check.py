@@ -448,11 +448,18 @@ def test_uniqueness_law_infers_location_and_guards_it():
     # T and L1 are bound by the body atom, which guarantees their sorts.
     assert guards(law) == [("location", "L2")]
     # A uniqueness law: lowered linearly (some value, at most one, false elsewhere).
-    some, elsewhere, at_most_one = lower_domain(model).constraints[-1].rules
+    some, elsewhere, at_most_one = lower_domain(model, framed=False).constraints[-1].rules
     assert some.startswith("alc_unique(") and "holds(has_location(T, L1), t)" in some
     assert elsewhere.startswith("-holds(has_location(T, L2), t) :- ")
     assert "location(L2)" in elsewhere and "not holds(has_location(T, L2), t)" in elsewhere
     assert "#count { L1 : holds(has_location(T, L1), t), location(L1) } > 1" in at_most_one
+    # Framed and keyed (no law concludes has_location), falsity elsewhere is absence:
+    # the old value's inertia stops when another value is caused.
+    framed = lower_domain(model)
+    assert framed.constraints[-1].rules == (some, at_most_one)
+    rules = [r for b in framed.frame for r in b.rules]
+    assert "holds(has_location(X1, X2), t) :- holds(has_location(X1, X2), t-1); " \
+           "not -holds(has_location(X1, X2), t); not alc_moved(0, (X1,), t) : location(X2); t > 0." in rules
     # The textbook rule, as lowered for a law that is not a uniqueness law.
     [rule] = lower_domain(model, linear_uniqueness=False).constraints[-1].rules
     assert rule.startswith("-holds(has_location(T, L2), t) :- ")

@@ -6,16 +6,18 @@ import clingo
 import pytest
 
 from alc.emit import render_domain
-from alc.lower import lower_domain
+from alc.lower import framing, lower_domain
 from alc.pipeline import compile_files
+from alc.solve import Mode, plan
 
 ROOT = Path(__file__).resolve().parent.parent
 BLOCKS = ROOT / "domains" / "blocks"
 RESTAURANT = ROOT / "domains" / "restaurant"
 
 
-def answer_sets(programs, steps, parts=("step",)):
-    """Every (optimal) answer set of the history, as frozensets of holds/occurs atoms."""
+def answer_sets(programs, steps, parts=("step",), falsity=True):
+    """Every (optimal) answer set of the history, as frozensets of holds/occurs
+    atoms (without the -holds and -occurs atoms unless ``falsity``)."""
     control = clingo.Control(["--models=0", "--warn=none", "--opt-mode=optN"])
     for text in programs:
         control.add("base", [], text)
@@ -26,39 +28,106 @@ def answer_sets(programs, steps, parts=("step",)):
 
     def on_model(model):  # returning False would stop the search
         if model.optimality_proven or not model.cost:
-            found.add(frozenset(str(a) for a in model.symbols(atoms=True) if a.name in ("holds", "occurs")))
+            found.add(frozenset(str(a) for a in model.symbols(atoms=True)
+                                if a.name in ("holds", "occurs") and (falsity or a.positive)))
 
     control.solve(on_model=on_model)
     return found
 
 
-def both_encodings(domain, scenario):
+def encodings(domain, scenario):
+    """The programs of a domain and scenario as alc lowers them (framed), with
+    linear uniqueness only, and as the textbook does; and the compiled artifact."""
     compiled = compile_files(domain, scenario)
-    textbook = render_domain(compiled.model, lower_domain(compiled.model, linear_uniqueness=False))
-    return [compiled.domain.text, compiled.scenario.text], [textbook.text, compiled.scenario.text]
+    linear = render_domain(compiled.model, lower_domain(compiled.model, framed=False))
+    textbook = render_domain(compiled.model, lower_domain(compiled.model, linear_uniqueness=False, framed=False))
+    return {"framed": [compiled.domain.text, compiled.scenario.text],
+            "linear": [linear.text, compiled.scenario.text],
+            "textbook": [textbook.text, compiled.scenario.text]}, compiled
 
 
-@pytest.mark.parametrize("instance", ["tower3", "sussman"])
-def test_linear_uniqueness_keeps_the_answer_sets_of_the_blocks_world(instance, tmp_path):
-    # Leave the initial state partly open so that uniqueness has work to do.
+def assert_same_answer_sets(programs, steps, parts=("step",)):
+    """Linear uniqueness keeps the textbook's answer sets, atoms of falsity
+    included; the framed program keeps what holds and occurs. The textbook's
+    states are complete (every fluent holds or is false), so the two say the same."""
+    expected = answer_sets(programs["textbook"], steps, parts)
+    assert expected  # the comparison says something only if there are answer sets
+    assert answer_sets(programs["linear"], steps, parts) == expected
+    positive = {frozenset(a for a in answer if not a.startswith("-")) for answer in expected}
+    assert answer_sets(programs["framed"], steps, parts, falsity=False) == positive
+    return expected
+
+
+def open_blocks(instance: str, tmp_path, history: str) -> Path:
+    """A blocks instance with its table facts left out, so that the initial state
+    is partly open and uniqueness has work to do."""
     source = (BLOCKS / f"{instance}.al").read_text(encoding="utf-8")
     source = source[:source.index("\ngoal")]
     lines = [l for l in source.splitlines() if not l.strip().startswith("on(") or "tab)" not in l]
-    top = {"tower3": "b1", "sussman": "c"}[instance]
     scenario = tmp_path / f"{instance}.al"
-    scenario.write_text("\n".join(lines) + f"\nhistory\n  hpd(put({top}, tab), 0).\n", encoding="utf-8")
-    linear, textbook = both_encodings(BLOCKS / "blocks.al", scenario)
-    expected = answer_sets(textbook, 1)
-    assert expected  # the comparison says something only if there are answer sets
-    assert answer_sets(linear, 1) == expected
+    scenario.write_text("\n".join(lines) + f"\n{history}", encoding="utf-8")
+    return scenario
 
 
-def test_linear_uniqueness_keeps_the_answer_sets_of_the_restaurant():
-    linear, textbook = both_encodings(RESTAURANT / "restaurant.al", RESTAURANT / "locked_door.al")
-    parts = ("step", "diagnose", "cardinality")
-    expected = answer_sets(textbook, 3, parts)
-    assert len(expected) > 1
-    assert answer_sets(linear, 3, parts) == expected
+@pytest.mark.parametrize("instance", ["tower3", "sussman"])
+def test_lowerings_keep_the_answer_sets_of_the_blocks_world(instance, tmp_path):
+    top = {"tower3": "b1", "sussman": "c"}[instance]
+    scenario = open_blocks(instance, tmp_path, f"history\n  hpd(put({top}, tab), 0).\n")
+    programs, compiled = encodings(BLOCKS / "blocks.al", scenario)
+    assert compiled.lowered_domain.framed and framing(compiled.model).keyed == {0, 1}  # both uniqueness laws
+    assert_same_answer_sets(programs, 1)
+
+
+def test_lowerings_keep_the_answer_sets_of_every_plan_of_three_steps(tmp_path):
+    # Every sequence of at most three actions from a partly open tower3, goal or not.
+    scenario = open_blocks("tower3", tmp_path, "")
+    programs, _ = encodings(BLOCKS / "blocks.al", scenario)
+    found = assert_same_answer_sets(programs, 3, ("step", "sequential"))
+    assert len(found) > 20
+
+
+def test_lowerings_keep_the_answer_sets_of_the_restaurant():
+    programs, compiled = encodings(RESTAURANT / "restaurant.al", RESTAURANT / "locked_door.al")
+    assert compiled.lowered_domain.framed
+    found = assert_same_answer_sets(programs, 3, ("step", "diagnose", "cardinality"))
+    assert len(found) > 1
+
+
+@pytest.mark.parametrize("scenario", ["return_dish", "seat_guest", "fetch_dish", "dish_not_at_table",
+                                      "locked_door"])
+def test_lowerings_find_the_same_plans_in_the_restaurant(scenario):
+    # Every shortest plan, as `alc plan --all` finds them (the open initial state
+    # gives far too many answer sets to compare whole).
+    programs, compiled = encodings(RESTAURANT / "restaurant.al", RESTAURANT / f"{scenario}.al")
+    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == "agent")
+    start = compiled.lowered_scenario.current_step
+    mode = Mode(True, "cardinality", "minimal" if scenario == "locked_door" else None, True)
+    found = {name: plan(texts, start, agents, 8, all_plans=True, mode=mode) for name, texts in programs.items()}
+    assert found["textbook"].status == "found"
+    for name in ("linear", "framed"):
+        assert (found[name].length, found[name].plans) == (found["textbook"].length, found["textbook"].plans)
+
+
+def test_a_falsity_that_could_support_itself_keeps_the_textbook_lowering(tmp_path):
+    # Read as absence, -f and -g would support each other: a new answer set in
+    # which both turn false at step 1 with nothing to cause it.
+    domain = tmp_path / "loop.al"
+    domain.write_text("fluents\n  basic f.\n  basic g.\nactions\n  agent a.\n"
+                      "laws\n  a causes f.\n  -f if -g.\n  -g if -f.\n", encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text("initially\n  f. g.\n", encoding="utf-8")
+    programs, compiled = encodings(domain, scenario)
+    assert framing(compiled.model) is None and not compiled.lowered_domain.framed
+    assert answer_sets(programs["framed"], 1) == {frozenset({"holds(f,0)", "holds(g,0)", "holds(f,1)",
+                                                              "holds(g,1)", "-occurs(a,0)"})}
+
+
+def test_a_uniqueness_law_whose_values_follow_from_the_fluent_is_not_keyed():
+    # has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2): whether a room
+    # is caused depends on the place, so the room's inertia cannot wait for it.
+    compiled = compile_files(RESTAURANT / "restaurant.al")
+    keyed = {compiled.model.constraints[n].node.head.atom.name for n in framing(compiled.model).keyed}
+    assert keyed == {"in_hand"}
 
 
 def test_a_variable_named_only_by_a_negated_defined_fluent_gets_a_sort_guard(tmp_path):

@@ -25,6 +25,9 @@ fluent(defined, covered(X1)) :- thing(X1).
 % blocks.al:30:9: put
 action(agent, put(X1, X2)) :- block(X1), thing(X2).
 
+% on has keyed uniqueness laws: its own inertia
+alc_keyed(on(X1, X2)) :- block(X1), thing(X2).
+
 % --- statics
 
 
@@ -37,11 +40,9 @@ step(t).
 % --- state constraints at step t
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
 alc_unique(0, (B,), t) :- holds(on(B, L1), t), thing(L1).
--holds(on(B, L2), t) :- alc_unique(0, (B,), t), thing(L2), not holds(on(B, L2), t).
 :- alc_unique(0, (B,), t), #count { L1 : holds(on(B, L1), t), thing(L1) } > 1.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
 alc_unique(1, (X,), t) :- holds(on(B1, X), t), block(B1), block(X).
--holds(on(B2, X), t) :- alc_unique(1, (X,), t), block(B2), not holds(on(B2, X), t).
 :- alc_unique(1, (X,), t), #count { B1 : holds(on(B1, X), t), block(B1) } > 1.
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
 holds(covered(X), t) :- holds(on(B, X), t), block(X).
@@ -63,9 +64,16 @@ holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_ob
 % blocks.al:34:3: put(B, L) causes on(B, L).
 holds(on(B, L), t) :- occurs(put(B, L), t-1), t > 0.
 
-% --- inertia for basic fluents
-holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+% --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
+% at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
+% blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
+alc_moved(0, (B,), t) :- occurs(put(B, L), t-1), thing(L), t > 0.
+% blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
+alc_moved(1, (L,), t) :- occurs(put(B, L), t-1), block(B), block(L), t > 0.
+% inertia of on
+holds(on(X1, X2), t) :- holds(on(X1, X2), t-1); not -holds(on(X1, X2), t); not alc_moved(0, (X1,), t) : thing(X2); not alc_moved(1, (X2,), t) : block(X1), block(X2); t > 0.
+
+holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), not alc_keyed(F), t > 0.
 
 % --- executability conditions
 % blocks.al:45:3: impossible put(B, L) if covered(B).
@@ -79,7 +87,7 @@ holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), -holds(F, t).
+:- obs(F, true, t), not holds(F, t).
 :- obs(F, false, t), holds(F, t).
 
 % --- planning: agent actions from the current step on, until the goal holds,

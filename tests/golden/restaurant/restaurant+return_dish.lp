@@ -105,6 +105,9 @@ action(agent, ask_unlock(X1, X2)) :- robot(X1), door(X2).
 % restaurant.al:85:13: lock
 action(exogenous, lock(X1)) :- door(X1).
 
+% in_hand has keyed uniqueness laws: its own inertia
+alc_keyed(in_hand(X1, X2)) :- robot(X1), object(X2).
+
 % --- statics
 % restaurant.al:89:3: connected(a1, a2).
 connected(a1, a2).
@@ -182,7 +185,6 @@ alc_unique(4, (Th,), t) :- holds(has_location(Th, F1), t), floor(F1).
 -holds(has_location(Th, R), t) :- holds(has_location(Th, D), t), door(D), room(R).
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
 alc_unique(6, (R,), t) :- holds(in_hand(R, O1), t), object(O1).
--holds(in_hand(R, O2), t) :- alc_unique(6, (R,), t), object(O2), not holds(in_hand(R, O2), t).
 :- alc_unique(6, (R,), t), #count { O1 : holds(in_hand(R, O1), t), object(O1) } > 1.
 % restaurant.al:121:3: -in_hand(R, T) if robot(R), table(T).
 -holds(in_hand(R, T), t) :- robot(R), table(T).
@@ -195,7 +197,7 @@ holds(has_color(O, white), t) :- member(O, table).
 % restaurant.al:152:3: has_size(O, medium) if member(O, table).
 holds(has_size(O, medium), t) :- member(O, table).
 % restaurant.al:153:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
-holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
+holds(has_wheels(O, 4), t) :- member(O, table), not holds(has_location(O, kitchen), t).
 % restaurant.al:154:3: has_color(O, white) if member(O, chair).
 holds(has_color(O, white), t) :- member(O, chair).
 % restaurant.al:155:3: has_size(O, medium) if member(O, chair).
@@ -244,7 +246,7 @@ holds(in_hand(R, O), t) :- occurs(pickup(R, O), t-1), t > 0.
 % restaurant.al:105:3: putdown(R, O) causes -in_hand(R, O).
 -holds(in_hand(R, O), t) :- occurs(putdown(R, O), t-1), t > 0.
 % restaurant.al:106:3: open(R, D) causes is_open(D) if -locked(D).
-holds(is_open(D), t) :- occurs(open(R, D), t-1), -holds(locked(D), t-1), t > 0.
+holds(is_open(D), t) :- occurs(open(R, D), t-1), not holds(locked(D), t-1), t > 0.
 % restaurant.al:107:3: seat_person(R, P, T) causes has_location(P, L) if has_location(T, L).
 holds(has_location(P, L), t) :- occurs(seat_person(R, P, T), t-1), holds(has_location(T, L), t-1), t > 0.
 % restaurant.al:108:3: search_person(R, A) causes located(R, P) if has_location(P, A).
@@ -256,9 +258,14 @@ holds(locked(D), t) :- occurs(lock(D), t-1), t > 0.
 % restaurant.al:111:3: lock(D) causes -is_open(D).
 -holds(is_open(D), t) :- occurs(lock(D), t-1), t > 0.
 
-% --- inertia for basic fluents
-holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+% --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
+% at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
+% restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
+alc_moved(6, (R,), t) :- occurs(pickup(R, O), t-1), object(O), t > 0.
+% inertia of in_hand
+holds(in_hand(X1, X2), t) :- holds(in_hand(X1, X2), t-1); not -holds(in_hand(X1, X2), t); not alc_moved(6, (X1,), t) : object(X2); t > 0.
+
+holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), not alc_keyed(F), t > 0.
 
 % --- executability conditions
 % restaurant.al:126:3: impossible move(R, L) if has_location(R, L).
@@ -266,35 +273,35 @@ holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
 % restaurant.al:127:3: impossible move(R, L) if -can_move(R, L).
 :- occurs(move(R, L), t-1), not holds(can_move(R, L), t-1), t > 0.
 % restaurant.al:128:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
-:- occurs(move(R, L), t-1), holds(has_location(R, D), t-1), -holds(is_open(D), t-1), L != D, t > 0.
+:- occurs(move(R, L), t-1), holds(has_location(R, D), t-1), not holds(is_open(D), t-1), L != D, t > 0, door(D).
 % restaurant.al:129:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
-:- occurs(pickup(R, O), t-1), holds(has_location(R, L), t-1), -holds(has_location(O, L), t-1), place(L), t > 0.
+:- occurs(pickup(R, O), t-1), holds(has_location(R, L), t-1), not holds(has_location(O, L), t-1), place(L), t > 0.
 % restaurant.al:130:3: impossible pickup(R, O) if in_hand(R, O).
 :- occurs(pickup(R, O), t-1), holds(in_hand(R, O), t-1), t > 0.
 % restaurant.al:131:3: impossible pickup(R, O) if in_hand(R, O2).
 :- occurs(pickup(R, O), t-1), holds(in_hand(R, O2), t-1), t > 0.
 % restaurant.al:132:3: impossible putdown(R, O) if -in_hand(R, O).
-:- occurs(putdown(R, O), t-1), -holds(in_hand(R, O), t-1), t > 0.
+:- occurs(putdown(R, O), t-1), not holds(in_hand(R, O), t-1), t > 0.
 % restaurant.al:133:3: impossible open(R, D) if is_open(D).
 :- occurs(open(R, D), t-1), holds(is_open(D), t-1), t > 0.
 % restaurant.al:134:3: impossible open(R, D) if -has_location(R, D).
-:- occurs(open(R, D), t-1), -holds(has_location(R, D), t-1), t > 0.
+:- occurs(open(R, D), t-1), not holds(has_location(R, D), t-1), t > 0.
 % restaurant.al:135:3: impossible ask_unlock(R, D) if -locked(D).
-:- occurs(ask_unlock(R, D), t-1), -holds(locked(D), t-1), t > 0.
+:- occurs(ask_unlock(R, D), t-1), not holds(locked(D), t-1), t > 0.
 % restaurant.al:136:3: impossible ask_unlock(R, D) if -has_location(R, D).
-:- occurs(ask_unlock(R, D), t-1), -holds(has_location(R, D), t-1), t > 0.
+:- occurs(ask_unlock(R, D), t-1), not holds(has_location(R, D), t-1), t > 0.
 % restaurant.al:137:3: impossible search_person(R, A) if -has_location(R, A).
-:- occurs(search_person(R, A), t-1), -holds(has_location(R, A), t-1), t > 0.
+:- occurs(search_person(R, A), t-1), not holds(has_location(R, A), t-1), t > 0.
 % restaurant.al:138:3: impossible seat_person(R, P, T) if -located(R, P).
-:- occurs(seat_person(R, P, T), t-1), -holds(located(R, P), t-1), t > 0.
+:- occurs(seat_person(R, P, T), t-1), not holds(located(R, P), t-1), t > 0.
 % restaurant.al:139:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
-:- occurs(seat_person(R, P, T), t-1), holds(has_location(R, L), t-1), -holds(has_location(P, L), t-1), place(L), t > 0.
+:- occurs(seat_person(R, P, T), t-1), holds(has_location(R, L), t-1), not holds(has_location(P, L), t-1), place(L), t > 0.
 % restaurant.al:140:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
 :- occurs(seat_person(R, P, T), t-1), holds(has_location(P, L), t-1), holds(has_location(T, L), t-1), place(L), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), -holds(F, t).
+:- obs(F, true, t), not holds(F, t).
 :- obs(F, false, t), holds(F, t).
 
 % --- planning: agent actions from the current step on, until the goal holds,
@@ -486,7 +493,7 @@ holds(has_color(O, white), t) :- member(O, table).
 % restaurant.al:152:3: has_size(O, medium) if member(O, table).
 holds(has_size(O, medium), t) :- member(O, table).
 % restaurant.al:153:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
-holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
+holds(has_wheels(O, 4), t) :- member(O, table), not holds(has_location(O, kitchen), t).
 % restaurant.al:154:3: has_color(O, white) if member(O, chair).
 holds(has_color(O, white), t) :- member(O, chair).
 % restaurant.al:155:3: has_size(O, medium) if member(O, chair).
@@ -541,7 +548,7 @@ obs(has_location(p1, a2), true, 0).
 
 % --- the goal
 % return_dish.al:17:3: has_location(ds1, a3), -in_hand(rob1, ds1).
-alc_goal(1, t) :- holds(has_location(ds1, a3), t), -holds(in_hand(rob1, ds1), t).
+alc_goal(1, t) :- holds(has_location(ds1, a3), t), not holds(in_hand(rob1, ds1), t).
 % the goal: every goal statement holds
 goal(t) :- alc_goal(1, t).
 

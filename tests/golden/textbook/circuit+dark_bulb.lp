@@ -44,7 +44,7 @@ step(t).
 
 % --- state constraints at step t
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
-holds(lit(B), t) :- holds(closed(S), t), -holds(broken(B), t), holds(power_on, t).
+holds(lit(B), t) :- holds(closed(S), t), not holds(broken(B), t), holds(power_on, t), bulb(B).
 
 % --- constraints: `false if ...`
 
@@ -69,19 +69,19 @@ holds(broken(B), t) :- occurs(break(B), t-1), t > 0.
 % circuit.al:29:3: power_failure causes -power_on.
 -holds(power_on, t) :- occurs(power_failure, t-1), t > 0.
 
-% --- inertia for basic fluents
+% --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
+% at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
 
 % --- executability conditions
 % circuit.al:31:3: impossible close(S) if closed(S).
 :- occurs(close(S), t-1), holds(closed(S), t-1), t > 0.
 % circuit.al:32:3: impossible replace(B) if -broken(B).
-:- occurs(replace(B), t-1), -holds(broken(B), t-1), t > 0.
+:- occurs(replace(B), t-1), not holds(broken(B), t-1), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), -holds(F, t).
+:- obs(F, true, t), not holds(F, t).
 :- obs(F, false, t), holds(F, t).
 
 % --- planning: agent actions from the current step on, until the goal holds,
@@ -180,7 +180,7 @@ alc_relevant_fluent(power_on, t-1) :- alc_transition(t-1), fluent(K, power_on).
 
 step(t).
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
-holds(lit(B), t) :- holds(closed(S), t), -holds(broken(B), t), holds(power_on, t).
+holds(lit(B), t) :- holds(closed(S), t), not holds(broken(B), t), holds(power_on, t), bulb(B).
 
 % --- false: the negative literals the constraints above use
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.

@@ -59,15 +59,15 @@ holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_ob
 
 % --- causal laws: effects of the actions at t-1
 
-% --- inertia for basic fluents
+% --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
+% at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
 
 % --- executability conditions
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), -holds(F, t).
+:- obs(F, true, t), not holds(F, t).
 :- obs(F, false, t), holds(F, t).
 
 % --- planning: agent actions from the current step on, until the goal holds,
