@@ -1,5 +1,6 @@
-"""Text to AST: the Lark grammar in grammar/al.lark, a one-to-one Transformer, and
-the one function that turns Lark's errors into diagnostics.
+"""Text to AST: the Lark grammar in grammar/al.lark, one-to-one callbacks that build
+the AST while Lark parses, and the one function that turns Lark's errors into
+diagnostics.
 
 A syntax error does not stop the parse: the statement that holds it is blanked out
 (newlines kept, so every later position stays true) and the file is parsed again,
@@ -9,12 +10,13 @@ so one run reports every broken statement.
 from __future__ import annotations
 
 import re
+import threading
+from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 
-from lark import Lark, Token, v_args
+from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
-from lark.visitors import Transformer_NonRecursive
 
 from alc import ast
 from alc.diagnostics import Diagnostics
@@ -33,11 +35,32 @@ _PERIOD = re.compile(r"(?<!\.)\.(?!\.)")
 _LAST_WORD = re.compile(r"(?<![A-Za-z0-9_])[a-z][A-Za-z0-9_]*\Z")
 
 
+# How alc has Lark parse grammar/al.lark; with no transformer, these give Lark's tree.
+LARK_OPTIONS = {"parser": "lalr", "lexer": "contextual", "maybe_placeholders": True,
+                "start": ["start", "literal"]}
+
+
+def grammar() -> str:
+    """The text of grammar/al.lark, for alc's parser and for the tests and benchmarks
+    that want Lark's tree of it."""
+    return resources.files("alc.grammar").joinpath("al.lark").read_text(encoding="utf-8")
+
+
 @lru_cache(maxsize=1)
 def parser() -> Lark:
-    grammar = resources.files("alc.grammar").joinpath("al.lark").read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
-                maybe_placeholders=True, start=["start", "literal"])
+    """Lark's LALR parser with ``_Builder``'s callbacks: it returns the AST, and
+    builds no tree and propagates no positions on the way, which halves the time
+    that a tree, ``propagate_positions`` and a Transformer over the tree took."""
+    return Lark(grammar(), transformer=_BUILDER, **LARK_OPTIONS)
+
+
+def _run(text: str, start: str, path: str):
+    """Lark's parse of ``text`` from the rule ``start``, with spans in ``path``.
+    The callbacks read the path from the one ``_Builder``, so parses take turns
+    (the language server may lint in a thread while it parses)."""
+    with _PARSING:
+        _BUILDER.path = path
+        return parser().parse(text, start=start)
 
 
 def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
@@ -47,7 +70,7 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
     attempt = text
     for _ in range(MAX_SYNTAX_ERRORS):
         try:
-            tree = parser().parse(attempt, start="start")
+            items = _run(attempt, "start", path)
         except UnexpectedInput as error:
             offset, anchor, resume = _report(error, text, attempt, path, diagnostics)
             blanked = _blank_statement(attempt, masked, offset, anchor, resume)
@@ -55,7 +78,6 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
                 break
             attempt = blanked
             continue
-        items = _ToAst(path).transform(tree)
         return ast.Document(path, text, tuple(items))
     return ast.Document(path, text, ())
 
@@ -63,11 +85,10 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
 def parse_literal(text: str, path: str, diagnostics: Diagnostics) -> ast.Literal | None:
     """One literal given on the command line, such as `-is_open(d2)`."""
     try:
-        tree = parser().parse(text, start="literal")
+        return _run(text, "literal", path)
     except UnexpectedInput as error:
         _report(error, text, text, path, diagnostics)
         return None
-    return _ToAst(path).transform(tree)
 
 
 def _span_at(path: str, text: str, offset: int, length: int = 1) -> ast.Span:
@@ -249,146 +270,213 @@ def _blank_statement(attempt: str, masked: str, offset: int, anchor: int,
     return attempt[:start] + blank + attempt[end:]
 
 
-@v_args(meta=True)
-class _ToAst(Transformer_NonRecursive):
-    """A dumb one-to-one mapping from Lark's tree onto AST nodes."""
+@dataclass(frozen=True, slots=True)
+class _Parenthesized:
+    """A term in parentheses, as the rule around it gets it: the term's own span
+    leaves the parentheses out, the span of an operation or comparison on it takes
+    them in."""
 
-    def __init__(self, path: str):
-        super().__init__()
-        self.path = path
+    term: ast.Term
+    open: Token
+    close: Token
 
-    def _span(self, meta) -> ast.Span:
-        return ast.Span(self.path, meta.line, meta.column, meta.end_line, meta.end_column)
+
+def _term(child) -> ast.Term:
+    return child.term if isinstance(child, _Parenthesized) else child
+
+
+def _start(child) -> tuple[int, int]:
+    """Where a child of a rule starts: a token, a node or a term in parentheses."""
+    if isinstance(child, Token):
+        return child.line, child.column
+    if isinstance(child, _Parenthesized):
+        return child.open.line, child.open.column
+    return child.span.line, child.span.column
+
+
+def _end(child) -> tuple[int, int]:
+    if isinstance(child, Token):
+        return child.end_line, child.end_column
+    if isinstance(child, _Parenthesized):
+        return child.close.end_line, child.close.end_column
+    return child.span.end_line, child.span.end_column
+
+
+class _Builder:
+    """Lark's callbacks, one per rule or alias of grammar/al.lark: the LALR parser
+    calls each as it reduces, with the children Lark keeps (tokens, nodes built
+    before, None for a missing optional part), so the AST is built with no tree in
+    between. A node's span runs from the start of its first token to the end of its
+    last, parentheses and periods included, as Lark's propagate_positions gave it.
+
+    Lark binds these methods once, when it builds the parser, so ``path``, the file
+    that spans name, is set before each parse (see ``_run``). No method bears the
+    name of a rule that Lark inlines (`_section`, `_condition`): Lark builds its own
+    small tree for those, to splice into the parent."""
+
+    path = ""
+
+    def _span(self, first, last) -> ast.Span:
+        return ast.Span(self.path, *_start(first), *_end(last))
 
     def _tok(self, token: Token) -> ast.Span:
         return _token_span(self.path, token)
 
-    def start(self, meta, sections):
+    def start(self, sections):
         return [item for section in sections for item in section]
 
-    def _section(self, meta, items):
-        return [item for item in items if not isinstance(item, Token)]
+    def _statements(self, children):
+        """A section's statements, without the keyword `initially` (a named
+        terminal, kept because it also marks defaults)."""
+        return [child for child in children if not isinstance(child, Token)]
 
-    sorts_section = objects_section = statics_section = fluents_section = _section
-    actions_section = laws_section = initially_section = history_section = _section
-    goal_section = defaults_section = _section
+    sorts_section = objects_section = statics_section = fluents_section = _statements
+    actions_section = laws_section = initially_section = history_section = _statements
+    goal_section = defaults_section = _statements
 
-    def ident(self, meta, children):
-        return ast.Ident(self._tok(children[0]), str(children[0]))
+    def ident(self, children):
+        token = children[0]
+        return ast.Ident(self._tok(token), str(token))
 
-    def name_list(self, meta, children):
+    def name_list(self, children):
         return tuple(children)
 
-    def natural(self, meta, children):
+    def natural(self, children):
         return int(children[0])
 
-    def negative_int(self, meta, children):
+    def negative_int(self, children):
         return -int(children[0])
 
-    def root_sorts(self, meta, children):
-        return ast.SortDecl(self._span(meta), children[0], ())
+    def root_sorts(self, children):
+        names, dot = children
+        return ast.SortDecl(self._span(names[0], dot), names, ())
 
-    def subsorts(self, meta, children):
-        return ast.SortDecl(self._span(meta), children[0], children[1])
+    def subsorts(self, children):
+        names, parents, dot = children
+        return ast.SortDecl(self._span(names[0], dot), names, parents)
 
-    def range_sort(self, meta, children):
-        name, low, high = children
-        return ast.RangeSort(self._span(meta), name, low, high)
+    def range_sort(self, children):
+        name, low, high, dot = children
+        return ast.RangeSort(self._span(name, dot), name, low, high)
 
-    def object_decl(self, meta, children):
-        return ast.ObjectDecl(self._span(meta), children[0], children[1])
+    def object_decl(self, children):
+        names, sort, dot = children
+        return ast.ObjectDecl(self._span(names[0], dot), names, sort)
 
-    def signature_decl(self, meta, children):
-        name, args = children
-        return ast.SignatureDecl(self._span(meta), "static", name, args or ())
+    def signature_decl(self, children):
+        name, args, dot = children
+        return ast.SignatureDecl(self._span(name, dot), "static", name, args or ())
 
-    def _kinded(self, meta, children):
+    def _kinded(self, children):
         kind, decl = children
-        return ast.SignatureDecl(self._span(meta), str(kind), decl.name, decl.args)
+        return ast.SignatureDecl(self._span(kind, decl), str(kind), decl.name, decl.args)
 
     fluent_decl = action_decl = _kinded
 
-    def causal_law(self, meta, children):
-        action, head, body = children
-        return ast.CausalLaw(self._span(meta), action, head, body or ())
+    def causal_law(self, children):
+        action, head, body, dot = children
+        return ast.CausalLaw(self._span(action, dot), action, head, body or ())
 
-    def state_constraint(self, meta, children):
-        head, body = children
-        return ast.StateConstraint(self._span(meta), head, body or ())
+    def state_constraint(self, children):
+        head, body, dot = children
+        return ast.StateConstraint(self._span(head, dot), head, body or ())
 
-    def impossible(self, meta, children):
-        body = children[-1]
-        return ast.Impossible(self._span(meta), tuple(children[:-1]), body or ())
+    def impossible(self, children):
+        keyword, *actions, body, dot = children
+        return ast.Impossible(self._span(keyword, dot), tuple(actions), body or ())
 
-    def constraint(self, meta, children):
-        return ast.Constraint(self._span(meta), children[-1])
+    def constraint(self, children):
+        keyword, body, dot = children
+        return ast.Constraint(self._span(keyword, dot), body)
 
-    def cr_rule(self, meta, children):
-        name, initially, head, body = children
-        return ast.CrRule(self._span(meta), ast.Ident(self._tok(name), str(name)),
+    def cr_rule(self, children):
+        name, initially, head, body, dot = children
+        return ast.CrRule(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
                           initially is not None, head, body or ())
 
-    def default_rule(self, meta, children):
-        name, initially, head, body, *unless = children
-        return ast.Default(self._span(meta), ast.Ident(self._tok(name), str(name)),
+    def default_rule(self, children):
+        name, initially, head, body, *unless, dot = children
+        return ast.Default(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
                            initially is not None, head, body or (), tuple(unless))
 
-    def unless(self, meta, children):
+    def unless(self, children):
         return children[0]
 
-    def preference(self, meta, children):
-        preferred, over = children
-        return ast.Preference(self._span(meta), ast.Ident(self._tok(preferred), str(preferred)),
+    def preference(self, children):
+        keyword, preferred, over, dot = children
+        return ast.Preference(self._span(keyword, dot),
+                              ast.Ident(self._tok(preferred), str(preferred)),
                               ast.Ident(self._tok(over), str(over)))
 
-    def body(self, meta, children):
+    def body(self, children):
         return tuple(children)
 
-    def positive(self, meta, children):
-        return ast.Literal(self._span(meta), children[0], False)
+    def positive(self, children):
+        atom = children[0]
+        return ast.Literal(atom.span, atom, False)
 
-    def negative(self, meta, children):
-        return ast.Literal(self._span(meta), children[0], True)
+    def negative(self, children):
+        minus, atom = children
+        return ast.Literal(self._span(minus, atom), atom, True)
 
-    def atom(self, meta, children):
-        name, *args = children
-        return ast.Atom(self._span(meta), str(name), tuple(a for a in args if a is not None))
+    def atom(self, children):
+        """``name`` with no arguments comes with two placeholders for the missing
+        ``(args)``, else the last child is the closing parenthesis."""
+        name, *args, close = children
+        if close is None:
+            return ast.Atom(self._tok(name), str(name), ())
+        return ast.Atom(self._span(name, close), str(name), tuple(_term(a) for a in args))
 
-    def comparison(self, meta, children):
+    def comparison(self, children):
         left, op, right = children
-        return ast.Comparison(self._span(meta), str(op), left, right)
+        return ast.Comparison(self._span(left, right), str(op), _term(left), _term(right))
 
     def _binary(op):
-        def build(self, meta, children):
-            return ast.BinaryOp(self._span(meta), op, children[0], children[1])
+        def build(self, children):
+            left, right = children
+            return ast.BinaryOp(self._span(left, right), op, _term(left), _term(right))
         return build
 
     add = _binary("+")
     subtract = _binary("-")
     multiply = _binary("*")
 
-    def variable(self, meta, children):
-        return ast.Variable(self._tok(children[0]), str(children[0]))
+    def primary(self, children):
+        """Only `( sum )` reaches here; Lark passes a lone primary on as it is."""
+        open_, inner, close = children
+        return _Parenthesized(_term(inner), open_, close)
 
-    def constant(self, meta, children):
-        return ast.Constant(self._tok(children[0]), str(children[0]))
+    def variable(self, children):
+        token = children[0]
+        return ast.Variable(self._tok(token), str(token))
 
-    def integer(self, meta, children):
-        return ast.Integer(self._tok(children[0]), int(children[0]))
+    def constant(self, children):
+        token = children[0]
+        return ast.Constant(self._tok(token), str(token))
 
-    def initial_fact(self, meta, children):
-        return ast.InitialFact(self._span(meta), children[0])
+    def integer(self, children):
+        token = children[0]
+        return ast.Integer(self._tok(token), int(token))
 
-    def step(self, meta, children):
+    def initial_fact(self, children):
+        literal, dot = children
+        return ast.InitialFact(self._span(literal, dot), literal)
+
+    def step(self, children):
         return int(children[0])
 
-    def observation(self, meta, children):
-        atom, truth, step = children
-        return ast.Observation(self._span(meta), atom, str(truth) == "true", step)
+    def observation(self, children):
+        keyword, atom, truth, step, dot = children
+        return ast.Observation(self._span(keyword, dot), atom, str(truth) == "true", step)
 
-    def happening(self, meta, children):
-        atom, step = children
-        return ast.Happening(self._span(meta), atom, step)
+    def happening(self, children):
+        keyword, atom, step, dot = children
+        return ast.Happening(self._span(keyword, dot), atom, step)
 
-    def goal_item(self, meta, children):
-        return ast.Goal(self._span(meta), children[0])
+    def goal_item(self, children):
+        body, dot = children
+        return ast.Goal(self._span(body[0], dot), body)
+
+
+_BUILDER = _Builder()
+_PARSING = threading.Lock()

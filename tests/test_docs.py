@@ -41,12 +41,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
-from lark import Token
+from lark import Lark, Token
 from typer.testing import CliRunner
 
 from alc.cli import app
 from alc.diagnostics import CODES, CompileFailed, Diagnostics
-from alc.parse import parse_literal, parser
+from alc.parse import LARK_OPTIONS, grammar, parse_literal
 from alc.pipeline import compile_files
 
 from helpers import ROOT, SHIPPED
@@ -162,8 +162,9 @@ def test_every_al_block_says_what_it_is():
 def test_every_construct_of_the_grammar_is_shown():
     """Every rule and alternative of grammar/al.lark, the kinds of declaration and
     both kinds of comment occur in a block that compiles cleanly."""
+    tree_parser = Lark(grammar(), **LARK_OPTIONS)  # alc's parser builds no tree to look at
     wanted = set()
-    for rule in parser().rules:
+    for rule in tree_parser.rules:
         origin = rule.origin.name
         origin = getattr(origin, "value", origin)
         name = rule.alias or (None if rule.options.expand1 else origin)
@@ -176,7 +177,7 @@ def test_every_construct_of_the_grammar_is_shown():
     for block in AL:
         if "error" in block.info:
             continue
-        tree = parser().parse(block.text, start="start")
+        tree = tree_parser.parse(block.text, start="start")
         for node in tree.iter_subtrees():
             seen.add(node.data)
             for child in node.children:
