@@ -8,10 +8,12 @@ folder, and the benchmark times, in the same process, after building the Lark
 parser and one untimed compile:
 
 - the floor: reading the file and parsing it with alc's Lark parser (the LALR
-  parser of grammar/al.lark, built once beforehand), nothing else; and, below it,
-  Lark's parse without propagate_positions and Lark's lexer alone;
-- each stage alone: read, ``alc.parse.parse`` (Lark plus the transformation to the
-  AST), ``alc.check.check``, ``alc.lower.lower_domain``, ``alc.emit.render_domain``;
+  parser of grammar/al.lark, built once beforehand, whose callbacks build the AST
+  as it parses), nothing else; and, below it, Lark's parse of the same grammar
+  into Lark's own tree (no callbacks) and Lark's lexer alone;
+- each stage alone: read, ``alc.parse.parse`` (the floor's parse, plus the masking
+  of comments for error recovery and the Document), ``alc.check.check``,
+  ``alc.lower.lower_domain``, ``alc.emit.render_domain``;
 - the total: ``alc.pipeline.compile_files`` on the file, end to end, and the same
   with Python's garbage collector off.
 
@@ -29,7 +31,6 @@ import sys
 import tempfile
 import time
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 import lark
@@ -39,7 +40,7 @@ from alc.check import check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
 from alc.lower import lower_domain
-from alc.parse import parse, parser
+from alc.parse import LARK_OPTIONS, grammar, parse, parser
 from alc.pipeline import compile_files
 
 from bench.common import provenance
@@ -63,7 +64,8 @@ def _read(path: Path) -> str:
 
 
 def floor_once(path: Path) -> tuple[float, float]:
-    """Read the file and Lark-parse it: the least any compile must do (wall, cpu)."""
+    """Read the file and parse it with alc's Lark parser, into the AST: the least
+    any compile must do (wall, cpu)."""
     gc.collect()
     started, cpu = time.perf_counter(), time.process_time()
     parser().parse(_read(path), start="start")
@@ -71,23 +73,22 @@ def floor_once(path: Path) -> tuple[float, float]:
 
 
 @lru_cache(maxsize=1)
-def _bare_parser() -> Lark:
-    """alc's grammar in Lark's LALR parser without propagate_positions."""
-    grammar = resources.files("alc.grammar").joinpath("al.lark").read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", lexer="contextual", maybe_placeholders=True)
+def _tree_parser() -> Lark:
+    """alc's grammar and Lark options, with no callbacks: Lark builds its own tree."""
+    return Lark(grammar(), **LARK_OPTIONS)
 
 
 def below_floor_once(path: Path) -> tuple[float, float]:
     """Two figures under the floor: Lark's lexer alone (the token stream), and
-    Lark's parse without the positions alc asks for."""
+    Lark's parse into its own tree, which tells what alc's callbacks cost."""
     gc.collect()
     started = time.perf_counter()
-    for _ in _bare_parser().lex(_read(path)):
+    for _ in _tree_parser().lex(_read(path)):
         pass
     lex = time.perf_counter() - started
     gc.collect()
     started = time.perf_counter()
-    _bare_parser().parse(_read(path))
+    _tree_parser().parse(_read(path), start="start")
     return lex, time.perf_counter() - started
 
 
@@ -132,7 +133,7 @@ def warm_up(folder: Path) -> None:
     """Build the Lark parser and load the templates once, outside every timing,
     and print what that costs (a one-time cost of each process)."""
     _, build, _ = _timed(parser)
-    _bare_parser()
+    _tree_parser()
     path = folder / "warmup.al"
     path.write_text(domain(10), encoding="utf-8")
     _, first, _ = _timed(compile_files, path)
@@ -166,7 +167,7 @@ def run(sizes: list[int], repeat: int) -> list[dict]:
                 "total_no_gc": statistics.median(n[0] for n in no_gc),
                 "total_no_gc_cpu": statistics.median(n[1] for n in no_gc),
                 "lex": statistics.median(b[0] for b in below),
-                "parse_no_positions": statistics.median(b[1] for b in below),
+                "lark_tree": statistics.median(b[1] for b in below),
                 "runs": repeat,
             }
             for stage in STAGES:
@@ -186,11 +187,11 @@ def report(row: dict) -> None:
         print(f"  {stage:<8} {row[stage]:9.3f} s   (cpu {row[stage + '_cpu']:.3f} s)")
     print(f"  {'sum':<8} {row['stages_sum']:9.3f} s   (cpu {row['stages_sum_cpu']:.3f} s; the stages timed one by one)")
     print(f"  total    {row['total']:9.3f} s   (compile_files, end to end; cpu {row['total_cpu']:.3f} s)")
-    print(f"  floor    {row['floor']:9.3f} s   (read + Lark parse only; cpu {row['floor_cpu']:.3f} s)")
+    print(f"  floor    {row['floor']:9.3f} s   (read + alc's Lark parse into the AST only; cpu {row['floor_cpu']:.3f} s)")
     print(f"  total/floor = {row['total'] / row['floor']:.2f}x wall, {row['total_cpu'] / row['floor_cpu']:.2f}x cpu")
     print(f"  for comparison: total with the garbage collector off {row['total_no_gc']:.3f} s"
           f" (cpu {row['total_no_gc_cpu']:.3f} s);"
-          f" Lark parse without propagate_positions {row['parse_no_positions']:.3f} s;"
+          f" Lark parse into Lark's tree, no callbacks {row['lark_tree']:.3f} s;"
           f" Lark lexer alone {row['lex']:.3f} s")
     if row["laws"] == TARGET_LAWS:
         verdict = "met" if row["total"] < TARGET_SECONDS else "NOT met"
