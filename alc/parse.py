@@ -56,8 +56,9 @@ def parser() -> Lark:
 
 def _run(text: str, start: str, path: str):
     """Lark's parse of ``text`` from the rule ``start``, with spans in ``path``.
-    The callbacks read the path from the one ``_Builder``, so parses take turns
-    (the language server may lint in a thread while it parses)."""
+    The callbacks read the path from the one ``_Builder``, so the parses whose AST
+    is kept take turns (the language server may lint in a thread while it parses);
+    ``_keyword_as_name`` parses only to see where an error is, and sets no path."""
     with _PARSING:
         _BUILDER.path = path
         return parser().parse(text, start=start)
