@@ -164,7 +164,9 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
         diagnostics.report("neck-instead-of-if", _span_at(path, text, neck, 2),
                            "AL writes `if` between a law's head and its body",
                            help=f"write `if` instead of `{text[neck:neck + 2]}`")
-        return offset, offset, False
+        # Recovery blanks the statement from the `:-` on: left in place, it would
+        # be reported again at the next error after it.
+        return offset, neck, False
     previous = _previous_token(attempt, offset)
     if "DOT" in expected and previous is not None and text.count("\n", previous, offset) > 0:
         diagnostics.report("missing-period", _span_at(path, text, previous - 1),

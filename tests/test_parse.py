@@ -374,6 +374,13 @@ def test_neck_instead_of_if(neck):
     assert codes(f"laws f {neck} g.") == [("S103", 1, 8, 1, 10)]
 
 
+def test_neck_is_reported_once_when_the_statement_runs_on():
+    # regression (found by hypothesis): the statement ran on past the `:-` into a
+    # section keyword, and each later error in it reported the same S103 again
+    text = "actions agent a(a). laws\n%* a block\ncomment :-%\nactions agent a. actions "
+    assert codes(text) == [("S103", 3, 9, 3, 11)]
+
+
 def test_unexpected_character():
     document, diagnostics = run("sorts a.\n# b.\nc.")
     assert [(d.code, *pos(d)) for d in diagnostics] == [("S104", 2, 1, 2, 2)]
