@@ -170,6 +170,9 @@ holds(has_wheels(O, 0), t) :- member(O, dish).
 :- holds(has_location(X, L1), t), holds(has_location(X, L2), t), floor(L1), floor(L2), L1 < L2.
 :- holds(has_location(X, D), t), door(D), holds(has_location(X, R), t), room(R).
 :- holds(in_hand(R, O1), t), holds(in_hand(R, O2), t), O1 < O2.
+% furniture is not carried
+:- holds(in_hand(_, O), t), table(O).
+:- holds(in_hand(_, O), t), chair(O).
 
 % executability
 :- occurs(move(R, L), t), holds(has_location(R, L), t-1).
@@ -197,7 +200,7 @@ holds(has_wheels(O, 0), t) :- member(O, dish).
 # file): a different file is reported, as the figures may then compare two
 # different domains.
 WRITTEN_FOR = {
-    "restaurant": "d6717b33b97e943d4ef0d7800060e6cb09386e75a7097f0fdf610b3ba7796586",
+    "restaurant": "d2f3f030f08db01e931511b2cc1293e7cce77c43de9243682a36d71eba73ba13",
     "blocks": "068e6fbc708f417040ad78bb158dfff93cd59336864565425b6cc2133af1e239",
 }
 
