@@ -325,7 +325,7 @@ def framing(model: Model) -> Framing | None:
 
     A uniqueness law on f is keyed when nothing of the same step decides whether
     a value of f is caused: the state constraints that conclude f do not depend
-    on f, and the law narrows its keys by statics and sorts only. Then "another
+    on f (the law itself narrows its variables by sorts only). Then "another
     value is caused" is known before inertia is, and stopping the old value's
     inertia with it keeps the answer sets (the old and the caused value cannot
     both have held the step before)."""
@@ -335,7 +335,7 @@ def framing(model: Model) -> Framing | None:
     unique = {n: u for n, c in enumerate(model.constraints) if (u := uniqueness(c, sig.sorts))}
     depends: dict[str, set[str]] = {}
     negated = []
-    for number, checked in enumerate(model.constraints):
+    for checked in model.constraints:
         head = checked.node.head.atom.name
         for condition in checked.node.body:
             if isinstance(condition, ast.Literal) and condition.atom.name in fluents:
@@ -343,7 +343,7 @@ def framing(model: Model) -> Framing | None:
                 if condition.negated and condition.atom.name in basic:
                     negated.append((head, condition.atom.name))
     reach = _reachable(depends)
-    if any(head == name or head in reach[name] for head, name in negated):
+    if any(head == name or head in reach.get(name, ()) for head, name in negated):
         return None
     keyed = set()
     for number, law in unique.items():
@@ -351,10 +351,8 @@ def framing(model: Model) -> Framing | None:
                       if not c.node.head.negated and c.node.head.atom.name == law.fluent]
         read = {name for c in concluding for condition in c.node.body
                 if isinstance(condition, ast.Literal) and condition.atom.name in fluents
-                for name in ({condition.atom.name} | reach[condition.atom.name])}
-        narrowing = [c for c in law.checked.node.body if isinstance(c, ast.Literal)
-                     and c.atom.name != law.fluent]
-        if law.fluent not in read and not any(c.atom.name in fluents for c in narrowing):
+                for name in ({condition.atom.name} | reach.get(condition.atom.name, set()))}
+        if law.fluent not in read:
             keyed.add(number)
     return Framing(frozenset(keyed))
 
@@ -370,12 +368,7 @@ def _reachable(depends: dict[str, set[str]]) -> dict[str, set[str]]:
                 seen.add(name)
                 todo.extend(depends.get(name, ()))
         reach[start] = seen
-    return _DefaultEmpty(reach)
-
-
-class _DefaultEmpty(dict):
-    def __missing__(self, key):
-        return set()
+    return reach
 
 
 def _moved_rules(unique: Uniqueness, number: int, model: Model, fluents: frozenset[str],
@@ -441,7 +434,8 @@ def _scope(unique: Uniqueness, args, fluents: frozenset[str]) -> list[str]:
     head = unique.checked.node.head.atom
     mapping = {a.name: args[i] for i, a in enumerate(head.args) if i != unique.position}
     narrowing = [c for c in unique.checked.node.body if isinstance(c, ast.Literal)
-                 and c.atom.name != unique.fluent]
+                 and c.atom.name != unique.fluent
+                 and all(v.name in mapping for v in ast.variables(c))]
     value = [f"{sort}({term_text(args[unique.position])})" for sort in unique.sorts]
     return value + _conditions([_substitute(c, mapping) for c in narrowing], NOW, fluents)
 

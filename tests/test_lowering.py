@@ -108,6 +108,28 @@ def test_lowerings_find_the_same_plans_in_the_restaurant(scenario):
         assert (found[name].length, found[name].plans) == (found["textbook"].length, found["textbook"].plans)
 
 
+def test_a_keyed_law_with_sorts_of_its_own_keeps_the_answer_sets(tmp_path):
+    # Uniqueness among places only (rooms have their own law): the values'
+    # sort literals narrow the values, not the keys.
+    domain = tmp_path / "rooms.al"
+    domain.write_text(
+        "sorts\n  location.\n  place, room :: location.\n  thing.\n"
+        "objects\n  p1, p2, p3 : place.\n  r1, r2 : room.\n  x, y : thing.\n"
+        "fluents\n  basic at(thing, location).\n"
+        "actions\n  agent go(thing, place).\n  agent enter(thing, room).\n"
+        "laws\n  go(T, P) causes at(T, P).\n  enter(T, R) causes at(T, R).\n"
+        "  -at(T, P2) if at(T, P1), place(P1), place(P2), P1 != P2.\n"
+        "  -at(T, R2) if at(T, R1), room(R1), room(R2), R1 != R2.\n"
+        "  impossible go(T, P) if at(T, P).\n", encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text("initially\n  at(x, p1). at(x, r1). -at(y, p3).\n"
+                        "history\n  hpd(go(x, p2), 0).\n  hpd(enter(y, r2), 1).\n", encoding="utf-8")
+    programs, compiled = encodings(domain, scenario)
+    assert framing(compiled.model).keyed == {0, 1}
+    found = assert_same_answer_sets(programs, 2)
+    assert len(found) > 1
+
+
 def test_a_falsity_that_could_support_itself_keeps_the_textbook_lowering(tmp_path):
     # Read as absence, -f and -g would support each other: a new answer set in
     # which both turn false at step 1 with nothing to cause it.
