@@ -5,6 +5,11 @@ span, grouped by program part. Templates only lay them out. The step is written
 ``t`` inside ``#program step(t).``; the part is grounded for t = 0, 1, 2, ...,
 and every rule of a transition carries ``t > 0`` so that step(0) holds only the
 initial state.
+
+Fluents and actions are written as a predicate each (see ``Vocabulary``), and the
+standard axioms (awareness, inertia, closed worlds, the history) are instantiated
+once per fluent and action from its declaration; ``holds/2`` and ``occurs/2``,
+the program's interface, are derived from those predicates.
 """
 
 from __future__ import annotations
@@ -14,10 +19,47 @@ from functools import lru_cache
 
 from alc import ast
 from alc.check import Checked, Guard, Model
-from alc.signature import DEFINED, STATIC, Predicate
+from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
 NOW = "t"
 BEFORE = "t-1"
+HOLDS, OCCURS = "alc_holds_", "alc_occurs_"
+
+
+@dataclass(frozen=True, slots=True)
+class Vocabulary:
+    """How lowering writes the literals of fluents and actions.
+
+    Indexed, the compiled program's form, a fluent f(X1, .., Xn) at step T is the
+    atom ``alc_holds_f(X1, .., Xn, T)`` and an action a is ``alc_occurs_a(X1, .., Xn, T)``.
+    gringo finds the atoms that match a body literal by scanning its predicate's
+    atoms, never by the function symbol inside an argument: with one ``holds/2``
+    for every fluent, each law would scan every ground fluent of the domain, and
+    grounding would grow as laws x fluents. Not indexed, they are
+    ``holds(f(X1, .., Xn), T)`` and ``occurs(a(..), T)`` as in the textbook: the
+    reference the tests compare with, and the form of the ``state(t)`` part,
+    whose states come as ``holds`` facts."""
+
+    fluents: frozenset[str]
+    defined: frozenset[str] = frozenset()
+    indexed: bool = True
+
+    def holds(self, literal: ast.Literal, step: str) -> str:
+        sign = "-" if literal.negated else ""
+        if self.indexed:
+            return sign + indexed_atom(HOLDS, literal.atom.name, [term_text(a) for a in literal.atom.args], step)
+        return f"{sign}holds({term_text(literal.atom)}, {step})"
+
+    def occurs(self, atom: ast.Atom, step: str) -> str:
+        if self.indexed:
+            return indexed_atom(OCCURS, atom.name, [term_text(a) for a in atom.args], step)
+        return f"occurs({term_text(atom)}, {step})"
+
+
+def indexed_atom(prefix: str, name: str, args: list[str], step: str) -> str:
+    """The predicate of one fluent (prefix HOLDS) or action (OCCURS): its
+    arguments, then the step."""
+    return f"{prefix}{name}({', '.join([*args, step])})"
 
 
 @dataclass(frozen=True, slots=True)
@@ -31,7 +73,9 @@ class Block:
 
 @dataclass
 class Lowered:
-    """The domain-specific rules, by program part; the standard axioms live in the template."""
+    """The domain-specific rules, by program part; the standard axioms live in the
+    template, written once over holds/2 when ``indexed`` is off, and instantiated
+    per fluent and action here when it is on (the fields from ``closed_world`` on)."""
 
     sorts: list[Block] = field(default_factory=list)
     declarations: list[Block] = field(default_factory=list)
@@ -45,21 +89,33 @@ class Lowered:
     denials: list[Block] = field(default_factory=list)           # step(t): `false if` with fluents
     minimize: list[Block] = field(default_factory=list)          # cardinality(t)
     heuristics: list[Block] = field(default_factory=list)        # subset(t)
+    # the standard axioms per fluent and action (indexed only), by the template's sections
+    indexed: bool = True
+    closed_world: list[Block] = field(default_factory=list)      # defined fluents
+    observed: list[Block] = field(default_factory=list)          # basic fluents observed at 0
+    awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
+    inertia: list[Block] = field(default_factory=list)
+    happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
+    interface: list[Block] = field(default_factory=list)         # holds/2, -holds/2 and occurs/2
+    exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
+    agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
+    exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
     # scenario
     history: list[Block] = field(default_factory=list)
     goals: list[Block] = field(default_factory=list)
     current_step: int = 0
 
 
-def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
+def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = True) -> Lowered:
     """The rules of the system description: signature, statics and laws.
     ``linear_uniqueness`` lowers uniqueness laws to a linear encoding with the same
-    answer sets (see ``uniqueness``); off, every law is lowered as the textbook does."""
-    out = Lowered()
+    answer sets (see ``uniqueness``); ``indexed`` gives each fluent and action a
+    predicate of its own (see ``Vocabulary``). Both off, every law is lowered as
+    the textbook does."""
+    out = Lowered(indexed=indexed)
     sig = model.signature
     text = model.domain.text
-    fluents = frozenset(p.name for p in sig.fluents())
-    defined = frozenset(p.name for p in sig.fluents() if p.kind == DEFINED)
+    words = vocabulary(model, indexed)
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
         rules = []
@@ -77,8 +133,10 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
         term, guards = _schema(predicate)
         rule = f"{family}({predicate.kind}, {term})" + (f" :- {', '.join(guards)}." if guards else ".")
         out.declarations.append(Block(predicate.span, _quote(text, predicate.span), (rule,)))
-    out.statics.extend(_statics(model, model.domain, fluents))
-    _restorable(model, model.domain, out, fluents)
+        if indexed:
+            _axioms(predicate, _quote(text, predicate.span), out)
+    out.statics.extend(_statics(model, model.domain, words))
+    _restorable(model, model.domain, out, words)
     for name in sorted(_closed_statics(model, model.domain.path)):
         predicate = sig.predicates[name]
         term, guards = _schema(predicate)
@@ -90,36 +148,101 @@ def lower_domain(model: Model, linear_uniqueness: bool = True) -> Lowered:
         unique = uniqueness(checked, sig.sorts) if linear_uniqueness else None
         if unique is not None:
             out.constraints.append(Block(node.span, _quote(text, node.span),
-                                         _unique_rules(unique, number, fluents)))
+                                         _unique_rules(unique, number, words)))
             continue
-        out.constraints.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), _conditions(node.body, NOW, fluents, defined), checked.guards)))
+        out.constraints.append(constraint_block(checked, text, words))
     for checked in model.causal_laws:
         node = checked.node
-        body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents, defined)
+        body = [words.occurs(node.action, BEFORE)] + _conditions(node.body, BEFORE, words, by_closed_world=True)
         out.causal_laws.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), body + [f"{NOW} > 0"], checked.guards)))
+            words.holds(node.head, NOW), body + [f"{NOW} > 0"], checked.guards)))
     for checked in model.impossibles:
         # The textbook's -occurs(a1, I) :- occurs(a2, I), ..., body. as a constraint:
         # the closed world for actions derives -occurs(a1, I) wherever a1 does not
         # occur, so the answer sets are the same, and the solver has fewer rules.
         node = checked.node
-        body = [f"occurs({term_text(a)}, {BEFORE})" for a in node.actions] + _conditions(node.body, BEFORE, fluents, defined)
+        body = [words.occurs(a, BEFORE) for a in node.actions]
+        body += _conditions(node.body, BEFORE, words, by_closed_world=True)
         out.impossibles.append(_block(checked, text, _rule("", body + [f"{NOW} > 0"], checked.guards)))
     return out
 
 
-def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
+def vocabulary(model: Model, indexed: bool = True) -> Vocabulary:
+    """The vocabulary of the model's fluents."""
+    fluents = model.signature.fluents()
+    return Vocabulary(frozenset(p.name for p in fluents),
+                      frozenset(p.name for p in fluents if p.kind == DEFINED), indexed)
+
+
+def constraint_block(checked: Checked, text: str, words: Vocabulary) -> Block:
+    """A state constraint as one rule, as the textbook lowers it (a uniqueness
+    law too, which ``lower_domain`` encodes linearly instead)."""
+    node = checked.node
+    return _block(checked, text, _rule(
+        words.holds(node.head, NOW), _conditions(node.body, NOW, words, by_closed_world=True), checked.guards))
+
+
+def _axioms(predicate: Predicate, source: str, out: Lowered) -> None:
+    """The template's standard axioms, instantiated for one fluent or action. Its
+    arguments range over its declared sorts: the guards of its declaration stand
+    for `fluent(basic, F)` or `action(K, A)`, whose atoms a rule would scan."""
+    term, guards = _schema(predicate)
+    variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
+    block = lambda *rules: Block(predicate.span, source, rules)
+    if predicate.is_action:
+        _action_axioms(predicate, term, guards, indexed_atom(OCCURS, predicate.name, variables, BEFORE), block, out)
+    else:
+        now, before = (indexed_atom(HOLDS, predicate.name, variables, step) for step in (NOW, BEFORE))
+        _fluent_axioms(predicate, term, guards, now, before, block, out)
+
+
+def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
+    """What happened occurred; occurs/2 from the action's predicate; the action in
+    the choices of planning (agent) or of explanations (exogenous)."""
+    out.happened.append(block(f"{before} :- hpd({term}, {BEFORE}), {NOW} > 0."))
+    out.interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0."))
+    element = f"{before} : {', '.join(guards)}" if guards else before
+    if predicate.kind == AGENT:
+        out.agent_choices.append(element)
+        return
+    out.exogenous_choices.append(element)
+    applied = f"alc_appl(alc_exogenous({term}, {BEFORE}))"
+    out.exogenous.append(block(
+        f"{{ {applied} }} :- {', '.join(guards + ['alc_now(N)', f'{BEFORE} < N', f'{NOW} > 0'])}.",
+        f"{before} :- {applied}."))
+
+
+def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str, before: str, block,
+                   out: Lowered) -> None:
+    """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
+    defined fluent; the initial value (observed, else aware) and inertia of a
+    basic one."""
+    out.interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
+    if predicate.kind == DEFINED:
+        out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}'])}."))
+        return
+    at0 = ", ".join(guards + [f"{NOW} = 0"])
+    out.observed.append(block(f"{now} :- obs({term}, true, {NOW}), {at0}.",
+                              f"-{now} :- obs({term}, false, {NOW}), {at0}."))
+    unknown = [f"not alc_defaulted({term})", f"not alc_observed({term}, {NOW})"]
+    out.awareness.append(block(f"{now} | -{now} :- {', '.join(guards + unknown + [f'{NOW} = 0'])}."))
+    later = ", ".join(guards + [f"{NOW} > 0"])
+    out.inertia.append(block(f"{now} :- {before}, not -{now}, {later}.",
+                             f"-{now} :- -{before}, not {now}, {later}."))
+
+
+def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) -> Lowered:
     """The facts of the history and the goal of a scenario. ``relaxed`` makes each
     observation, happening and goal literal droppable, at a cost (`alc_off/1`): the
-    smallest set dropped names what no explanation or plan reconciles."""
-    out = Lowered(current_step=model.current_step())
-    fluents = frozenset(p.name for p in model.signature.fluents())
+    smallest set dropped names what no explanation or plan reconciles. ``indexed``
+    must be as the domain was lowered."""
+    out = Lowered(current_step=model.current_step(), indexed=indexed)
+    words = vocabulary(model, indexed)
     document = model.documents[-1]
     text = document.text
     out.sorts.extend(_objects(document, model))
-    out.statics.extend(_statics(model, document, fluents))
-    _restorable(model, document, out, fluents)
+    out.statics.extend(_statics(model, document, words))
+    _restorable(model, document, out, words)
     sig = model.signature
     for name in sorted(_closed_statics(model, document.path) - _closed_statics(model, model.domain.path)):
         term, guards = _schema(sig.predicates[name])
@@ -138,7 +261,7 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
             # A ground goal statement is relaxed literal by literal.
             rules = []
             for position, condition in enumerate(node.body):
-                literal = _conditions((condition,), NOW, fluents)[0]
+                literal = _conditions((condition,), NOW, words)[0]
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- {literal}.")
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- alc_off(goal({index}, {position})).")
                 rules.append(f"{{ alc_off(goal({index}, {position})) }}.")
@@ -147,7 +270,7 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
             rules.append(f"{head} :- {conjunction}.")
             out.goals.append(Block(node.span, _quote(text, node.span), tuple(rules)))
             continue
-        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, fluents), checked.guards))
+        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, words), checked.guards))
         out.goals.append(relax_block(block, f"goal({index})") if relaxed else block)
     if parts:
         out.goals.append(Block(None, "the goal: every goal statement holds",
@@ -248,7 +371,7 @@ def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
     return Uniqueness(checked, head.name, position, inferred[y1], (y1, y2))
 
 
-def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str]) -> tuple[str, ...]:
+def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary) -> tuple[str, ...]:
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other."""
     node = unique.checked.node
@@ -260,9 +383,9 @@ def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str]) -> t
     key_narrowing = [c for c in narrowing if all(v.name in keys for v in ast.variables(c))]
     some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
     value = lambda y: [f"{sort}({y})" for sort in unique.sorts]
-    held = _holds(ast.Literal(body.span, body.atom, False), NOW)
-    conditions = _conditions(key_narrowing, NOW, fluents)
-    false_elsewhere = _holds(ast.Literal(head.span, head, False), NOW)
+    held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
+    conditions = _conditions(key_narrowing, NOW, words)
+    false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     return (
         f"{some} :- {', '.join([held] + value(y1) + conditions)}.",
         f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
@@ -303,13 +426,13 @@ def _objects(document: ast.Document, model: Model) -> list[Block]:
     return blocks
 
 
-def _statics(model: Model, document: ast.Document, fluents: frozenset[str]) -> list[Block]:
+def _statics(model: Model, document: ast.Document, words: Vocabulary) -> list[Block]:
     """Static facts and rules written in this document."""
     blocks = []
     for checked in model.statics:
         node = checked.node
         if node.span.path == document.path:
-            rule = _rule(_head_static(node.head), _conditions(node.body, None, fluents), checked.guards)
+            rule = _rule(_head_static(node.head), _conditions(node.body, None, words), checked.guards)
             blocks.append(_block(checked, document.text, rule))
     return blocks
 
@@ -396,12 +519,23 @@ def _guards_over(guards: tuple[Guard, ...], names: set[str], inside: bool = True
     return tuple(g for g in guards if within(g) == inside)
 
 
-def _complement(literal: ast.Literal, step: str | None, fluents: frozenset[str]) -> str:
+def _complement(literal: ast.Literal, step: str | None, words: Vocabulary) -> str:
     flipped = ast.Literal(literal.span, literal.atom, not literal.negated)
-    return _conditions((flipped,), step, fluents)[0]
+    return _conditions((flipped,), step, words)[0]
 
 
-def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: frozenset[str]) -> None:
+def denies_fluents(checked: Checked, words: Vocabulary) -> bool:
+    """Whether a `false if` constraint is on fluents (in step(t)), not on statics only (in base)."""
+    return any(isinstance(c, ast.Literal) and c.atom.name in words.fluents for c in checked.node.body)
+
+
+def denial_block(checked: Checked, text: str, words: Vocabulary) -> Block:
+    """A `false if` constraint, on the fluents at step t if it has any."""
+    step = NOW if denies_fluents(checked, words) else None
+    return _block(checked, text, _rule("", _conditions(checked.node.body, step, words), checked.guards).lstrip())
+
+
+def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocabulary) -> None:
     """Defaults, CR rules, preferences and denials written in this document.
 
     A default `d: h if b unless u.` becomes (textbook, ch. 5, and the paper's Sec. 3)
@@ -415,11 +549,8 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
     text = document.text
     ours = lambda checked: checked.node.span.path == document.path
     for checked in filter(ours, model.denials):
-        node = checked.node
-        on_fluents = any(isinstance(c, ast.Literal) and c.atom.name in fluents for c in node.body)
-        step = NOW if on_fluents else None
-        rule = _rule("", _conditions(node.body, step, fluents), checked.guards).lstrip()
-        (out.denials if on_fluents else out.restore_static).append(_block(checked, text, rule))
+        target = out.denials if denies_fluents(checked, words) else out.restore_static
+        target.append(denial_block(checked, text, words))
     for checked in filter(ours, model.defaults + model.cr_rules):
         node = checked.node
         initial = node.initially
@@ -428,9 +559,9 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         instance = _instance(node)
         names = {v.name for part in (node.head, *node.body) for v in ast.variables(part)}
         inner = _guards_over(checked.guards, names)
-        head = _holds(node.head, NOW) if initial else _conditions((node.head,), None, fluents)[0]
-        complement = _complement(node.head, step, fluents)
-        body = _conditions(node.body, step, fluents)
+        head = words.holds(node.head, NOW) if initial else _conditions((node.head,), None, words)[0]
+        complement = _complement(node.head, step, words)
+        body = _conditions(node.body, step, words)
         rules = []
         if isinstance(node, ast.Default):
             applied = f"alc_body({instance})"
@@ -440,7 +571,7 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
                 extra = tuple(g for g in extra if {v.name for v in ast.variables(g.term)}
                               <= names | {v.name for v in ast.variables(literal)})
                 rules.append(_rule(f"alc_ab({instance})",
-                                   [applied, f"not {_complement(literal, step, fluents)}"] + at0, extra))
+                                   [applied, f"not {_complement(literal, step, words)}"] + at0, extra))
             # On statics a known complement defeats the default for free (the textbook's
             # `not -h`). On the initial state awareness could pick any value that
             # contradicts it, so there the default holds unless its CR rule is
@@ -480,7 +611,7 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         initial = better.initially or worse.initially
         step = NOW if initial else None
         in_force = (f"not alc_appl({_instance(better)})" if better.initially
-                    else f"not {_complement(better.head, None, fluents)}")
+                    else f"not {_complement(better.head, None, words)}")
         body = [f"alc_body({_instance(worse)})", f"alc_body({_instance(better)})",
                 f"not alc_ab({_instance(better)})", in_force]
         if initial:
@@ -490,27 +621,22 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         target.append(Block(node.span, _quote(text, node.span), (rule,)))
 
 
-def _conditions(body, step: str | None, fluents: frozenset[str],
-                defined: frozenset[str] = frozenset()) -> list[str]:
-    """A fluent literal becomes holds/-holds at the step; statics and sorts stay
-    atoms; comparisons stay as they are. A negated defined fluent in ``defined``
-    becomes `not holds(...)`: its closed world makes the two equivalent, and the
-    solver need not reach -holds through that rule."""
+def _conditions(body, step: str | None, words: Vocabulary, by_closed_world: bool = False) -> list[str]:
+    """A fluent literal becomes holds/-holds at the step (in ``words``); statics and
+    sorts stay atoms; comparisons stay as they are. With ``by_closed_world`` a
+    negated defined fluent becomes `not holds(...)`: its closed world makes the two
+    equivalent, and the solver need not reach -holds through that rule."""
     out = []
     for condition in body:
         if isinstance(condition, ast.Comparison):
             out.append(f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}")
-        elif step is not None and condition.negated and condition.atom.name in defined:
-            out.append(f"not holds({term_text(condition.atom)}, {step})")
-        elif step is not None and condition.atom.name in fluents:
-            out.append(_holds(condition, step))
+        elif step is not None and by_closed_world and condition.negated and condition.atom.name in words.defined:
+            out.append(f"not {words.holds(ast.Literal(condition.span, condition.atom, False), step)}")
+        elif step is not None and condition.atom.name in words.fluents:
+            out.append(words.holds(condition, step))
         else:
             out.append(("-" if condition.negated else "") + term_text(condition.atom))
     return out
-
-
-def _holds(literal: ast.Literal, step: str) -> str:
-    return f"{'-' if literal.negated else ''}holds({term_text(literal.atom)}, {step})"
 
 
 def _head_static(literal: ast.Literal) -> str:

@@ -126,7 +126,7 @@ def _compile_files(domain_path: str | Path, scenario_path: str | Path | None = N
 def build(model: Model, sources: dict[str, str], calibration: Calibration | None = None) -> Compiled:
     """The last stages, lower and render, of a checked model (a scenario's too)."""
     lowered = lower_domain(model)
-    program = render_domain(model, lowered, lower_relevance(model, lowered))
+    program = render_domain(model, lowered, lower_relevance(model))
     lowered_scenario = scenario_program = None
     if model.has_scenario:
         lowered_scenario = lower_scenario(model)

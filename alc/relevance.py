@@ -32,7 +32,7 @@ import clingo
 
 from alc import ast
 from alc.check import Checked, Model
-from alc.lower import Block, Lowered, _quote, term_text as _term
+from alc.lower import Block, _quote, constraint_block, denial_block, denies_fluents, term_text as _term, vocabulary
 from alc.signature import Predicate
 
 BEFORE = "t-1"
@@ -114,11 +114,11 @@ class RelevanceRules:
     closure: tuple[Block, ...]
 
 
-def lower_relevance(model: Model, lowered: Lowered) -> RelevanceRules:
+def lower_relevance(model: Model) -> RelevanceRules:
     """The rules that derive, for the transition from t-1 to t, the relevant
     objects and fluents from the actions that occur and the two states; and those
-    that complete a state given as its true basic fluents (from ``lowered``, the
-    domain's own rules)."""
+    that complete a state given as its true basic fluents (the domain's own
+    constraints)."""
     sig = model.signature
     fluents = frozenset(p.name for p in sig.fluents())
     actions = []
@@ -138,20 +138,25 @@ def lower_relevance(model: Model, lowered: Lowered) -> RelevanceRules:
         body = [f"{RELEVANT_OBJECT}({v}, {BEFORE})" for v in variables] or [f"{TRANSITION}({BEFORE})"]
         rules.append(f"{RELEVANT_FLUENT}({term}, {BEFORE}) :- {', '.join(body)}, fluent(K, {term}).")
         arguments.append(Block(None, f"the arguments of {predicate.name}", tuple(rules)))
-    state, closure = _state(model, lowered, fluents)
+    state, closure = _state(model, fluents)
     return RelevanceRules(tuple(actions), tuple(conditions), tuple(arguments), state, closure)
 
 
-def _state(model: Model, lowered: Lowered, fluents: frozenset[str]) -> tuple[tuple[Block, ...], tuple[Block, ...]]:
-    """The blocks of the constraints with a positive head, and of the denials, as
-    the domain lowers them; and a closed world for each negative fluent literal of
-    their bodies. Everything else that is not derived true is false (``not holds``):
-    the given state is taken as consistent, so the negative heads (uniqueness),
-    which only check it, and a closed world over every fluent of the domain, which
-    costs millions of atoms at scale, are left out."""
+def _state(model: Model, fluents: frozenset[str]) -> tuple[tuple[Block, ...], tuple[Block, ...]]:
+    """The blocks of the domain's constraints with a positive head, and of its
+    denials on fluents, lowered over holds/2 (the given state is a set of holds
+    facts; see ``alc.lower.Vocabulary``); and a closed world for each negative
+    fluent literal of their bodies. Everything else that is not derived true is
+    false (``not holds``): the given state is taken as consistent, so the negative
+    heads (uniqueness), which only check it, and a closed world over every fluent
+    of the domain, which costs millions of atoms at scale, are left out."""
+    text = model.domain.text
+    words = vocabulary(model, indexed=False)
     positive = [c for c in model.constraints if not c.node.head.negated]
-    spans = {c.node.span for c in positive} | {c.node.span for c in model.denials}
-    state = tuple(b for b in [*lowered.constraints, *lowered.denials] if b.span in spans)
+    denials = [c for c in model.denials
+               if c.node.span.path == model.domain.path and denies_fluents(c, words)]
+    state = tuple([constraint_block(c, text, words) for c in positive]
+                  + [denial_block(c, text, words) for c in denials])
     closure, seen = [], set()
     for checked in [*positive, *model.denials]:
         sorts = dict(checked.sorts)

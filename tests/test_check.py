@@ -449,13 +449,13 @@ def test_uniqueness_law_infers_location_and_guards_it():
     assert guards(law) == [("location", "L2")]
     # A uniqueness law: lowered linearly (some value, at most one, false elsewhere).
     some, elsewhere, at_most_one = lower_domain(model).constraints[-1].rules
-    assert some.startswith("alc_unique(") and "holds(has_location(T, L1), t)" in some
-    assert elsewhere.startswith("-holds(has_location(T, L2), t) :- ")
-    assert "location(L2)" in elsewhere and "not holds(has_location(T, L2), t)" in elsewhere
-    assert "#count { L1 : holds(has_location(T, L1), t), location(L1) } > 1" in at_most_one
+    assert some.startswith("alc_unique(0, (T,), t) :- ") and "alc_holds_has_location(T, L1, t)" in some
+    assert elsewhere.startswith("-alc_holds_has_location(T, L2, t) :- ")
+    assert "location(L2)" in elsewhere and "not alc_holds_has_location(T, L2, t)" in elsewhere
+    assert "#count { L1 : alc_holds_has_location(T, L1, t), location(L1) } > 1" in at_most_one
     # The textbook rule, as lowered for a law that is not a uniqueness law.
     [rule] = lower_domain(model, linear_uniqueness=False).constraints[-1].rules
-    assert rule.startswith("-holds(has_location(T, L2), t) :- ")
+    assert rule.startswith("-alc_holds_has_location(T, L2, t) :- ")
     body = rule.split(":-", 1)[1]
     assert "location(L2)" in body and "location(L1)" not in body and "thing(T)" not in body
 
@@ -521,7 +521,7 @@ def test_integer_range_with_arithmetic_guards_the_compound_term():
     static = find(model, "statics", last)
     assert guards(static) == [("num", "(X+1)")]
     [rule] = lower_domain(model).causal_laws[-1].rules
-    assert rule.startswith("holds(count((X+1)), t) :- ")
+    assert rule.startswith("alc_holds_count((X+1), t) :- ")
     body = rule.split(":-", 1)[1]
     assert "num((X+1))" in body and "num(X)" not in body
 

@@ -114,7 +114,7 @@ def test_relevance_part_is_separate_and_after_the_planning_parts(compiled):
 
 
 def test_executability_rules_carry_their_origin_and_anchor_negative_literals(compiled):
-    rules = lower_relevance(compiled.model, compiled.lowered_domain)
+    rules = lower_relevance(compiled.model)
     door = next(b for b in rules.conditions if "-is_open(D)" in b.source)
     assert door.span.line > 0
     negated = [r for r in door.rules if r.startswith("alc_condition(is_open(D)")]

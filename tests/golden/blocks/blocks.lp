@@ -6,6 +6,9 @@
 % subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
 % diagnose(t) explains the history by a minimal set of exogenous actions,
 % diagnose_all(t) by every set that restores consistency.
+% Each fluent f and action a has a predicate of its own, alc_holds_f(X.., t) and
+% alc_occurs_a(X.., t-1), which the laws use (grounding scans a predicate's atoms
+% for each rule that uses it); holds/2, -holds/2 and occurs/2 follow from them.
 
 #program base.
 
@@ -36,51 +39,67 @@ step(t).
 
 % --- state constraints at step t
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_unique(0, (B,), t) :- holds(on(B, L1), t), thing(L1).
--holds(on(B, L2), t) :- alc_unique(0, (B,), t), thing(L2), not holds(on(B, L2), t).
-:- alc_unique(0, (B,), t), #count { L1 : holds(on(B, L1), t), thing(L1) } > 1.
+alc_unique(0, (B,), t) :- alc_holds_on(B, L1, t), thing(L1).
+-alc_holds_on(B, L2, t) :- alc_unique(0, (B,), t), thing(L2), not alc_holds_on(B, L2, t).
+:- alc_unique(0, (B,), t), #count { L1 : alc_holds_on(B, L1, t), thing(L1) } > 1.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_unique(1, (X,), t) :- holds(on(B1, X), t), block(B1), block(X).
--holds(on(B2, X), t) :- alc_unique(1, (X,), t), block(B2), not holds(on(B2, X), t).
-:- alc_unique(1, (X,), t), #count { B1 : holds(on(B1, X), t), block(B1) } > 1.
+alc_unique(1, (X,), t) :- alc_holds_on(B1, X, t), block(B1), block(X).
+-alc_holds_on(B2, X, t) :- alc_unique(1, (X,), t), block(B2), not alc_holds_on(B2, X, t).
+:- alc_unique(1, (X,), t), #count { B1 : alc_holds_on(B1, X, t), block(B1) } > 1.
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
-holds(covered(X), t) :- holds(on(B, X), t), block(X).
+alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
 
 % --- constraints: `false if ...`
 
 % --- closed world for defined fluents
--holds(F, t) :- fluent(defined, F), not holds(F, t).
+% blocks.al:27:11: covered
+-alc_holds_covered(X1, t) :- thing(X1), not alc_holds_covered(X1, t).
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
-holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
--holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+% blocks.al:26:9: on
+alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0.
+-alc_holds_on(X1, X2, t) :- obs(on(X1, X2), false, t), block(X1), thing(X2), t = 0.
 
 alc_observed(F, t) :- obs(F, V, t), t = 0.
-holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+% blocks.al:26:9: on
+alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
 
 % --- causal laws: effects of the actions at t-1
 % blocks.al:34:3: put(B, L) causes on(B, L).
-holds(on(B, L), t) :- occurs(put(B, L), t-1), t > 0.
+alc_holds_on(B, L, t) :- alc_occurs_put(B, L, t-1), t > 0.
 
 % --- inertia for basic fluents
-holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+% blocks.al:26:9: on
+alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1), not -alc_holds_on(X1, X2, t), block(X1), thing(X2), t > 0.
+-alc_holds_on(X1, X2, t) :- -alc_holds_on(X1, X2, t-1), not alc_holds_on(X1, X2, t), block(X1), thing(X2), t > 0.
 
 % --- executability conditions
 % blocks.al:45:3: impossible put(B, L) if covered(B).
-:- occurs(put(B, L), t-1), holds(covered(B), t-1), t > 0.
+:- alc_occurs_put(B, L, t-1), alc_holds_covered(B, t-1), t > 0.
 % blocks.al:46:3: impossible put(B, L) if covered(L).
-:- occurs(put(B, L), t-1), holds(covered(L), t-1), t > 0.
+:- alc_occurs_put(B, L, t-1), alc_holds_covered(L, t-1), t > 0.
 % blocks.al:47:3: impossible put(B, B).
-:- occurs(put(B, B), t-1), t > 0.
+:- alc_occurs_put(B, B, t-1), t > 0.
 % blocks.al:48:3: impossible put(B, L) if on(B, L).
-:- occurs(put(B, L), t-1), holds(on(B, L), t-1), t > 0.
+:- alc_occurs_put(B, L, t-1), alc_holds_on(B, L, t-1), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
 :- obs(F, true, t), -holds(F, t).
 :- obs(F, false, t), holds(F, t).
+% blocks.al:30:9: put
+alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
+
+% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
+% blocks.al:26:9: on
+holds(on(X1, X2), t) :- alc_holds_on(X1, X2, t).
+-holds(on(X1, X2), t) :- -alc_holds_on(X1, X2, t).
+% blocks.al:27:11: covered
+holds(covered(X1), t) :- alc_holds_covered(X1, t).
+-holds(covered(X1), t) :- -alc_holds_covered(X1, t).
+% blocks.al:30:9: put
+occurs(put(X1, X2), t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
 
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
@@ -96,20 +115,17 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
-{ occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+{ alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
 % planning, any set of agent actions at once
-{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+{ alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
-{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
-occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
 
 #program diagnose_all(t).
 % every explanation: any exogenous actions before the current step
-{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)

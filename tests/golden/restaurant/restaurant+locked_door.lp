@@ -6,6 +6,9 @@
 % subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
 % diagnose(t) explains the history by a minimal set of exogenous actions,
 % diagnose_all(t) by every set that restores consistency.
+% Each fluent f and action a has a predicate of its own, alc_holds_f(X.., t) and
+% alc_occurs_a(X.., t-1), which the laws use (grounding scans a predicate's atoms
+% for each rule that uses it); holds/2, -holds/2 and occurs/2 follow from them.
 
 #program base.
 
@@ -163,139 +166,242 @@ step(t).
 
 % --- state constraints at step t
 % restaurant.al:114:3: has_location(O, L) if has_location(R, L), in_hand(R, O).
-holds(has_location(O, L), t) :- holds(has_location(R, L), t), holds(in_hand(R, O), t).
+alc_holds_has_location(O, L, t) :- alc_holds_has_location(R, L, t), alc_holds_in_hand(R, O, t).
 % restaurant.al:115:3: has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2).
-holds(has_location(Th, L2), t) :- holds(has_location(Th, L1), t), belongs(L1, L2).
+alc_holds_has_location(Th, L2, t) :- alc_holds_has_location(Th, L1, t), belongs(L1, L2).
 % restaurant.al:116:3: -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.
-alc_unique(2, (Th,), t) :- holds(has_location(Th, L1), t), place(L1).
--holds(has_location(Th, L2), t) :- alc_unique(2, (Th,), t), place(L2), not holds(has_location(Th, L2), t).
-:- alc_unique(2, (Th,), t), #count { L1 : holds(has_location(Th, L1), t), place(L1) } > 1.
+alc_unique(2, (Th,), t) :- alc_holds_has_location(Th, L1, t), place(L1).
+-alc_holds_has_location(Th, L2, t) :- alc_unique(2, (Th,), t), place(L2), not alc_holds_has_location(Th, L2, t).
+:- alc_unique(2, (Th,), t), #count { L1 : alc_holds_has_location(Th, L1, t), place(L1) } > 1.
 % restaurant.al:117:3: -has_location(Th, R2) if has_location(Th, R1), room(R1), room(R2), R1 != R2.
-alc_unique(3, (Th,), t) :- holds(has_location(Th, R1), t), room(R1).
--holds(has_location(Th, R2), t) :- alc_unique(3, (Th,), t), room(R2), not holds(has_location(Th, R2), t).
-:- alc_unique(3, (Th,), t), #count { R1 : holds(has_location(Th, R1), t), room(R1) } > 1.
+alc_unique(3, (Th,), t) :- alc_holds_has_location(Th, R1, t), room(R1).
+-alc_holds_has_location(Th, R2, t) :- alc_unique(3, (Th,), t), room(R2), not alc_holds_has_location(Th, R2, t).
+:- alc_unique(3, (Th,), t), #count { R1 : alc_holds_has_location(Th, R1, t), room(R1) } > 1.
 % restaurant.al:118:3: -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.
-alc_unique(4, (Th,), t) :- holds(has_location(Th, F1), t), floor(F1).
--holds(has_location(Th, F2), t) :- alc_unique(4, (Th,), t), floor(F2), not holds(has_location(Th, F2), t).
-:- alc_unique(4, (Th,), t), #count { F1 : holds(has_location(Th, F1), t), floor(F1) } > 1.
+alc_unique(4, (Th,), t) :- alc_holds_has_location(Th, F1, t), floor(F1).
+-alc_holds_has_location(Th, F2, t) :- alc_unique(4, (Th,), t), floor(F2), not alc_holds_has_location(Th, F2, t).
+:- alc_unique(4, (Th,), t), #count { F1 : alc_holds_has_location(Th, F1, t), floor(F1) } > 1.
 % restaurant.al:119:3: -has_location(Th, R) if has_location(Th, D), door(D), room(R).
--holds(has_location(Th, R), t) :- holds(has_location(Th, D), t), door(D), room(R).
+-alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R).
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_unique(6, (R,), t) :- holds(in_hand(R, O1), t), object(O1).
--holds(in_hand(R, O2), t) :- alc_unique(6, (R,), t), object(O2), not holds(in_hand(R, O2), t).
-:- alc_unique(6, (R,), t), #count { O1 : holds(in_hand(R, O1), t), object(O1) } > 1.
+alc_unique(6, (R,), t) :- alc_holds_in_hand(R, O1, t), object(O1).
+-alc_holds_in_hand(R, O2, t) :- alc_unique(6, (R,), t), object(O2), not alc_holds_in_hand(R, O2, t).
+:- alc_unique(6, (R,), t), #count { O1 : alc_holds_in_hand(R, O1, t), object(O1) } > 1.
 % restaurant.al:121:3: -in_hand(R, T) if robot(R), table(T).
--holds(in_hand(R, T), t) :- robot(R), table(T).
+-alc_holds_in_hand(R, T, t) :- robot(R), table(T).
 % restaurant.al:122:3: -in_hand(R, C) if robot(R), chair(C).
--holds(in_hand(R, C), t) :- robot(R), chair(C).
+-alc_holds_in_hand(R, C, t) :- robot(R), chair(C).
 % restaurant.al:123:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
-holds(can_move(R, L2), t) :- holds(has_location(R, L1), t), connected(L1, L2), robot(R).
+alc_holds_can_move(R, L2, t) :- alc_holds_has_location(R, L1, t), connected(L1, L2), robot(R).
 % restaurant.al:151:3: has_color(O, white) if member(O, table).
-holds(has_color(O, white), t) :- member(O, table).
+alc_holds_has_color(O, white, t) :- member(O, table).
 % restaurant.al:152:3: has_size(O, medium) if member(O, table).
-holds(has_size(O, medium), t) :- member(O, table).
+alc_holds_has_size(O, medium, t) :- member(O, table).
 % restaurant.al:153:3: has_wheels(O, 4) if member(O, table), -has_location(O, kitchen).
-holds(has_wheels(O, 4), t) :- member(O, table), -holds(has_location(O, kitchen), t).
+alc_holds_has_wheels(O, 4, t) :- member(O, table), -alc_holds_has_location(O, kitchen, t).
 % restaurant.al:154:3: has_color(O, white) if member(O, chair).
-holds(has_color(O, white), t) :- member(O, chair).
+alc_holds_has_color(O, white, t) :- member(O, chair).
 % restaurant.al:155:3: has_size(O, medium) if member(O, chair).
-holds(has_size(O, medium), t) :- member(O, chair).
+alc_holds_has_size(O, medium, t) :- member(O, chair).
 % restaurant.al:156:3: has_wheels(O, 0) if member(O, chair).
-holds(has_wheels(O, 0), t) :- member(O, chair).
+alc_holds_has_wheels(O, 0, t) :- member(O, chair).
 % restaurant.al:157:3: has_color(O, white) if member(O, dish).
-holds(has_color(O, white), t) :- member(O, dish).
+alc_holds_has_color(O, white, t) :- member(O, dish).
 % restaurant.al:158:3: has_size(O, small) if member(O, dish).
-holds(has_size(O, small), t) :- member(O, dish).
+alc_holds_has_size(O, small, t) :- member(O, dish).
 % restaurant.al:159:3: has_wheels(O, 0) if member(O, dish).
-holds(has_wheels(O, 0), t) :- member(O, dish).
+alc_holds_has_wheels(O, 0, t) :- member(O, dish).
 
 % --- constraints: `false if ...`
 
 % --- closed world for defined fluents
--holds(F, t) :- fluent(defined, F), not holds(F, t).
+% restaurant.al:72:11: can_move
+-alc_holds_can_move(X1, X2, t) :- robot(X1), location(X2), not alc_holds_can_move(X1, X2, t).
+% restaurant.al:73:11: has_color
+-alc_holds_has_color(X1, X2, t) :- object(X1), color(X2), not alc_holds_has_color(X1, X2, t).
+% restaurant.al:74:11: has_size
+-alc_holds_has_size(X1, X2, t) :- object(X1), size(X2), not alc_holds_has_size(X1, X2, t).
+% restaurant.al:75:11: has_wheels
+-alc_holds_has_wheels(X1, X2, t) :- object(X1), wheel_count(X2), not alc_holds_has_wheels(X1, X2, t).
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
-holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
--holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+% restaurant.al:67:9: has_location
+alc_holds_has_location(X1, X2, t) :- obs(has_location(X1, X2), true, t), thing(X1), location(X2), t = 0.
+-alc_holds_has_location(X1, X2, t) :- obs(has_location(X1, X2), false, t), thing(X1), location(X2), t = 0.
+% restaurant.al:68:9: in_hand
+alc_holds_in_hand(X1, X2, t) :- obs(in_hand(X1, X2), true, t), robot(X1), object(X2), t = 0.
+-alc_holds_in_hand(X1, X2, t) :- obs(in_hand(X1, X2), false, t), robot(X1), object(X2), t = 0.
+% restaurant.al:69:9: is_open
+alc_holds_is_open(X1, t) :- obs(is_open(X1), true, t), door(X1), t = 0.
+-alc_holds_is_open(X1, t) :- obs(is_open(X1), false, t), door(X1), t = 0.
+% restaurant.al:70:9: locked
+alc_holds_locked(X1, t) :- obs(locked(X1), true, t), door(X1), t = 0.
+-alc_holds_locked(X1, t) :- obs(locked(X1), false, t), door(X1), t = 0.
+% restaurant.al:71:9: located
+alc_holds_located(X1, X2, t) :- obs(located(X1, X2), true, t), robot(X1), person(X2), t = 0.
+-alc_holds_located(X1, X2, t) :- obs(located(X1, X2), false, t), robot(X1), person(X2), t = 0.
 % restaurant.al:166:3: dish_at_table: initially has_location(D, a2) if dish(D).
 alc_body(dish_at_table(D)) :- dish(D), t = 0.
-holds(has_location(D, a2), t) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
+alc_holds_has_location(D, a2, t) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
 alc_defaulted(has_location(D, a2)) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
 { alc_appl(dish_at_table(D)) } :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
--holds(has_location(D, a2), t) :- alc_appl(dish_at_table(D)), t = 0.
+-alc_holds_has_location(D, a2, t) :- alc_appl(dish_at_table(D)), t = 0.
 % restaurant.al:167:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
 alc_body(dish_in_kitchen(D)) :- dish(D), t = 0.
-holds(has_location(D, kitchen), t) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), not alc_appl(dish_in_kitchen(D)), t = 0.
+alc_holds_has_location(D, kitchen, t) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), not alc_appl(dish_in_kitchen(D)), t = 0.
 alc_defaulted(has_location(D, kitchen)) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
 { alc_appl(dish_in_kitchen(D)) } :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
--holds(has_location(D, kitchen), t) :- alc_appl(dish_in_kitchen(D)), t = 0.
+-alc_holds_has_location(D, kitchen, t) :- alc_appl(dish_in_kitchen(D)), t = 0.
 % restaurant.al:168:3: prefer dish_at_table over dish_in_kitchen.
 alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
 
 alc_observed(F, t) :- obs(F, V, t), t = 0.
-holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+% restaurant.al:67:9: has_location
+alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- thing(X1), location(X2), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
+% restaurant.al:68:9: in_hand
+alc_holds_in_hand(X1, X2, t) | -alc_holds_in_hand(X1, X2, t) :- robot(X1), object(X2), not alc_defaulted(in_hand(X1, X2)), not alc_observed(in_hand(X1, X2), t), t = 0.
+% restaurant.al:69:9: is_open
+alc_holds_is_open(X1, t) | -alc_holds_is_open(X1, t) :- door(X1), not alc_defaulted(is_open(X1)), not alc_observed(is_open(X1), t), t = 0.
+% restaurant.al:70:9: locked
+alc_holds_locked(X1, t) | -alc_holds_locked(X1, t) :- door(X1), not alc_defaulted(locked(X1)), not alc_observed(locked(X1), t), t = 0.
+% restaurant.al:71:9: located
+alc_holds_located(X1, X2, t) | -alc_holds_located(X1, X2, t) :- robot(X1), person(X2), not alc_defaulted(located(X1, X2)), not alc_observed(located(X1, X2), t), t = 0.
 
 % --- causal laws: effects of the actions at t-1
 % restaurant.al:103:3: move(R, L) causes has_location(R, L).
-holds(has_location(R, L), t) :- occurs(move(R, L), t-1), t > 0.
+alc_holds_has_location(R, L, t) :- alc_occurs_move(R, L, t-1), t > 0.
 % restaurant.al:104:3: pickup(R, O) causes in_hand(R, O).
-holds(in_hand(R, O), t) :- occurs(pickup(R, O), t-1), t > 0.
+alc_holds_in_hand(R, O, t) :- alc_occurs_pickup(R, O, t-1), t > 0.
 % restaurant.al:105:3: putdown(R, O) causes -in_hand(R, O).
--holds(in_hand(R, O), t) :- occurs(putdown(R, O), t-1), t > 0.
+-alc_holds_in_hand(R, O, t) :- alc_occurs_putdown(R, O, t-1), t > 0.
 % restaurant.al:106:3: open(R, D) causes is_open(D) if -locked(D).
-holds(is_open(D), t) :- occurs(open(R, D), t-1), -holds(locked(D), t-1), t > 0.
+alc_holds_is_open(D, t) :- alc_occurs_open(R, D, t-1), -alc_holds_locked(D, t-1), t > 0.
 % restaurant.al:107:3: seat_person(R, P, T) causes has_location(P, L) if has_location(T, L).
-holds(has_location(P, L), t) :- occurs(seat_person(R, P, T), t-1), holds(has_location(T, L), t-1), t > 0.
+alc_holds_has_location(P, L, t) :- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(T, L, t-1), t > 0.
 % restaurant.al:108:3: search_person(R, A) causes located(R, P) if has_location(P, A).
-holds(located(R, P), t) :- occurs(search_person(R, A), t-1), holds(has_location(P, A), t-1), t > 0, person(P).
+alc_holds_located(R, P, t) :- alc_occurs_search_person(R, A, t-1), alc_holds_has_location(P, A, t-1), t > 0, person(P).
 % restaurant.al:109:3: ask_unlock(R, D) causes -locked(D).
--holds(locked(D), t) :- occurs(ask_unlock(R, D), t-1), t > 0.
+-alc_holds_locked(D, t) :- alc_occurs_ask_unlock(R, D, t-1), t > 0.
 % restaurant.al:110:3: lock(D) causes locked(D).
-holds(locked(D), t) :- occurs(lock(D), t-1), t > 0.
+alc_holds_locked(D, t) :- alc_occurs_lock(D, t-1), t > 0.
 % restaurant.al:111:3: lock(D) causes -is_open(D).
--holds(is_open(D), t) :- occurs(lock(D), t-1), t > 0.
+-alc_holds_is_open(D, t) :- alc_occurs_lock(D, t-1), t > 0.
 
 % --- inertia for basic fluents
-holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+% restaurant.al:67:9: has_location
+alc_holds_has_location(X1, X2, t) :- alc_holds_has_location(X1, X2, t-1), not -alc_holds_has_location(X1, X2, t), thing(X1), location(X2), t > 0.
+-alc_holds_has_location(X1, X2, t) :- -alc_holds_has_location(X1, X2, t-1), not alc_holds_has_location(X1, X2, t), thing(X1), location(X2), t > 0.
+% restaurant.al:68:9: in_hand
+alc_holds_in_hand(X1, X2, t) :- alc_holds_in_hand(X1, X2, t-1), not -alc_holds_in_hand(X1, X2, t), robot(X1), object(X2), t > 0.
+-alc_holds_in_hand(X1, X2, t) :- -alc_holds_in_hand(X1, X2, t-1), not alc_holds_in_hand(X1, X2, t), robot(X1), object(X2), t > 0.
+% restaurant.al:69:9: is_open
+alc_holds_is_open(X1, t) :- alc_holds_is_open(X1, t-1), not -alc_holds_is_open(X1, t), door(X1), t > 0.
+-alc_holds_is_open(X1, t) :- -alc_holds_is_open(X1, t-1), not alc_holds_is_open(X1, t), door(X1), t > 0.
+% restaurant.al:70:9: locked
+alc_holds_locked(X1, t) :- alc_holds_locked(X1, t-1), not -alc_holds_locked(X1, t), door(X1), t > 0.
+-alc_holds_locked(X1, t) :- -alc_holds_locked(X1, t-1), not alc_holds_locked(X1, t), door(X1), t > 0.
+% restaurant.al:71:9: located
+alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1), not -alc_holds_located(X1, X2, t), robot(X1), person(X2), t > 0.
+-alc_holds_located(X1, X2, t) :- -alc_holds_located(X1, X2, t-1), not alc_holds_located(X1, X2, t), robot(X1), person(X2), t > 0.
 
 % --- executability conditions
 % restaurant.al:126:3: impossible move(R, L) if has_location(R, L).
-:- occurs(move(R, L), t-1), holds(has_location(R, L), t-1), t > 0.
+:- alc_occurs_move(R, L, t-1), alc_holds_has_location(R, L, t-1), t > 0.
 % restaurant.al:127:3: impossible move(R, L) if -can_move(R, L).
-:- occurs(move(R, L), t-1), not holds(can_move(R, L), t-1), t > 0.
+:- alc_occurs_move(R, L, t-1), not alc_holds_can_move(R, L, t-1), t > 0.
 % restaurant.al:128:3: impossible move(R, L) if has_location(R, D), -is_open(D), L != D.
-:- occurs(move(R, L), t-1), holds(has_location(R, D), t-1), -holds(is_open(D), t-1), L != D, t > 0.
+:- alc_occurs_move(R, L, t-1), alc_holds_has_location(R, D, t-1), -alc_holds_is_open(D, t-1), L != D, t > 0.
 % restaurant.al:129:3: impossible pickup(R, O) if has_location(R, L), -has_location(O, L), place(L).
-:- occurs(pickup(R, O), t-1), holds(has_location(R, L), t-1), -holds(has_location(O, L), t-1), place(L), t > 0.
+:- alc_occurs_pickup(R, O, t-1), alc_holds_has_location(R, L, t-1), -alc_holds_has_location(O, L, t-1), place(L), t > 0.
 % restaurant.al:130:3: impossible pickup(R, O) if in_hand(R, O).
-:- occurs(pickup(R, O), t-1), holds(in_hand(R, O), t-1), t > 0.
+:- alc_occurs_pickup(R, O, t-1), alc_holds_in_hand(R, O, t-1), t > 0.
 % restaurant.al:131:3: impossible pickup(R, O) if in_hand(R, O2).
-:- occurs(pickup(R, O), t-1), holds(in_hand(R, O2), t-1), t > 0.
+:- alc_occurs_pickup(R, O, t-1), alc_holds_in_hand(R, O2, t-1), t > 0.
 % restaurant.al:132:3: impossible putdown(R, O) if -in_hand(R, O).
-:- occurs(putdown(R, O), t-1), -holds(in_hand(R, O), t-1), t > 0.
+:- alc_occurs_putdown(R, O, t-1), -alc_holds_in_hand(R, O, t-1), t > 0.
 % restaurant.al:133:3: impossible open(R, D) if is_open(D).
-:- occurs(open(R, D), t-1), holds(is_open(D), t-1), t > 0.
+:- alc_occurs_open(R, D, t-1), alc_holds_is_open(D, t-1), t > 0.
 % restaurant.al:134:3: impossible open(R, D) if -has_location(R, D).
-:- occurs(open(R, D), t-1), -holds(has_location(R, D), t-1), t > 0.
+:- alc_occurs_open(R, D, t-1), -alc_holds_has_location(R, D, t-1), t > 0.
 % restaurant.al:135:3: impossible ask_unlock(R, D) if -locked(D).
-:- occurs(ask_unlock(R, D), t-1), -holds(locked(D), t-1), t > 0.
+:- alc_occurs_ask_unlock(R, D, t-1), -alc_holds_locked(D, t-1), t > 0.
 % restaurant.al:136:3: impossible ask_unlock(R, D) if -has_location(R, D).
-:- occurs(ask_unlock(R, D), t-1), -holds(has_location(R, D), t-1), t > 0.
+:- alc_occurs_ask_unlock(R, D, t-1), -alc_holds_has_location(R, D, t-1), t > 0.
 % restaurant.al:137:3: impossible search_person(R, A) if -has_location(R, A).
-:- occurs(search_person(R, A), t-1), -holds(has_location(R, A), t-1), t > 0.
+:- alc_occurs_search_person(R, A, t-1), -alc_holds_has_location(R, A, t-1), t > 0.
 % restaurant.al:138:3: impossible seat_person(R, P, T) if -located(R, P).
-:- occurs(seat_person(R, P, T), t-1), -holds(located(R, P), t-1), t > 0.
+:- alc_occurs_seat_person(R, P, T, t-1), -alc_holds_located(R, P, t-1), t > 0.
 % restaurant.al:139:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
-:- occurs(seat_person(R, P, T), t-1), holds(has_location(R, L), t-1), -holds(has_location(P, L), t-1), place(L), t > 0.
+:- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(R, L, t-1), -alc_holds_has_location(P, L, t-1), place(L), t > 0.
 % restaurant.al:140:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
-:- occurs(seat_person(R, P, T), t-1), holds(has_location(P, L), t-1), holds(has_location(T, L), t-1), place(L), t > 0.
+:- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(P, L, t-1), alc_holds_has_location(T, L, t-1), place(L), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
 :- obs(F, true, t), -holds(F, t).
 :- obs(F, false, t), holds(F, t).
+% restaurant.al:78:9: move
+alc_occurs_move(X1, X2, t-1) :- hpd(move(X1, X2), t-1), t > 0.
+% restaurant.al:79:9: pickup
+alc_occurs_pickup(X1, X2, t-1) :- hpd(pickup(X1, X2), t-1), t > 0.
+% restaurant.al:80:9: putdown
+alc_occurs_putdown(X1, X2, t-1) :- hpd(putdown(X1, X2), t-1), t > 0.
+% restaurant.al:81:9: open
+alc_occurs_open(X1, X2, t-1) :- hpd(open(X1, X2), t-1), t > 0.
+% restaurant.al:82:9: seat_person
+alc_occurs_seat_person(X1, X2, X3, t-1) :- hpd(seat_person(X1, X2, X3), t-1), t > 0.
+% restaurant.al:83:9: search_person
+alc_occurs_search_person(X1, X2, t-1) :- hpd(search_person(X1, X2), t-1), t > 0.
+% restaurant.al:84:9: ask_unlock
+alc_occurs_ask_unlock(X1, X2, t-1) :- hpd(ask_unlock(X1, X2), t-1), t > 0.
+% restaurant.al:85:13: lock
+alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
+
+% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
+% restaurant.al:67:9: has_location
+holds(has_location(X1, X2), t) :- alc_holds_has_location(X1, X2, t).
+-holds(has_location(X1, X2), t) :- -alc_holds_has_location(X1, X2, t).
+% restaurant.al:68:9: in_hand
+holds(in_hand(X1, X2), t) :- alc_holds_in_hand(X1, X2, t).
+-holds(in_hand(X1, X2), t) :- -alc_holds_in_hand(X1, X2, t).
+% restaurant.al:69:9: is_open
+holds(is_open(X1), t) :- alc_holds_is_open(X1, t).
+-holds(is_open(X1), t) :- -alc_holds_is_open(X1, t).
+% restaurant.al:70:9: locked
+holds(locked(X1), t) :- alc_holds_locked(X1, t).
+-holds(locked(X1), t) :- -alc_holds_locked(X1, t).
+% restaurant.al:71:9: located
+holds(located(X1, X2), t) :- alc_holds_located(X1, X2, t).
+-holds(located(X1, X2), t) :- -alc_holds_located(X1, X2, t).
+% restaurant.al:72:11: can_move
+holds(can_move(X1, X2), t) :- alc_holds_can_move(X1, X2, t).
+-holds(can_move(X1, X2), t) :- -alc_holds_can_move(X1, X2, t).
+% restaurant.al:73:11: has_color
+holds(has_color(X1, X2), t) :- alc_holds_has_color(X1, X2, t).
+-holds(has_color(X1, X2), t) :- -alc_holds_has_color(X1, X2, t).
+% restaurant.al:74:11: has_size
+holds(has_size(X1, X2), t) :- alc_holds_has_size(X1, X2, t).
+-holds(has_size(X1, X2), t) :- -alc_holds_has_size(X1, X2, t).
+% restaurant.al:75:11: has_wheels
+holds(has_wheels(X1, X2), t) :- alc_holds_has_wheels(X1, X2, t).
+-holds(has_wheels(X1, X2), t) :- -alc_holds_has_wheels(X1, X2, t).
+% restaurant.al:78:9: move
+occurs(move(X1, X2), t-1) :- alc_occurs_move(X1, X2, t-1), t > 0.
+% restaurant.al:79:9: pickup
+occurs(pickup(X1, X2), t-1) :- alc_occurs_pickup(X1, X2, t-1), t > 0.
+% restaurant.al:80:9: putdown
+occurs(putdown(X1, X2), t-1) :- alc_occurs_putdown(X1, X2, t-1), t > 0.
+% restaurant.al:81:9: open
+occurs(open(X1, X2), t-1) :- alc_occurs_open(X1, X2, t-1), t > 0.
+% restaurant.al:82:9: seat_person
+occurs(seat_person(X1, X2, X3), t-1) :- alc_occurs_seat_person(X1, X2, X3, t-1), t > 0.
+% restaurant.al:83:9: search_person
+occurs(search_person(X1, X2), t-1) :- alc_occurs_search_person(X1, X2, t-1), t > 0.
+% restaurant.al:84:9: ask_unlock
+occurs(ask_unlock(X1, X2), t-1) :- alc_occurs_ask_unlock(X1, X2, t-1), t > 0.
+% restaurant.al:85:13: lock
+occurs(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), t > 0.
 
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
@@ -311,20 +417,33 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
-{ occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+{ alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
+  alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
+  alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
+  alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
+  alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3);
+  alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2);
+  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
 % planning, any set of agent actions at once
-{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+{ alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
+  alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
+  alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
+  alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
+  alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3);
+  alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2);
+  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
-{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
-occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
+% restaurant.al:85:13: lock
+{ alc_appl(alc_exogenous(lock(X1), t-1)) } :- door(X1), alc_now(N), t-1 < N, t > 0.
+alc_occurs_lock(X1, t-1) :- alc_appl(alc_exogenous(lock(X1), t-1)).
 
 #program diagnose_all(t).
 % every explanation: any exogenous actions before the current step
-{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
+{ alc_occurs_lock(X1, t-1) : door(X1) } :- alc_now(N), t-1 < N, t > 0.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)
@@ -549,7 +668,7 @@ hpd(open(rob1, d2), 2).
 
 % --- the goal
 % locked_door.al:24:3: has_location(ds1, a3), -in_hand(rob1, ds1).
-alc_goal(1, t) :- holds(has_location(ds1, a3), t), -holds(in_hand(rob1, ds1), t).
+alc_goal(1, t) :- alc_holds_has_location(ds1, a3, t), -alc_holds_in_hand(rob1, ds1, t).
 % the goal: every goal statement holds
 goal(t) :- alc_goal(1, t).
 

@@ -6,6 +6,9 @@
 % subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
 % diagnose(t) explains the history by a minimal set of exogenous actions,
 % diagnose_all(t) by every set that restores consistency.
+% Each fluent f and action a has a predicate of its own, alc_holds_f(X.., t) and
+% alc_occurs_a(X.., t-1), which the laws use (grounding scans a predicate's atoms
+% for each rule that uses it); holds/2, -holds/2 and occurs/2 follow from them.
 
 #program base.
 
@@ -44,45 +47,95 @@ step(t).
 
 % --- state constraints at step t
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
-holds(lit(B), t) :- holds(closed(S), t), -holds(broken(B), t), holds(power_on, t).
+alc_holds_lit(B, t) :- alc_holds_closed(S, t), -alc_holds_broken(B, t), alc_holds_power_on(t).
 
 % --- constraints: `false if ...`
 
 % --- closed world for defined fluents
--holds(F, t) :- fluent(defined, F), not holds(F, t).
+% circuit.al:17:11: lit
+-alc_holds_lit(X1, t) :- bulb(X1), not alc_holds_lit(X1, t).
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
-holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
--holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
+% circuit.al:14:9: closed
+alc_holds_closed(X1, t) :- obs(closed(X1), true, t), switch(X1), t = 0.
+-alc_holds_closed(X1, t) :- obs(closed(X1), false, t), switch(X1), t = 0.
+% circuit.al:15:9: broken
+alc_holds_broken(X1, t) :- obs(broken(X1), true, t), bulb(X1), t = 0.
+-alc_holds_broken(X1, t) :- obs(broken(X1), false, t), bulb(X1), t = 0.
+% circuit.al:16:9: power_on
+alc_holds_power_on(t) :- obs(power_on, true, t), t = 0.
+-alc_holds_power_on(t) :- obs(power_on, false, t), t = 0.
 
 alc_observed(F, t) :- obs(F, V, t), t = 0.
-holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
+% circuit.al:14:9: closed
+alc_holds_closed(X1, t) | -alc_holds_closed(X1, t) :- switch(X1), not alc_defaulted(closed(X1)), not alc_observed(closed(X1), t), t = 0.
+% circuit.al:15:9: broken
+alc_holds_broken(X1, t) | -alc_holds_broken(X1, t) :- bulb(X1), not alc_defaulted(broken(X1)), not alc_observed(broken(X1), t), t = 0.
+% circuit.al:16:9: power_on
+alc_holds_power_on(t) | -alc_holds_power_on(t) :- not alc_defaulted(power_on), not alc_observed(power_on, t), t = 0.
 
 % --- causal laws: effects of the actions at t-1
 % circuit.al:26:3: close(S) causes closed(S).
-holds(closed(S), t) :- occurs(close(S), t-1), t > 0.
+alc_holds_closed(S, t) :- alc_occurs_close(S, t-1), t > 0.
 % circuit.al:27:3: replace(B) causes -broken(B).
--holds(broken(B), t) :- occurs(replace(B), t-1), t > 0.
+-alc_holds_broken(B, t) :- alc_occurs_replace(B, t-1), t > 0.
 % circuit.al:28:3: break(B) causes broken(B).
-holds(broken(B), t) :- occurs(break(B), t-1), t > 0.
+alc_holds_broken(B, t) :- alc_occurs_break(B, t-1), t > 0.
 % circuit.al:29:3: power_failure causes -power_on.
--holds(power_on, t) :- occurs(power_failure, t-1), t > 0.
+-alc_holds_power_on(t) :- alc_occurs_power_failure(t-1), t > 0.
 
 % --- inertia for basic fluents
-holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
+% circuit.al:14:9: closed
+alc_holds_closed(X1, t) :- alc_holds_closed(X1, t-1), not -alc_holds_closed(X1, t), switch(X1), t > 0.
+-alc_holds_closed(X1, t) :- -alc_holds_closed(X1, t-1), not alc_holds_closed(X1, t), switch(X1), t > 0.
+% circuit.al:15:9: broken
+alc_holds_broken(X1, t) :- alc_holds_broken(X1, t-1), not -alc_holds_broken(X1, t), bulb(X1), t > 0.
+-alc_holds_broken(X1, t) :- -alc_holds_broken(X1, t-1), not alc_holds_broken(X1, t), bulb(X1), t > 0.
+% circuit.al:16:9: power_on
+alc_holds_power_on(t) :- alc_holds_power_on(t-1), not -alc_holds_power_on(t), t > 0.
+-alc_holds_power_on(t) :- -alc_holds_power_on(t-1), not alc_holds_power_on(t), t > 0.
 
 % --- executability conditions
 % circuit.al:31:3: impossible close(S) if closed(S).
-:- occurs(close(S), t-1), holds(closed(S), t-1), t > 0.
+:- alc_occurs_close(S, t-1), alc_holds_closed(S, t-1), t > 0.
 % circuit.al:32:3: impossible replace(B) if -broken(B).
-:- occurs(replace(B), t-1), -holds(broken(B), t-1), t > 0.
+:- alc_occurs_replace(B, t-1), -alc_holds_broken(B, t-1), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
 :- obs(F, true, t), -holds(F, t).
 :- obs(F, false, t), holds(F, t).
+% circuit.al:20:9: close
+alc_occurs_close(X1, t-1) :- hpd(close(X1), t-1), t > 0.
+% circuit.al:21:9: replace
+alc_occurs_replace(X1, t-1) :- hpd(replace(X1), t-1), t > 0.
+% circuit.al:22:13: break
+alc_occurs_break(X1, t-1) :- hpd(break(X1), t-1), t > 0.
+% circuit.al:23:13: power_failure
+alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
+
+% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
+% circuit.al:14:9: closed
+holds(closed(X1), t) :- alc_holds_closed(X1, t).
+-holds(closed(X1), t) :- -alc_holds_closed(X1, t).
+% circuit.al:15:9: broken
+holds(broken(X1), t) :- alc_holds_broken(X1, t).
+-holds(broken(X1), t) :- -alc_holds_broken(X1, t).
+% circuit.al:16:9: power_on
+holds(power_on, t) :- alc_holds_power_on(t).
+-holds(power_on, t) :- -alc_holds_power_on(t).
+% circuit.al:17:11: lit
+holds(lit(X1), t) :- alc_holds_lit(X1, t).
+-holds(lit(X1), t) :- -alc_holds_lit(X1, t).
+% circuit.al:20:9: close
+occurs(close(X1), t-1) :- alc_occurs_close(X1, t-1), t > 0.
+% circuit.al:21:9: replace
+occurs(replace(X1), t-1) :- alc_occurs_replace(X1, t-1), t > 0.
+% circuit.al:22:13: break
+occurs(break(X1), t-1) :- alc_occurs_break(X1, t-1), t > 0.
+% circuit.al:23:13: power_failure
+occurs(power_failure, t-1) :- alc_occurs_power_failure(t-1), t > 0.
 
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
@@ -98,20 +151,27 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
-{ occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+{ alc_occurs_close(X1, t-1) : switch(X1);
+  alc_occurs_replace(X1, t-1) : bulb(X1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
 % planning, any set of agent actions at once
-{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
+{ alc_occurs_close(X1, t-1) : switch(X1);
+  alc_occurs_replace(X1, t-1) : bulb(X1) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
-{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
-occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
+% circuit.al:22:13: break
+{ alc_appl(alc_exogenous(break(X1), t-1)) } :- bulb(X1), alc_now(N), t-1 < N, t > 0.
+alc_occurs_break(X1, t-1) :- alc_appl(alc_exogenous(break(X1), t-1)).
+% circuit.al:23:13: power_failure
+{ alc_appl(alc_exogenous(power_failure, t-1)) } :- alc_now(N), t-1 < N, t > 0.
+alc_occurs_power_failure(t-1) :- alc_appl(alc_exogenous(power_failure, t-1)).
 
 #program diagnose_all(t).
 % every explanation: any exogenous actions before the current step
-{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
+{ alc_occurs_break(X1, t-1) : bulb(X1);
+  alc_occurs_power_failure(t-1) } :- alc_now(N), t-1 < N, t > 0.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)

@@ -6,6 +6,9 @@
 % subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
 % diagnose(t) explains the history by a minimal set of exogenous actions,
 % diagnose_all(t) by every set that restores consistency.
+% Each fluent f and action a has a predicate of its own, alc_holds_f(X.., t) and
+% alc_occurs_a(X.., t-1), which the laws use (grounding scans a predicate's atoms
+% for each rule that uses it); holds/2, -holds/2 and occurs/2 follow from them.
 
 #program base.
 
@@ -47,21 +50,15 @@ step(t).
 % --- constraints: `false if ...`
 
 % --- closed world for defined fluents
--holds(F, t) :- fluent(defined, F), not holds(F, t).
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
-holds(F, t) :- obs(F, true, t), fluent(basic, F), t = 0.
--holds(F, t) :- obs(F, false, t), fluent(basic, F), t = 0.
 
 alc_observed(F, t) :- obs(F, V, t), t = 0.
-holds(F, t) | -holds(F, t) :- fluent(basic, F), not alc_defaulted(F), not alc_observed(F, t), t = 0.
 
 % --- causal laws: effects of the actions at t-1
 
 % --- inertia for basic fluents
-holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
--holds(F, t) :- fluent(basic, F), -holds(F, t-1), not holds(F, t), t > 0.
 
 % --- executability conditions
 
@@ -69,6 +66,8 @@ holds(F, t) :- fluent(basic, F), holds(F, t-1), not -holds(F, t), t > 0.
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
 :- obs(F, true, t), -holds(F, t).
 :- obs(F, false, t), holds(F, t).
+
+% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
 
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
@@ -84,20 +83,15 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
-{ occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
 % planning, any set of agent actions at once
-{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
-{ alc_appl(alc_exogenous(A, t-1)) } :- action(exogenous, A), alc_now(N), t-1 < N, t > 0.
-occurs(A, t-1) :- alc_appl(alc_exogenous(A, t-1)).
 
 #program diagnose_all(t).
 % every explanation: any exogenous actions before the current step
-{ occurs(A, t-1) : action(exogenous, A) } :- alc_now(N), t-1 < N, t > 0.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)
