@@ -23,7 +23,7 @@ from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
 NOW = "t"
 BEFORE = "t-1"
-HOLDS, OCCURS = "alc_holds_", "alc_occurs_"
+HOLDS, OCCURS, UNIQUE = "alc_holds_", "alc_occurs_", "alc_unique_"
 
 
 @dataclass(frozen=True, slots=True)
@@ -57,8 +57,8 @@ class Vocabulary:
 
 
 def indexed_atom(prefix: str, name: str, args: list[str], step: str) -> str:
-    """The predicate of one fluent (prefix HOLDS) or action (OCCURS): its
-    arguments, then the step."""
+    """The predicate of one fluent (prefix HOLDS), action (OCCURS) or uniqueness
+    law (UNIQUE, named by its number): its arguments, then the step."""
     return f"{prefix}{name}({', '.join([*args, step])})"
 
 
@@ -381,7 +381,10 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary) -> tuple[s
     keys = [a.name for i, a in enumerate(head.args) if i != unique.position]
     narrowing = [c for c in node.body if isinstance(c, ast.Literal) and c is not body]
     key_narrowing = [c for c in narrowing if all(v.name in keys for v in ast.variables(c))]
-    some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
+    if words.indexed:   # a predicate per law, for the reason of Vocabulary
+        some = indexed_atom(UNIQUE, str(number), keys, NOW)
+    else:
+        some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
     value = lambda y: [f"{sort}({y})" for sort in unique.sorts]
     held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
     conditions = _conditions(key_narrowing, NOW, words)

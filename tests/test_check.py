@@ -449,7 +449,7 @@ def test_uniqueness_law_infers_location_and_guards_it():
     assert guards(law) == [("location", "L2")]
     # A uniqueness law: lowered linearly (some value, at most one, false elsewhere).
     some, elsewhere, at_most_one = lower_domain(model).constraints[-1].rules
-    assert some.startswith("alc_unique(0, (T,), t) :- ") and "alc_holds_has_location(T, L1, t)" in some
+    assert some.startswith("alc_unique_0(T, t) :- ") and "alc_holds_has_location(T, L1, t)" in some
     assert elsewhere.startswith("-alc_holds_has_location(T, L2, t) :- ")
     assert "location(L2)" in elsewhere and "not alc_holds_has_location(T, L2, t)" in elsewhere
     assert "#count { L1 : alc_holds_has_location(T, L1, t), location(L1) } > 1" in at_most_one

@@ -170,23 +170,23 @@ alc_holds_has_location(O, L, t) :- alc_holds_has_location(R, L, t), alc_holds_in
 % restaurant.al:115:3: has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2).
 alc_holds_has_location(Th, L2, t) :- alc_holds_has_location(Th, L1, t), belongs(L1, L2).
 % restaurant.al:116:3: -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.
-alc_unique(2, (Th,), t) :- alc_holds_has_location(Th, L1, t), place(L1).
--alc_holds_has_location(Th, L2, t) :- alc_unique(2, (Th,), t), place(L2), not alc_holds_has_location(Th, L2, t).
-:- alc_unique(2, (Th,), t), #count { L1 : alc_holds_has_location(Th, L1, t), place(L1) } > 1.
+alc_unique_2(Th, t) :- alc_holds_has_location(Th, L1, t), place(L1).
+-alc_holds_has_location(Th, L2, t) :- alc_unique_2(Th, t), place(L2), not alc_holds_has_location(Th, L2, t).
+:- alc_unique_2(Th, t), #count { L1 : alc_holds_has_location(Th, L1, t), place(L1) } > 1.
 % restaurant.al:117:3: -has_location(Th, R2) if has_location(Th, R1), room(R1), room(R2), R1 != R2.
-alc_unique(3, (Th,), t) :- alc_holds_has_location(Th, R1, t), room(R1).
--alc_holds_has_location(Th, R2, t) :- alc_unique(3, (Th,), t), room(R2), not alc_holds_has_location(Th, R2, t).
-:- alc_unique(3, (Th,), t), #count { R1 : alc_holds_has_location(Th, R1, t), room(R1) } > 1.
+alc_unique_3(Th, t) :- alc_holds_has_location(Th, R1, t), room(R1).
+-alc_holds_has_location(Th, R2, t) :- alc_unique_3(Th, t), room(R2), not alc_holds_has_location(Th, R2, t).
+:- alc_unique_3(Th, t), #count { R1 : alc_holds_has_location(Th, R1, t), room(R1) } > 1.
 % restaurant.al:118:3: -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.
-alc_unique(4, (Th,), t) :- alc_holds_has_location(Th, F1, t), floor(F1).
--alc_holds_has_location(Th, F2, t) :- alc_unique(4, (Th,), t), floor(F2), not alc_holds_has_location(Th, F2, t).
-:- alc_unique(4, (Th,), t), #count { F1 : alc_holds_has_location(Th, F1, t), floor(F1) } > 1.
+alc_unique_4(Th, t) :- alc_holds_has_location(Th, F1, t), floor(F1).
+-alc_holds_has_location(Th, F2, t) :- alc_unique_4(Th, t), floor(F2), not alc_holds_has_location(Th, F2, t).
+:- alc_unique_4(Th, t), #count { F1 : alc_holds_has_location(Th, F1, t), floor(F1) } > 1.
 % restaurant.al:119:3: -has_location(Th, R) if has_location(Th, D), door(D), room(R).
 -alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R).
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_unique(6, (R,), t) :- alc_holds_in_hand(R, O1, t), object(O1).
--alc_holds_in_hand(R, O2, t) :- alc_unique(6, (R,), t), object(O2), not alc_holds_in_hand(R, O2, t).
-:- alc_unique(6, (R,), t), #count { O1 : alc_holds_in_hand(R, O1, t), object(O1) } > 1.
+alc_unique_6(R, t) :- alc_holds_in_hand(R, O1, t), object(O1).
+-alc_holds_in_hand(R, O2, t) :- alc_unique_6(R, t), object(O2), not alc_holds_in_hand(R, O2, t).
+:- alc_unique_6(R, t), #count { O1 : alc_holds_in_hand(R, O1, t), object(O1) } > 1.
 % restaurant.al:121:3: -in_hand(R, T) if robot(R), table(T).
 -alc_holds_in_hand(R, T, t) :- robot(R), table(T).
 % restaurant.al:122:3: -in_hand(R, C) if robot(R), chair(C).
