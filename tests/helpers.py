@@ -67,3 +67,50 @@ def write(folder: Path, name: str, text: str) -> Path:
     path = folder / name
     path.write_text(dedent(text), encoding="utf-8")
     return path
+
+
+# The interface predicates of a compiled program, with the position of their
+# argument that names a fluent or an action.
+INTERFACE = {"holds": 0, "occurs": 0, "fluent": 1, "action": 1}
+
+
+def literals_naming_a_fluent(text: str, skip=("relevance", "state"), predicates=INTERFACE) -> list[str]:
+    """The positive body literals of holds/2, occurs/2, fluent/2 and action/2 (in
+    bodies and conditions) that name their fluent or action, as `holds(f(X), t)`
+    does: gringo scans every atom of the predicate for each such literal, so a
+    rule per law or per fluent of that shape makes grounding quadratic. The parts
+    in ``skip`` are left out: the solver never grounds them. ``predicates`` maps
+    each predicate checked to the position of that argument."""
+    from clingo import ast
+
+    found: list[str] = []
+    part = ["base"]
+
+    def atom_name(term):
+        if term.ast_type == ast.ASTType.UnaryOperation:
+            term = term.argument
+        return (term.name, term.arguments) if term.ast_type == ast.ASTType.Function else (None, ())
+
+    def visit(node, in_body: bool) -> None:
+        if node.ast_type == ast.ASTType.Literal and in_body and node.sign == ast.Sign.NoSign \
+                and node.atom.ast_type == ast.ASTType.SymbolicAtom:
+            name, arguments = atom_name(node.atom.symbol)
+            position = predicates.get(name)
+            if position is not None and len(arguments) > position \
+                    and arguments[position].ast_type != ast.ASTType.Variable:
+                found.append(str(node))
+        for key in node.child_keys:
+            child = getattr(node, key)
+            inside = in_body or key in ("body", "condition")
+            for item in (child if isinstance(child, ast.ASTSequence) else [child] if child is not None else []):
+                if isinstance(item, ast.AST):
+                    visit(item, inside)
+
+    def statement(node) -> None:
+        if node.ast_type == ast.ASTType.Program:
+            part[0] = node.name
+        elif part[0] not in skip:
+            visit(node, False)
+
+    ast.parse_string(text, statement)
+    return found

@@ -10,7 +10,8 @@ from alc.lower import lower_domain, lower_scenario
 from alc.pipeline import compile_files
 from alc.relevance import lower_relevance
 
-from helpers import SHIPPED
+from bench.gen import domain as generated_domain
+from helpers import SHIPPED, literals_naming_a_fluent
 
 ROOT = Path(__file__).resolve().parent.parent
 BLOCKS = ROOT / "domains" / "blocks"
@@ -157,3 +158,14 @@ def test_a_predicate_per_fluent_and_action_keeps_the_answer_sets(pair):
 def test_a_predicate_per_fluent_and_action_keeps_an_open_initial_state(instance, tmp_path):
     indexed, reference, now = both_vocabularies(BLOCKS / "blocks.al", open_instance(instance, tmp_path))
     assert_same_answer_sets(indexed, reference, 2)
+
+
+def test_no_rule_names_a_fluent_or_action_inside_the_interface(tmp_path):
+    # What keeps grounding linear in the number of laws: the laws and the axioms
+    # per fluent and action read their own predicates, never holds(f(..), t).
+    generated = tmp_path / "generated.al"
+    generated.write_text(generated_domain(100), encoding="utf-8")
+    for domain, scenario in SHIPPED + [(generated, None)]:
+        indexed, reference, _ = both_vocabularies(domain, scenario)
+        assert literals_naming_a_fluent("\n".join(indexed)) == [], pair_id((domain, scenario))
+    assert literals_naming_a_fluent("\n".join(reference))  # the check finds them where they are
