@@ -13,12 +13,13 @@ import pytest
 from typer.testing import CliRunner
 
 from alc.cli import app
-from alc.diagnostics import CODES
+from alc.diagnostics import CODES, Diagnostics
 from alc.lint import LintConfig, lint_paths, lint_source
 from alc.lint.config import ConfigError, load_config
 from alc.lint.registry import LINT_RULES
 
-from helpers import BLOCKS, DOMAINS, ROOT, at, dedent, write
+from bench.gen import domain as generated_domain
+from helpers import BLOCKS, DOMAINS, INTERFACE, ROOT, SHIPPED, at, dedent, literals_naming_a_fluent, write
 
 DOCS = ROOT / "docs" / "lint.md"
 LINT_CODES = [rule.code for rule in LINT_RULES]
@@ -421,3 +422,23 @@ def test_lint_source_without_clingo(tmp_path):
     path = str(tmp_path / "d.al")
     assert codes(lint_source(example[0][1], path)) == ["W301"]
     assert lint_source(example[0][1], path, semantic=False) == []
+
+
+def test_the_probe_asks_per_fluent_and_action_predicate(tmp_path):
+    # The probe's questions, like the compiled program, never name a fluent or
+    # action inside holds/2, action/2 or the reference state: a rule per action
+    # or fluent of that shape scans every ground one (quadratic at scale).
+    from alc.check import check
+    from alc.lint.project import parse_text
+    from alc.lint.shape import conflicts
+    from alc.lint.states import _differs, _program, _questions
+    from alc.lower import lower_domain
+
+    generated = tmp_path / "generated.al"
+    generated.write_text(generated_domain(100), encoding="utf-8")
+    for path in sorted({domain for domain, _ in SHIPPED} | {generated}):
+        source = parse_text(path.read_text(encoding="utf-8"), str(path))
+        model = check(source.document, None, Diagnostics())
+        text = _program(model, lower_domain(model), _questions(model, conflicts(model)))
+        text += "#program alc_lint_ref.\n" + _differs([])
+        assert literals_naming_a_fluent(text, predicates={**INTERFACE, "alc_lint_ref": 1}) == [], path.name

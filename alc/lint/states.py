@@ -36,7 +36,8 @@ from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
-from alc.lower import instance_variables, lower_domain, lower_scenario, relax_laws, term_text
+from alc.lower import (Vocabulary, indexed_atom, instance_variables, lower_domain, lower_scenario,
+                       relax_laws, term_text, vocabulary)
 from alc.signature import BASIC, EXOGENOUS
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
@@ -118,14 +119,35 @@ def _program(model: Model, lowered, extra: str) -> str:
     return "\n".join(parts)
 
 
-def _condition(condition, fluents: frozenset[str], sorts) -> str:
+def _condition(condition, words: Vocabulary) -> str:
+    """A condition on the state at step 0, fluents written as the compiled program writes them."""
     if isinstance(condition, ast.Comparison):
         return f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}"
-    atom = term_text(condition.atom)
-    sign = "-" if condition.negated else ""
-    if condition.atom.name in fluents:
-        return f"{sign}holds({atom}, 0)"
-    return sign + atom
+    if condition.atom.name in words.fluents:
+        return words.holds(condition, "0")
+    return ("-" if condition.negated else "") + term_text(condition.atom)
+
+
+def _declared(predicate, args: list[str]) -> list[str]:
+    """The sorts an action's declaration gives these arguments, as guards: what
+    `action(K, a(..))` says, without a literal that scans every ground action
+    (once per rule: quadratic in the size of the domain)."""
+    return [f"{sort}({arg})" for sort, arg in zip(predicate.args, args)]
+
+
+def _declared_action(model: Model, action: ast.Atom) -> list[str]:
+    return _declared(model.signature.predicates[action.name], [term_text(a) for a in action.args])
+
+
+def _blocked(action: str, args: list[str]) -> str:
+    """That an executability condition of the action alone holds at step 0: a
+    predicate per action, as the compiled program has (alc.lower.Vocabulary),
+    since every question about an action consults it."""
+    return indexed_atom("alc_lint_blocked_", action, args, "0")
+
+
+def _blocked_action(action: ast.Atom) -> str:
+    return _blocked(action.name, [term_text(a) for a in action.args])
 
 
 def _guards(sorts, names=None) -> list[str]:
@@ -142,28 +164,29 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
     executable where no executability condition of it alone blocks it; an
     exogenous action changes something where one of its causal laws fires while
     its head is false."""
-    fluents = frozenset(p.name for p in model.signature.fluents())
+    words = vocabulary(model)
     lines = ["#external alc_lint_reference."]
     for predicate in model.signature.actions():
-        action = _schema(predicate)
-        lines.append(f"alc_lint_can({predicate.name}) :- action(K, {action}), not alc_lint_blocked({action}).")
+        variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
+        lines.append(f"alc_lint_can({predicate.name}) :- "
+                     + ", ".join(_declared(predicate, variables) + [f"not {_blocked(predicate.name, variables)}"])
+                     + ".")
     for checked in model.impossibles:
         node = checked.node
         if len(node.actions) != 1:
             continue  # a concurrent executability condition never blocks a lone action
-        body = [_condition(c, fluents, ()) for c in node.body] + _guards(checked.sorts)
-        lines.append(f"alc_lint_blocked({term_text(node.actions[0])})"
-                     + (f" :- {', '.join(body)}." if body else "."))
+        body = [_condition(c, words) for c in node.body] + _guards(checked.sorts)
+        lines.append(_blocked_action(node.actions[0]) + (f" :- {', '.join(body)}." if body else "."))
     exogenous = {p.name for p in model.signature.actions() if p.kind == EXOGENOUS}
     for checked in model.causal_laws:
         node = checked.node
         if node.action.name not in exogenous:
             continue
-        action = term_text(node.action)
         flipped = ast.Literal(node.head.span, node.head.atom, not node.head.negated)
-        body = [f"action(exogenous, {action})", _condition(flipped, fluents, ())]
-        body += [_condition(c, fluents, ()) for c in node.body] + _guards(checked.sorts)
-        lines.append(f"alc_lint_changes({node.action.name}) :- {', '.join(body)}, not alc_lint_blocked({action}).")
+        body = _declared_action(model, node.action) + [_condition(flipped, words)]
+        body += [_condition(c, words) for c in node.body] + _guards(checked.sorts)
+        lines.append(f"alc_lint_changes({node.action.name}) :- {', '.join(body)}, "
+                     f"not {_blocked_action(node.action)}.")
     for checked in model.defaults:
         node = checked.node
         instance, name = _instance(node), node.name.name
@@ -173,15 +196,14 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
         inner = set(instance_variables(node))
         for k, literal in enumerate(node.unless):
             flipped = ast.Literal(literal.span, literal.atom, not literal.negated)
-            complement = _condition(flipped, fluents if node.initially else frozenset(), ())
+            complement = _condition(flipped, words if node.initially else Vocabulary(frozenset()))
             extra = {v.name for v in ast.variables(literal)} - inner
             guards = _guards(checked.sorts, extra)
             lines.append(f"alc_lint_exception({name}, {k}) :- "
                          + ", ".join([f"alc_body({instance})", f"not {complement}", *guards]) + ".")
     for index, conflict in enumerate(conflicts):
-        action = term_text(conflict.action)
-        body = [f"action(K, {action})"] + [_condition(c, fluents, ()) for c in conflict.body]
-        body += _guards(conflict.sorts) + [f"not alc_lint_blocked({action})"]
+        body = _declared_action(model, conflict.action) + [_condition(c, words) for c in conflict.body]
+        body += _guards(conflict.sorts) + [f"not {_blocked_action(conflict.action)}"]
         lines.append(f"alc_lint_conflict({index}) :- {', '.join(body)}.")
     lines.append("#show.")
     # The reference state (the first solve only): every basic fluent's value.
@@ -196,22 +218,14 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _schema(predicate) -> str:
-    if not predicate.args:
-        return predicate.name
-    return f"{predicate.name}({', '.join(f'X{i}' for i in range(1, len(predicate.args) + 1))})"
-
-
-def _differs(model: Model, reference: list[clingo.Symbol]) -> str:
-    """The reference state as facts, and per basic fluent a rule that holds in
-    the states where some instance has the other value."""
-    lines = [f"alc_lint_ref({s.arguments[0]}, {s.arguments[1]})." for s in reference]
-    for predicate in model.signature.fluents():
-        if predicate.kind != BASIC:
-            continue
-        fluent = _schema(predicate)
-        lines.append(f"alc_lint_differs({predicate.name}) :- alc_lint_ref({fluent}, 1), -holds({fluent}, 0).")
-        lines.append(f"alc_lint_differs({predicate.name}) :- alc_lint_ref({fluent}, 0), holds({fluent}, 0).")
+def _differs(reference: list[clingo.Symbol]) -> str:
+    """The reference state as facts, each with its fluent's name, and the rules
+    that hold of a basic fluent's name in the states where some instance of it
+    has the other value. Two rules in all: a rule per fluent would scan every
+    reference fact."""
+    lines = [f"alc_lint_ref({s.arguments[0].name}, {s.arguments[0]}, {s.arguments[1]})." for s in reference]
+    lines.append("alc_lint_differs(N) :- alc_lint_ref(N, F, 1), -holds(F, 0).")
+    lines.append("alc_lint_differs(N) :- alc_lint_ref(N, F, 0), holds(F, 0).")
     return "\n".join(lines) + "\n"
 
 
@@ -254,7 +268,7 @@ def probe(context: Context, conflicts: list[Conflict]) -> Probe:
         if not found:
             return Probe(context, False, culprits=_culprits(model))
         reference = [s for s in found[0] if s.name == "alc_lint_value"]
-        control.add("alc_lint_ref", [], _differs(model, reference))
+        control.add("alc_lint_ref", [], _differs(reference))
         control.ground([("alc_lint_ref", [])])
         control.assign_external(reference_flag, False)
         control.configuration.solve.enum_mode = "brave"
