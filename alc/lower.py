@@ -5,6 +5,11 @@ span, grouped by program part. Templates only lay them out. The step is written
 ``t`` inside ``#program step(t).``; the part is grounded for t = 0, 1, 2, ...,
 and every rule of a transition carries ``t > 0`` so that step(0) holds only the
 initial state.
+
+Fluents and actions are written as a predicate each (see ``Vocabulary``), and the
+standard axioms (awareness, inertia, closed worlds, the history) are instantiated
+once per fluent and action from its declaration; ``holds/2`` and ``occurs/2``,
+the program's interface, are derived from those predicates.
 """
 
 from __future__ import annotations
@@ -14,10 +19,48 @@ from functools import lru_cache
 
 from alc import ast
 from alc.check import Checked, Guard, Model
-from alc.signature import DEFINED, STATIC, Predicate
+from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
 NOW = "t"
 BEFORE = "t-1"
+HOLDS, OCCURS, UNIQUE, MOVED = "alc_holds_", "alc_occurs_", "alc_unique_", "alc_moved_"
+
+
+@dataclass(frozen=True, slots=True)
+class Vocabulary:
+    """How lowering writes the literals of fluents and actions.
+
+    Indexed, the compiled program's form, a fluent f(X1, .., Xn) at step T is the
+    atom ``alc_holds_f(X1, .., Xn, T)`` and an action a is ``alc_occurs_a(X1, .., Xn, T)``.
+    gringo finds the atoms that match a body literal by scanning its predicate's
+    atoms, never by the function symbol inside an argument: with one ``holds/2``
+    for every fluent, each law would scan every ground fluent of the domain, and
+    grounding would grow as laws x fluents. Not indexed, they are
+    ``holds(f(X1, .., Xn), T)`` and ``occurs(a(..), T)`` as in the textbook: the
+    reference the tests compare with, and the form of the ``state(t)`` part,
+    whose states come as ``holds`` facts."""
+
+    fluents: frozenset[str]
+    defined: frozenset[str] = frozenset()
+    indexed: bool = True
+    absent: frozenset[str] = frozenset()   # whose negation a law's body reads as `not holds`
+
+    def holds(self, literal: ast.Literal, step: str) -> str:
+        sign = "-" if literal.negated else ""
+        if self.indexed:
+            return sign + indexed_atom(HOLDS, literal.atom.name, [term_text(a) for a in literal.atom.args], step)
+        return f"{sign}holds({term_text(literal.atom)}, {step})"
+
+    def occurs(self, atom: ast.Atom, step: str) -> str:
+        if self.indexed:
+            return indexed_atom(OCCURS, atom.name, [term_text(a) for a in atom.args], step)
+        return f"occurs({term_text(atom)}, {step})"
+
+
+def indexed_atom(prefix: str, name: str, args: list[str], step: str) -> str:
+    """The predicate of one fluent (prefix HOLDS), action (OCCURS) or uniqueness
+    law (UNIQUE, named by its number): its arguments, then the step."""
+    return f"{prefix}{name}({', '.join([*args, step])})"
 
 
 @dataclass(frozen=True, slots=True)
@@ -31,7 +74,9 @@ class Block:
 
 @dataclass
 class Lowered:
-    """The domain-specific rules, by program part; the standard axioms live in the template."""
+    """The domain-specific rules, by program part; the standard axioms live in the
+    template, written once over holds/2 when ``indexed`` is off, and instantiated
+    per fluent and action here when it is on (the fields from ``closed_world`` on)."""
 
     sorts: list[Block] = field(default_factory=list)
     declarations: list[Block] = field(default_factory=list)
@@ -43,32 +88,44 @@ class Lowered:
     restore_static: list[Block] = field(default_factory=list)    # base: defaults, CR rules, denials on statics
     restore_initial: list[Block] = field(default_factory=list)   # step(t), t = 0: on the initial state
     denials: list[Block] = field(default_factory=list)           # step(t): `false if` with fluents
-    frame: list[Block] = field(default_factory=list)             # step(t): inertia of keyed fluents
-    keyed: list[Block] = field(default_factory=list)             # base: the fluents with their own inertia
-    framed: bool = False                                         # falsity by absence: see ``framing``
     minimize: list[Block] = field(default_factory=list)          # cardinality(t)
     heuristics: list[Block] = field(default_factory=list)        # subset(t)
+    # the standard axioms per fluent and action (indexed only), by the template's sections
+    indexed: bool = True
+    closed_world: list[Block] = field(default_factory=list)      # defined fluents
+    observed: list[Block] = field(default_factory=list)          # basic fluents observed at 0
+    awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
+    inertia: list[Block] = field(default_factory=list)
+    happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
+    interface: list[Block] = field(default_factory=list)         # holds/2, -holds/2 and occurs/2
+    exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
+    agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
+    exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
+    frame: list[Block] = field(default_factory=list)             # step(t): alc_moved of keyed laws
+    framed: bool = False                                         # falsity by absence: see ``framing``
     # scenario
     history: list[Block] = field(default_factory=list)
     goals: list[Block] = field(default_factory=list)
     current_step: int = 0
 
 
-def lower_domain(model: Model, linear_uniqueness: bool = True, framed: bool = True) -> Lowered:
+def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = True,
+                 framed: bool = True) -> Lowered:
     """The rules of the system description: signature, statics and laws.
     ``linear_uniqueness`` lowers uniqueness laws to a linear encoding with the same
-    answer sets (see ``uniqueness``); ``framed`` represents falsity by absence where
-    that keeps the answer sets (see ``framing``). With both off, every law is
-    lowered as the textbook does."""
-    out = Lowered()
+    answer sets (see ``uniqueness``); ``indexed`` gives each fluent and action a
+    predicate of its own (see ``Vocabulary``); ``framed``, with both, represents
+    falsity by absence where that keeps the answer sets (see ``framing``). All
+    off, every law is lowered as the textbook does."""
+    frame = framing(model) if framed and linear_uniqueness and indexed else None
+    out = Lowered(indexed=indexed, framed=frame is not None)
     sig = model.signature
     text = model.domain.text
-    fluents = frozenset(p.name for p in sig.fluents())
-    frame = framing(model) if framed and linear_uniqueness else None
-    out.framed = frame is not None
-    # The fluents whose negation a body reads as `not holds`: defined fluents
-    # always (their closed world makes the two the same), basic ones when framed.
-    defined = frozenset(p.name for p in sig.fluents() if p.kind == DEFINED or out.framed)
+    words = vocabulary(model, indexed, out.framed)
+    keyed: dict[str, list[tuple[int, Uniqueness]]] = {}
+    for number in sorted(frame.keyed if frame else ()):
+        law = uniqueness(model.constraints[number], sig.sorts)
+        keyed.setdefault(law.fluent, []).append((number, law))
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
         rules = []
@@ -86,8 +143,10 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, framed: bool = Tr
         term, guards = _schema(predicate)
         rule = f"{family}({predicate.kind}, {term})" + (f" :- {', '.join(guards)}." if guards else ".")
         out.declarations.append(Block(predicate.span, _quote(text, predicate.span), (rule,)))
-    out.statics.extend(_statics(model, model.domain, fluents))
-    _restorable(model, model.domain, out, fluents)
+        if indexed:
+            _axioms(predicate, _quote(text, predicate.span), out, keyed.get(predicate.name, ()), words)
+    out.statics.extend(_statics(model, model.domain, words))
+    _restorable(model, model.domain, out, words)
     for name in sorted(_closed_statics(model, model.domain.path)):
         predicate = sig.predicates[name]
         term, guards = _schema(predicate)
@@ -98,50 +157,131 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, framed: bool = Tr
         node = checked.node
         unique = uniqueness(checked, sig.sorts) if linear_uniqueness else None
         if unique is not None:
-            keyed = frame is not None and number in frame.keyed
+            is_keyed = frame is not None and number in frame.keyed
             out.constraints.append(Block(node.span, _quote(text, node.span),
-                                         _unique_rules(unique, number, fluents, keyed)))
-            if keyed:
+                                         _unique_rules(unique, number, words, is_keyed)))
+            if is_keyed:
                 out.frame.append(Block(node.span, _quote(text, node.span),
-                                       _moved_rules(unique, number, model, fluents, defined)))
+                                       _moved_rules(unique, number, model, words)))
             continue
-        out.constraints.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), _conditions(node.body, NOW, fluents, defined),
-            _safe_guards(checked, node.body, defined, sig))))
-    if frame is not None and frame.keyed:
-        _keyed_inertia(model, frame, out)
+        out.constraints.append(constraint_block(checked, text, words, sig))
     for checked in model.causal_laws:
         node = checked.node
-        body = [f"occurs({term_text(node.action)}, {BEFORE})"] + _conditions(node.body, BEFORE, fluents, defined)
+        body = [words.occurs(node.action, BEFORE)] + _conditions(node.body, BEFORE, words, words.absent)
         out.causal_laws.append(_block(checked, text, _rule(
-            _holds(node.head, NOW), body + [f"{NOW} > 0"],
-            _safe_guards(checked, node.body, defined, sig, (node.action,)))))
+            words.holds(node.head, NOW), body + [f"{NOW} > 0"],
+            _safe_guards(checked, node.body, words.absent, sig, (node.action,)))))
     for checked in model.impossibles:
         # The textbook's -occurs(a1, I) :- occurs(a2, I), ..., body. as a constraint:
         # the closed world for actions derives -occurs(a1, I) wherever a1 does not
         # occur, so the answer sets are the same, and the solver has fewer rules.
         node = checked.node
-        body = [f"occurs({term_text(a)}, {BEFORE})" for a in node.actions] + _conditions(node.body, BEFORE, fluents, defined)
+        body = [words.occurs(a, BEFORE) for a in node.actions]
+        body += _conditions(node.body, BEFORE, words, words.absent)
         out.impossibles.append(_block(checked, text, _rule(
-            "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, defined, sig, node.actions))))
+            "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, words.absent, sig, node.actions))))
     return out
 
 
-def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
+def vocabulary(model: Model, indexed: bool = True, framed: bool = False) -> Vocabulary:
+    """How the literals of this model are written. A negated defined fluent in a
+    law's body is always `not holds` (its closed world makes the two the same); a
+    negated basic fluent too when the program is framed."""
+    fluents = model.signature.fluents()
+    defined = frozenset(p.name for p in fluents if p.kind == DEFINED)
+    absent = frozenset(p.name for p in fluents) if framed else defined
+    return Vocabulary(frozenset(p.name for p in fluents), defined, indexed, absent)
+
+
+def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Block:
+    """A state constraint as one rule, as the textbook lowers it (a uniqueness
+    law too, which ``lower_domain`` encodes linearly instead)."""
+    node = checked.node
+    return _block(checked, text, _rule(
+        words.holds(node.head, NOW), _conditions(node.body, NOW, words, words.absent),
+        _safe_guards(checked, node.body, words.absent, sig)))
+
+
+def _axioms(predicate: Predicate, source: str, out: Lowered, keyed=(), words: Vocabulary | None = None) -> None:
+    """The template's standard axioms, instantiated for one fluent or action. Its
+    arguments range over its declared sorts: the guards of its declaration stand
+    for `fluent(basic, F)` or `action(K, A)`, whose atoms a rule would scan.
+    ``keyed``: the fluent's keyed uniqueness laws (number, law), for its inertia."""
+    term, guards = _schema(predicate)
+    variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
+    block = lambda *rules: Block(predicate.span, source, rules)
+    if predicate.is_action:
+        _action_axioms(predicate, term, guards, indexed_atom(OCCURS, predicate.name, variables, BEFORE), block, out)
+    else:
+        now, before = (indexed_atom(HOLDS, predicate.name, variables, step) for step in (NOW, BEFORE))
+        _fluent_axioms(predicate, term, guards, now, before, block, out)
+        if out.framed and predicate.kind != DEFINED:
+            out.inertia[-1] = block(_framed_inertia(predicate, now, before, guards, keyed, words))
+
+
+def _framed_inertia(predicate: Predicate, now: str, before: str, guards: list[str], keyed, words) -> str:
+    """Inertia when falsity is absence: a value holds on unless a law makes it
+    false or, within a keyed law's sorts, another value is caused for its keys.
+    `not alc_moved_N(..) : scope` is a conditional literal over sorts, which the
+    grounder settles for each value; `;` separates the body's elements, as a
+    condition runs to the next one."""
+    args = tuple(ast.Variable(predicate.span, f"X{i}") for i in range(1, len(predicate.args) + 1))
+    body = [before, f"not -{now}"]
+    for number, law in keyed:
+        body.append(f"not {_moved(law, number, args)} : {', '.join(_scope(law, args, words))}")
+    return f"{now} :- {'; '.join(body + guards + [f'{NOW} > 0'])}."
+
+
+def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
+    """What happened occurred; occurs/2 from the action's predicate; the action in
+    the choices of planning (agent) or of explanations (exogenous)."""
+    out.happened.append(block(f"{before} :- hpd({term}, {BEFORE}), {NOW} > 0."))
+    out.interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0."))
+    element = f"{before} : {', '.join(guards)}" if guards else before
+    if predicate.kind == AGENT:
+        out.agent_choices.append(element)
+        return
+    out.exogenous_choices.append(element)
+    applied = f"alc_appl(alc_exogenous({term}, {BEFORE}))"
+    out.exogenous.append(block(
+        f"{{ {applied} }} :- {', '.join(guards + ['alc_now(N)', f'{BEFORE} < N', f'{NOW} > 0'])}.",
+        f"{before} :- {applied}."))
+
+
+def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str, before: str, block,
+                   out: Lowered) -> None:
+    """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
+    defined fluent; the initial value (observed, else aware) and inertia of a
+    basic one."""
+    out.interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
+    if predicate.kind == DEFINED:
+        out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}'])}."))
+        return
+    at0 = ", ".join(guards + [f"{NOW} = 0"])
+    out.observed.append(block(f"{now} :- obs({term}, true, {NOW}), {at0}.",
+                              f"-{now} :- obs({term}, false, {NOW}), {at0}."))
+    unknown = [f"not alc_defaulted({term})", f"not alc_observed({term}, {NOW})"]
+    out.awareness.append(block(f"{now} | -{now} :- {', '.join(guards + unknown + [f'{NOW} = 0'])}."))
+    later = ", ".join(guards + [f"{NOW} > 0"])
+    out.inertia.append(block(f"{now} :- {before}, not -{now}, {later}.",
+                             f"-{now} :- -{before}, not {now}, {later}."))
+
+
+def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) -> Lowered:
     """The facts of the history and the goal of a scenario. ``relaxed`` makes each
     observation, happening and goal literal droppable, at a cost (`alc_off/1`): the
-    smallest set dropped names what no explanation or plan reconciles."""
-    out = Lowered(current_step=model.current_step())
-    fluents = frozenset(p.name for p in model.signature.fluents())
-    # A goal is checked on complete states, where `-f` and "f does not hold" agree
-    # in every lowering; in a framed one `-holds` is only a caused falsity.
-    absent = fluents
+    smallest set dropped names what no explanation or plan reconciles. ``indexed``
+    must be as the domain was lowered. A goal is checked on complete states, where
+    `-f` and "f does not hold" agree in every lowering: a negated fluent in a goal
+    is `not holds` (in a framed program -holds is only a falsity a law causes)."""
+    out = Lowered(current_step=model.current_step(), indexed=indexed)
+    words = vocabulary(model, indexed)
+    sig = model.signature
     document = model.documents[-1]
     text = document.text
     out.sorts.extend(_objects(document, model))
-    out.statics.extend(_statics(model, document, fluents))
-    _restorable(model, document, out, fluents)
-    sig = model.signature
+    out.statics.extend(_statics(model, document, words))
+    _restorable(model, document, out, words)
     for name in sorted(_closed_statics(model, document.path) - _closed_statics(model, model.domain.path)):
         term, guards = _schema(sig.predicates[name])
         body = ", ".join(guards + [f"not {term}"])
@@ -159,7 +299,7 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
             # A ground goal statement is relaxed literal by literal.
             rules = []
             for position, condition in enumerate(node.body):
-                literal = _conditions((condition,), NOW, fluents, absent)[0]
+                literal = _conditions((condition,), NOW, words, words.fluents)[0]
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- {literal}.")
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- alc_off(goal({index}, {position})).")
                 rules.append(f"{{ alc_off(goal({index}, {position})) }}.")
@@ -168,8 +308,8 @@ def lower_scenario(model: Model, relaxed: bool = False) -> Lowered:
             rules.append(f"{head} :- {conjunction}.")
             out.goals.append(Block(node.span, _quote(text, node.span), tuple(rules)))
             continue
-        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, fluents, absent),
-                                            _safe_guards(checked, node.body, absent, model.signature)))
+        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, words, words.fluents),
+                                            _safe_guards(checked, node.body, words.fluents, sig)))
         out.goals.append(relax_block(block, f"goal({index})") if relaxed else block)
     if parts:
         out.goals.append(Block(None, "the goal: every goal statement holds",
@@ -270,12 +410,11 @@ def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
     return Uniqueness(checked, head.name, position, inferred[y1], (y1, y2))
 
 
-def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str],
-                  keyed: bool = False) -> tuple[str, ...]:
+def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, keyed: bool = False) -> tuple[str, ...]:
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other. A
-    ``keyed`` law leaves the last to absence: ``_keyed_inertia`` stops the
-    inertia of the old value instead."""
+    ``keyed`` law leaves the last to absence: the fluent's inertia stops the old
+    value instead (``_framed_inertia``)."""
     node = unique.checked.node
     y1, y2 = unique.distinct
     head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
@@ -283,11 +422,14 @@ def _unique_rules(unique: Uniqueness, number: int, fluents: frozenset[str],
     keys = [a.name for i, a in enumerate(head.args) if i != unique.position]
     narrowing = [c for c in node.body if isinstance(c, ast.Literal) and c is not body]
     key_narrowing = [c for c in narrowing if all(v.name in keys for v in ast.variables(c))]
-    some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
+    if words.indexed:   # a predicate per law, for the reason of Vocabulary
+        some = indexed_atom(UNIQUE, str(number), keys, NOW)
+    else:
+        some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
     value = lambda y: [f"{sort}({y})" for sort in unique.sorts]
-    held = _holds(ast.Literal(body.span, body.atom, False), NOW)
-    conditions = _conditions(key_narrowing, NOW, fluents)
-    false_elsewhere = _holds(ast.Literal(head.span, head, False), NOW)
+    held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
+    conditions = _conditions(key_narrowing, NOW, words)
+    false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     rules = (
         f"{some} :- {', '.join([held] + value(y1) + conditions)}.",
         f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
@@ -301,7 +443,7 @@ class Framing:
     """How a domain is lowered when falsity is represented by absence. ``keyed``:
     the uniqueness laws (by their number among the state constraints) whose
     falsity atoms are left out, the inertia of an old value being stopped when
-    another value is caused instead (``_keyed_inertia``)."""
+    another value is caused instead (``_framed_inertia``)."""
 
     keyed: frozenset[int]
 
@@ -371,63 +513,39 @@ def _reachable(depends: dict[str, set[str]]) -> dict[str, set[str]]:
     return reach
 
 
-def _moved_rules(unique: Uniqueness, number: int, model: Model, fluents: frozenset[str],
-                 absent: frozenset[str]) -> tuple[str, ...]:
-    """For a keyed uniqueness law: `alc_moved(N, K, t)` when a value of the fluent
+def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabulary) -> tuple[str, ...]:
+    """For a keyed uniqueness law: `alc_moved_N(K.., t)` when a value of the fluent
     within the law's sorts is caused at t for the keys K, by a causal law or a
     state constraint that concludes it."""
     rules = []
+    sig = model.signature
     for checked in model.causal_laws:
         law = checked.node
         if law.head.negated or law.head.atom.name != unique.fluent:
             continue
-        body = [f"occurs({term_text(law.action)}, {BEFORE})"] + _conditions(law.body, BEFORE, fluents, absent)
+        body = [words.occurs(law.action, BEFORE)] + _conditions(law.body, BEFORE, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
-                           body + _scope(unique, law.head.atom.args, fluents) + [f"{NOW} > 0"],
-                           _safe_guards(checked, law.body, absent, model.signature, (law.action,))))
+                           body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
+                           _safe_guards(checked, law.body, words.absent, sig, (law.action,))))
     for checked in model.constraints:
         law = checked.node
         if law.head.negated or law.head.atom.name != unique.fluent:
             continue
-        body = _conditions(law.body, NOW, fluents, absent)
+        body = _conditions(law.body, NOW, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
-                           body + _scope(unique, law.head.atom.args, fluents) + [f"{NOW} > 0"],
-                           _safe_guards(checked, law.body, absent, model.signature)))
+                           body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
+                           _safe_guards(checked, law.body, words.absent, sig)))
     return tuple(rules)
 
 
-def _keyed_inertia(model: Model, frame: Framing, out: Lowered) -> None:
-    """The inertia of each fluent with keyed uniqueness laws, which the generic
-    rule leaves out (`alc_keyed`): a value holds on unless a law makes it false
-    or, within a law's sorts, another value is caused for its keys. The condition
-    `not alc_moved(..) : scope` is a conditional literal over statics and sorts,
-    which the grounder settles for each value."""
-    sig = model.signature
-    fluents = frozenset(p.name for p in sig.fluents())
-    laws: dict[str, list[tuple[int, Uniqueness]]] = {}
-    for number in sorted(frame.keyed):
-        law = uniqueness(model.constraints[number], sig.sorts)
-        laws.setdefault(law.fluent, []).append((number, law))
-    for name, keyed in laws.items():
-        predicate = sig.predicates[name]
-        term, guards = _schema(predicate)
-        args = tuple(ast.Variable(predicate.span, f"X{i}") for i in range(1, len(predicate.args) + 1))
-        out.keyed.append(Block(None, f"{name} has keyed uniqueness laws: its own inertia",
-                               (f"alc_keyed({term})" + (f" :- {', '.join(guards)}." if guards else "."),)))
-        body = [f"holds({term}, {BEFORE})", f"not -holds({term}, {NOW})"]
-        for number, law in keyed:
-            body.append(f"not {_moved(law, number, args)} : {', '.join(_scope(law, args, fluents))}")
-        # `;` between body elements: a conditional literal's condition runs to the next one.
-        out.frame.append(Block(None, f"inertia of {name}", (f"holds({term}, {NOW}) :- {'; '.join(body + [f'{NOW} > 0'])}.",)))
-
-
 def _moved(unique: Uniqueness, number: int, args) -> str:
-    """`alc_moved` of a keyed law for the keys among ``args`` (the fluent's arguments)."""
+    """`alc_moved_N` of a keyed law (a predicate per law, for the reason of
+    ``Vocabulary``) for the keys among ``args``, the fluent's arguments."""
     keys = [term_text(a) for i, a in enumerate(args) if i != unique.position]
-    return f"alc_moved({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_moved({number}, {NOW})"
+    return indexed_atom(MOVED, str(number), keys, NOW)
 
 
-def _scope(unique: Uniqueness, args, fluents: frozenset[str]) -> list[str]:
+def _scope(unique: Uniqueness, args, words: Vocabulary) -> list[str]:
     """The conditions under which a value, the fluent's arguments being ``args``,
     falls under a uniqueness law: its value sorts, and the law's narrowing of the
     keys (statics and sorts: see ``framing``)."""
@@ -437,7 +555,7 @@ def _scope(unique: Uniqueness, args, fluents: frozenset[str]) -> list[str]:
                  and c.atom.name != unique.fluent
                  and all(v.name in mapping for v in ast.variables(c))]
     value = [f"{sort}({term_text(args[unique.position])})" for sort in unique.sorts]
-    return value + _conditions([_substitute(c, mapping) for c in narrowing], NOW, fluents)
+    return value + _conditions([_substitute(c, mapping) for c in narrowing], NOW, words)
 
 
 def _substitute(literal: ast.Literal, mapping: dict[str, ast.Term]) -> ast.Literal:
@@ -486,13 +604,13 @@ def _objects(document: ast.Document, model: Model) -> list[Block]:
     return blocks
 
 
-def _statics(model: Model, document: ast.Document, fluents: frozenset[str]) -> list[Block]:
+def _statics(model: Model, document: ast.Document, words: Vocabulary) -> list[Block]:
     """Static facts and rules written in this document."""
     blocks = []
     for checked in model.statics:
         node = checked.node
         if node.span.path == document.path:
-            rule = _rule(_head_static(node.head), _conditions(node.body, None, fluents), checked.guards)
+            rule = _rule(_head_static(node.head), _conditions(node.body, None, words), checked.guards)
             blocks.append(_block(checked, document.text, rule))
     return blocks
 
@@ -579,12 +697,29 @@ def _guards_over(guards: tuple[Guard, ...], names: set[str], inside: bool = True
     return tuple(g for g in guards if within(g) == inside)
 
 
-def _complement(literal: ast.Literal, step: str | None, fluents: frozenset[str]) -> str:
+def _complement(literal: ast.Literal, step: str | None, words: Vocabulary) -> str:
     flipped = ast.Literal(literal.span, literal.atom, not literal.negated)
-    return _conditions((flipped,), step, fluents)[0]
+    return _conditions((flipped,), step, words)[0]
 
 
-def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: frozenset[str]) -> None:
+def denies_fluents(checked: Checked, words: Vocabulary) -> bool:
+    """Whether a `false if` constraint is on fluents (in step(t)), not on statics only (in base)."""
+    return any(isinstance(c, ast.Literal) and c.atom.name in words.fluents for c in checked.node.body)
+
+
+def denial_block(checked: Checked, text: str, words: Vocabulary, sig) -> Block:
+    """A `false if` constraint, on the fluents at step t if it has any. It is
+    checked on complete states, where `-f` and "f does not hold" agree in every
+    lowering: a negated fluent is `not holds` (in a framed program -holds is only
+    a falsity that a law causes)."""
+    on_fluents = denies_fluents(checked, words)
+    step = NOW if on_fluents else None
+    absent = words.fluents if on_fluents else frozenset()
+    return _block(checked, text, _rule("", _conditions(checked.node.body, step, words, absent),
+                                       _safe_guards(checked, checked.node.body, absent, sig)).lstrip())
+
+
+def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocabulary) -> None:
     """Defaults, CR rules, preferences and denials written in this document.
 
     A default `d: h if b unless u.` becomes (textbook, ch. 5, and the paper's Sec. 3)
@@ -598,13 +733,8 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
     text = document.text
     ours = lambda checked: checked.node.span.path == document.path
     for checked in filter(ours, model.denials):
-        node = checked.node
-        on_fluents = any(isinstance(c, ast.Literal) and c.atom.name in fluents for c in node.body)
-        step = NOW if on_fluents else None
-        absent = fluents if on_fluents else frozenset()  # as for goals: complete states
-        rule = _rule("", _conditions(node.body, step, fluents, absent),
-                     _safe_guards(checked, node.body, absent, model.signature)).lstrip()
-        (out.denials if on_fluents else out.restore_static).append(_block(checked, text, rule))
+        target = out.denials if denies_fluents(checked, words) else out.restore_static
+        target.append(denial_block(checked, text, words, model.signature))
     for checked in filter(ours, model.defaults + model.cr_rules):
         node = checked.node
         initial = node.initially
@@ -613,9 +743,9 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         instance = _instance(node)
         names = {v.name for part in (node.head, *node.body) for v in ast.variables(part)}
         inner = _guards_over(checked.guards, names)
-        head = _holds(node.head, NOW) if initial else _conditions((node.head,), None, fluents)[0]
-        complement = _complement(node.head, step, fluents)
-        body = _conditions(node.body, step, fluents)
+        head = words.holds(node.head, NOW) if initial else _conditions((node.head,), None, words)[0]
+        complement = _complement(node.head, step, words)
+        body = _conditions(node.body, step, words)
         rules = []
         if isinstance(node, ast.Default):
             applied = f"alc_body({instance})"
@@ -625,7 +755,7 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
                 extra = tuple(g for g in extra if {v.name for v in ast.variables(g.term)}
                               <= names | {v.name for v in ast.variables(literal)})
                 rules.append(_rule(f"alc_ab({instance})",
-                                   [applied, f"not {_complement(literal, step, fluents)}"] + at0, extra))
+                                   [applied, f"not {_complement(literal, step, words)}"] + at0, extra))
             # On statics a known complement defeats the default for free (the textbook's
             # `not -h`). On the initial state awareness could pick any value that
             # contradicts it, so there the default holds unless its CR rule is
@@ -665,7 +795,7 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         initial = better.initially or worse.initially
         step = NOW if initial else None
         in_force = (f"not alc_appl({_instance(better)})" if better.initially
-                    else f"not {_complement(better.head, None, fluents)}")
+                    else f"not {_complement(better.head, None, words)}")
         body = [f"alc_body({_instance(worse)})", f"alc_body({_instance(better)})",
                 f"not alc_ab({_instance(better)})", in_force]
         if initial:
@@ -675,20 +805,20 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, fluents: fro
         target.append(Block(node.span, _quote(text, node.span), (rule,)))
 
 
-def _conditions(body, step: str | None, fluents: frozenset[str],
-                defined: frozenset[str] = frozenset()) -> list[str]:
-    """A fluent literal becomes holds/-holds at the step; statics and sorts stay
-    atoms; comparisons stay as they are. A negated defined fluent in ``defined``
-    becomes `not holds(...)`: its closed world makes the two equivalent, and the
-    solver need not reach -holds through that rule."""
+def _conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str] = frozenset()) -> list[str]:
+    """A fluent literal becomes holds/-holds at the step (in ``words``); statics and
+    sorts stay atoms; comparisons stay as they are. A negated fluent of ``absent``
+    becomes `not holds(...)`: a defined fluent's closed world, and in a framed
+    program every state's completeness, make the two the same (see ``framing``;
+    ``_safe_guards`` gives the variables the sorts the literal no longer binds)."""
     out = []
     for condition in body:
         if isinstance(condition, ast.Comparison):
             out.append(f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}")
-        elif step is not None and condition.negated and condition.atom.name in defined:
-            out.append(f"not holds({term_text(condition.atom)}, {step})")
-        elif step is not None and condition.atom.name in fluents:
-            out.append(_holds(condition, step))
+        elif step is not None and condition.negated and condition.atom.name in absent:
+            out.append(f"not {words.holds(ast.Literal(condition.span, condition.atom, False), step)}")
+        elif step is not None and condition.atom.name in words.fluents:
+            out.append(words.holds(condition, step))
         else:
             out.append(("-" if condition.negated else "") + term_text(condition.atom))
     return out
@@ -728,10 +858,6 @@ def _safe_guards(checked: Checked, body, absent: frozenset[str], sig, actions=()
                 continue
             extra.append(Guard(sort, ast.Variable(checked.node.span, name)))
     return checked.guards + tuple(extra)
-
-
-def _holds(literal: ast.Literal, step: str) -> str:
-    return f"{'-' if literal.negated else ''}holds({term_text(literal.atom)}, {step})"
 
 
 def _head_static(literal: ast.Literal) -> str:
