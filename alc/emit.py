@@ -86,7 +86,8 @@ def _parts(lowered: Lowered) -> dict:
         "sorts", "declarations", "statics", "static_closure", "constraints",
         "causal_laws", "impossibles", "history", "goals", "restore_static", "restore_initial",
         "denials", "minimize", "heuristics", "indexed", "closed_world", "observed", "awareness",
-        "inertia", "happened", "interface", "exogenous", "agent_choices", "exogenous_choices")}
+        "inertia", "happened", "holds_interface", "occurs_interface", "exogenous", "agent_choices",
+        "exogenous_choices")}
 
 
 def source_map(text: str, model: Model) -> list[dict]:

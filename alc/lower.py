@@ -96,7 +96,8 @@ class Lowered:
     awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
     inertia: list[Block] = field(default_factory=list)
     happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
-    interface: list[Block] = field(default_factory=list)         # holds/2, -holds/2 and occurs/2
+    holds_interface: list[Block] = field(default_factory=list)   # holds/2 and -holds/2 from alc_holds_f
+    occurs_interface: list[Block] = field(default_factory=list)  # occurs/2 from alc_occurs_a
     exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
     agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
     exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
@@ -200,7 +201,7 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
     """What happened occurred; occurs/2 from the action's predicate; the action in
     the choices of planning (agent) or of explanations (exogenous)."""
     out.happened.append(block(f"{before} :- hpd({term}, {BEFORE}), {NOW} > 0."))
-    out.interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0."))
+    out.occurs_interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0."))
     element = f"{before} : {', '.join(guards)}" if guards else before
     if predicate.kind == AGENT:
         out.agent_choices.append(element)
@@ -217,7 +218,7 @@ def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str,
     """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
     defined fluent; the initial value (observed, else aware) and inertia of a
     basic one."""
-    out.interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
+    out.holds_interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
     if predicate.kind == DEFINED:
         out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}'])}."))
         return

@@ -36,9 +36,8 @@ from alc.diagnostics import Diagnostics
 from alc.lint import lint_paths, lint_source
 from alc.lint.project import parse_text
 from alc.lint.shape import check_singletons, conflicts
-from alc.lint.states import STEPS, _control, _program, _questions, contexts
+from alc.lint.states import STEPS, _control, _initial_state, _program, _questions, contexts
 from alc.lint.usage import check_declarations
-from alc.lower import lower_domain
 
 from bench.bench_compile import provenance
 from bench.gen import domain
@@ -81,7 +80,7 @@ def stages(path: Path) -> dict[str, float]:
     seconds["W1 + W2 (syntactic)"] = time.perf_counter() - started
     (context,) = contexts(source.document, model, [])
     program, seconds["probe: lower and render"] = _timed(
-        lambda: _program(model, lower_domain(model), _questions(model, found)))
+        lambda: _program(model, _initial_state(model), _questions(model, found)))
     (control, _), seconds["probe: ground"] = _timed(
         _control, ["--models=1", "--heuristic=Domain"], program, STEPS + [("alc_lint", [])])
     import clingo

@@ -431,14 +431,13 @@ def test_the_probe_asks_per_fluent_and_action_predicate(tmp_path):
     from alc.check import check
     from alc.lint.project import parse_text
     from alc.lint.shape import conflicts
-    from alc.lint.states import _differs, _program, _questions
-    from alc.lower import lower_domain
+    from alc.lint.states import _differs, _initial_state, _program, _questions
 
     generated = tmp_path / "generated.al"
     generated.write_text(generated_domain(100), encoding="utf-8")
     for path in sorted({domain for domain, _ in SHIPPED} | {generated}):
         source = parse_text(path.read_text(encoding="utf-8"), str(path))
         model = check(source.document, None, Diagnostics())
-        text = _program(model, lower_domain(model), _questions(model, conflicts(model)))
+        text = _program(model, _initial_state(model), _questions(model, conflicts(model)))
         text += "#program alc_lint_ref.\n" + _differs([])
         assert literals_naming_a_fluent(text, predicates={**INTERFACE, "alc_lint_ref": 1}) == [], path.name

@@ -2,7 +2,8 @@
 
 One probe per context, a context being the domain with its own objects, or with
 the objects and static facts of one scenario beside it (scenarios that add
-nothing are the same context). The probe is the compiled domain program with
+nothing are the same context). The probe is the compiled domain program (less
+the transitions, which step(0) never uses) with
 ``base`` and ``step(0)`` grounded (the initial state, where awareness leaves every
 basic fluent free, so its answer sets are every state the laws allow), and a few
 rules that name what is asked; clingo enumerates its brave consequences (what
@@ -28,7 +29,7 @@ scenarios (blocks) is judged by them, and not at all if it has none.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import clingo
 
@@ -36,7 +37,7 @@ from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
-from alc.lower import (Vocabulary, indexed_atom, instance_variables, lower_domain, lower_scenario,
+from alc.lower import (Lowered, Vocabulary, indexed_atom, instance_variables, lower_domain, lower_scenario,
                        relax_laws, term_text, vocabulary)
 from alc.signature import BASIC, EXOGENOUS
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
@@ -106,6 +107,15 @@ def _snippet(text: str, span: ast.Span) -> str:
 
 def _rules(blocks) -> str:
     return "".join(rule + "\n" for block in blocks for rule in block.rules)
+
+
+def _initial_state(model: Model) -> Lowered:
+    """The lowered domain without its transitions (causal laws, executability
+    conditions, inertia, happenings, occurs/2): each of their rules carries t > 0,
+    so step(0) derives nothing from them, but gringo still pays for every rule it
+    is given, about a quarter of the probe's grounding at 10,000 laws."""
+    return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[],
+                   occurs_interface=[])
 
 
 def _program(model: Model, lowered, extra: str) -> str:
@@ -254,7 +264,7 @@ def probe(context: Context, conflicts: list[Conflict]) -> Probe:
     the reference in some state. Questions are asked per name (not per ground
     instance), so that few models answer them all."""
     model = context.model
-    text = _program(model, lower_domain(model), _questions(model, conflicts))
+    text = _program(model, _initial_state(model), _questions(model, conflicts))
     control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])])
     reference_flag = clingo.Function("alc_lint_reference")
     found: list[list[clingo.Symbol]] = []
@@ -303,7 +313,7 @@ def _culprits(model: Model) -> list[ast.Span]:
     """The fewest laws (state constraints, `false if`, statics, defaults) whose
     removal lets some state satisfy the rest."""
     spans: dict[str, ast.Span] = {}
-    relaxed = relax_laws(lower_domain(model), RELAXED, spans)
+    relaxed = relax_laws(_initial_state(model), RELAXED, spans)
     if model.has_scenario:
         relaxed_scenario = relax_laws(lower_scenario(model), ("statics", "restore_static", "restore_initial"),
                                       spans)
