@@ -203,7 +203,7 @@ def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Blo
         _safe_guards(checked, node.body, words.absent, sig)))
 
 
-def _axioms(predicate: Predicate, source: str, out: Lowered, keyed=(), words: Vocabulary | None = None) -> None:
+def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocabulary) -> None:
     """The template's standard axioms, instantiated for one fluent or action. Its
     arguments range over its declared sorts: the guards of its declaration stand
     for `fluent(basic, F)` or `action(K, A)`, whose atoms a rule would scan.
@@ -215,22 +215,27 @@ def _axioms(predicate: Predicate, source: str, out: Lowered, keyed=(), words: Vo
         _action_axioms(predicate, term, guards, indexed_atom(OCCURS, predicate.name, variables, BEFORE), block, out)
     else:
         now, before = (indexed_atom(HOLDS, predicate.name, variables, step) for step in (NOW, BEFORE))
-        _fluent_axioms(predicate, term, guards, now, before, block, out)
-        if out.framed and predicate.kind != DEFINED:
-            out.inertia[-1] = block(_framed_inertia(predicate, now, before, guards, keyed, words))
+        _fluent_axioms(predicate, term, guards, now, block, out)
+        if predicate.kind != DEFINED:
+            out.inertia.append(block(*_inertia(predicate, now, before, guards, keyed, out.framed, words)))
 
 
-def _framed_inertia(predicate: Predicate, now: str, before: str, guards: list[str], keyed, words) -> str:
-    """Inertia when falsity is absence: a value holds on unless a law makes it
-    false or, within a keyed law's sorts, another value is caused for its keys.
-    `not alc_moved_N(..) : scope` is a conditional literal over sorts, which the
-    grounder settles for each value; `;` separates the body's elements, as a
+def _inertia(predicate: Predicate, now: str, before: str, guards: list[str], keyed, framed: bool,
+             words: Vocabulary) -> tuple[str, ...]:
+    """Inertia of a basic fluent: its truth and its falsity each hold on unless
+    the other is caused. Framed, falsity is absence: a value holds on unless a law
+    makes it false or, within a keyed law's sorts, another value is caused for its
+    keys. `not alc_moved_N(..) : scope` is a conditional literal over sorts, which
+    the grounder settles for each value; `;` separates the body's elements, as a
     condition runs to the next one."""
+    later = ", ".join(guards + [f"{NOW} > 0"])
+    if not framed:
+        return f"{now} :- {before}, not -{now}, {later}.", f"-{now} :- -{before}, not {now}, {later}."
     args = tuple(ast.Variable(predicate.span, f"X{i}") for i in range(1, len(predicate.args) + 1))
     body = [before, f"not -{now}"]
     for number, law in keyed:
         body.append(f"not {_moved(law, number, args)} : {', '.join(_scope(law, args, words))}")
-    return f"{now} :- {'; '.join(body + guards + [f'{NOW} > 0'])}."
+    return (f"{now} :- {'; '.join(body + guards + [f'{NOW} > 0'])}.",)
 
 
 def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
@@ -249,11 +254,10 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
         f"{before} :- {applied}."))
 
 
-def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str, before: str, block,
+def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str, block,
                    out: Lowered) -> None:
     """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
-    defined fluent; the initial value (observed, else aware) and inertia of a
-    basic one."""
+    defined fluent; the initial value of a basic one (observed, else aware)."""
     out.holds_interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
     if predicate.kind == DEFINED:
         out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}'])}."))
@@ -263,9 +267,6 @@ def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str,
                               f"-{now} :- obs({term}, false, {NOW}), {at0}."))
     unknown = [f"not alc_defaulted({term})", f"not alc_observed({term}, {NOW})"]
     out.awareness.append(block(f"{now} | -{now} :- {', '.join(guards + unknown + [f'{NOW} = 0'])}."))
-    later = ", ".join(guards + [f"{NOW} > 0"])
-    out.inertia.append(block(f"{now} :- {before}, not -{now}, {later}.",
-                             f"-{now} :- -{before}, not {now}, {later}."))
 
 
 def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) -> Lowered:
