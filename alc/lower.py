@@ -123,6 +123,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
     sig = model.signature
     text = model.domain.text
     words = vocabulary(model, indexed, out.framed)
+    concluding = _concluding(model) if frame else {}
     keyed: dict[str, list[tuple[int, Uniqueness]]] = {}
     for number in sorted(frame.keyed if frame else ()):
         law = uniqueness(model.constraints[number], sig.sorts)
@@ -163,7 +164,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
                                          _unique_rules(unique, number, words, is_keyed)))
             if is_keyed:
                 out.frame.append(Block(node.span, _quote(text, node.span),
-                                       _moved_rules(unique, number, model, words)))
+                                       _moved_rules(unique, number, model, words, concluding)))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
     for checked in model.causal_laws:
@@ -490,15 +491,28 @@ def framing(model: Model) -> Framing | None:
     if any(head == name or head in reach.get(name, ()) for head, name in negated):
         return None
     keyed = set()
+    by_fluent = _concluding(model)
     for number, law in unique.items():
-        concluding = [c for c in model.constraints
-                      if not c.node.head.negated and c.node.head.atom.name == law.fluent]
+        concluding = by_fluent.get(law.fluent, ((), ()))[1]
         read = {name for c in concluding for condition in c.node.body
                 if isinstance(condition, ast.Literal) and condition.atom.name in fluents
                 for name in ({condition.atom.name} | reach.get(condition.atom.name, set()))}
         if law.fluent not in read:
             keyed.add(number)
     return Framing(frozenset(keyed))
+
+
+def _concluding(model: Model) -> dict[str, tuple[list[Checked], list[Checked]]]:
+    """By fluent, the causal laws and the state constraints with a positive head
+    on it: built once per lowering (a scan of the laws per uniqueness law made
+    lowering quadratic in the size of the domain)."""
+    table: dict[str, tuple[list[Checked], list[Checked]]] = {}
+    for index, group in enumerate((model.causal_laws, model.constraints)):
+        for checked in group:
+            head = checked.node.head
+            if not head.negated:
+                table.setdefault(head.atom.name, ([], []))[index].append(checked)
+    return table
 
 
 def _reachable(depends: dict[str, set[str]]) -> dict[str, set[str]]:
@@ -515,24 +529,22 @@ def _reachable(depends: dict[str, set[str]]) -> dict[str, set[str]]:
     return reach
 
 
-def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabulary) -> tuple[str, ...]:
+def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabulary,
+                 concluding: dict) -> tuple[str, ...]:
     """For a keyed uniqueness law: `alc_moved_N(K.., t)` when a value of the fluent
     within the law's sorts is caused at t for the keys K, by a causal law or a
     state constraint that concludes it."""
     rules = []
     sig = model.signature
-    for checked in model.causal_laws:
+    causal, constraints = concluding.get(unique.fluent, ((), ()))
+    for checked in causal:
         law = checked.node
-        if law.head.negated or law.head.atom.name != unique.fluent:
-            continue
         body = [words.occurs(law.action, BEFORE)] + _conditions(law.body, BEFORE, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
                            body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
                            _safe_guards(checked, law.body, words.absent, sig, (law.action,))))
-    for checked in model.constraints:
+    for checked in constraints:
         law = checked.node
-        if law.head.negated or law.head.atom.name != unique.fluent:
-            continue
         body = _conditions(law.body, NOW, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
                            body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
