@@ -29,6 +29,7 @@ PARTS = [
     {"name": "diagnose_all", "params": ["t"], "externals": []},
     {"name": "relevance", "params": ["t"], "externals": []},
     {"name": "state", "params": ["t"], "externals": []},
+    {"name": "interface", "params": ["t"], "externals": []},
 ]
 
 _ORIGIN = re.compile(r"^% (?P<path>.+?):(?P<line>\d+):(?P<column>\d+): ")
@@ -87,7 +88,7 @@ def _parts(lowered: Lowered) -> dict:
         "causal_laws", "impossibles", "history", "goals", "restore_static", "restore_initial",
         "denials", "minimize", "heuristics", "indexed", "closed_world", "observed", "awareness",
         "inertia", "happened", "holds_interface", "occurs_interface", "exogenous", "agent_choices",
-        "exogenous_choices", "frame", "framed")}
+        "exogenous_choices", "frame", "framed", "reality")}
 
 
 def source_map(text: str, model: Model) -> list[dict]:

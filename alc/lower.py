@@ -97,7 +97,8 @@ class Lowered:
     awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
     inertia: list[Block] = field(default_factory=list)
     happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
-    holds_interface: list[Block] = field(default_factory=list)   # holds/2 and -holds/2 from alc_holds_f
+    holds_interface: list[Block] = field(default_factory=list)   # interface(t): holds/2, -holds/2 from alc_holds_f
+    reality: list[Block] = field(default_factory=list)           # observations checked against each fluent
     occurs_interface: list[Block] = field(default_factory=list)  # occurs/2 from alc_occurs_a
     exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
     agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
@@ -260,6 +261,8 @@ def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str,
     """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
     defined fluent; the initial value of a basic one (observed, else aware)."""
     out.holds_interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
+    false = f"not {now}" if out.framed or predicate.kind == DEFINED else f"-{now}"
+    out.reality.append(block(f":- obs({term}, true, {NOW}), {false}.", f":- obs({term}, false, {NOW}), {now}."))
     if predicate.kind == DEFINED:
         out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}'])}."))
         return

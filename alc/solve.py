@@ -10,7 +10,7 @@ never kept.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import clingo
 
@@ -34,12 +34,15 @@ class Mode:
     semantics:  CR rules minimised by count (cardinality) or by inclusion (subset).
     diagnosis:  None, or exogenous actions before the current step, minimal or all.
     restoring:  the program has CR rules or defaults, so it is optimised.
+    interface:  holds/2 and -holds/2 are derived (the part interface(t)), for
+                readers of the fluents; planning reads only occurs/2.
     """
 
     sequential: bool = True
     semantics: str = CARDINALITY
     diagnosis: str | None = None
     restoring: bool = False
+    interface: bool = True
 
     def parts(self, t: int) -> list[tuple[str, list]]:
         number = [clingo.Number(t)]
@@ -50,6 +53,8 @@ class Mode:
             parts.append(("diagnose_all", number))
         parts.append((self.semantics, number))
         parts.append(("check", number))
+        if self.interface:
+            parts.append(("interface", number))
         return parts
 
     @property
@@ -251,7 +256,7 @@ def plan(programs: list[str], start: int, agent_actions: frozenset[str], max_ste
          all_plans: bool = False, sequential: bool = True, mode: Mode | None = None) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions. Returns status
     "inconsistent" when the history up to ``start`` has no answer set in ``mode``."""
-    mode = mode or Mode(sequential=sequential)
+    mode = replace(mode or Mode(sequential=sequential), interface=False)
     projection = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
     session = Session(programs, mode, every_model=all_plans, extra=projection if all_plans else "",
                       project=all_plans)

@@ -27,7 +27,7 @@ def answer_sets(programs, steps, parts=("step",), falsity=True):
         control.add("base", [], text)
     control.ground([("base", [])])
     for t in range(steps + 1):
-        control.ground([(part, [clingo.Number(t)]) for part in parts])
+        control.ground([(part, [clingo.Number(t)]) for part in (*parts, "interface")])
     found = set()
 
     def on_model(model):  # returning False would stop the search
@@ -225,7 +225,7 @@ def grounded(programs, steps, parts, enum_mode="auto", at_once=True) -> clingo.C
     for text in programs:
         control.add("base", [], text)
     control.ground([("base", [])])
-    calls = [[(part, [clingo.Number(t)]) for part in parts] for t in range(steps + 1)]
+    calls = [[(part, [clingo.Number(t)]) for part in (*parts, "interface")] for t in range(steps + 1)]
     for call in ([sum(calls, [])] if at_once else calls):
         control.ground(call)
     return control

@@ -88,18 +88,17 @@ alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, 
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), not holds(F, t).
-:- obs(F, false, t), holds(F, t).
+% blocks.al:26:9: on
+:- obs(on(X1, X2), true, t), not alc_holds_on(X1, X2, t).
+:- obs(on(X1, X2), false, t), alc_holds_on(X1, X2, t).
+% blocks.al:27:11: covered
+:- obs(covered(X1), true, t), not alc_holds_covered(X1, t).
+:- obs(covered(X1), false, t), alc_holds_covered(X1, t).
+
 % blocks.al:30:9: put
 alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
-% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
-% blocks.al:26:9: on
-holds(on(X1, X2), t) :- alc_holds_on(X1, X2, t).
--holds(on(X1, X2), t) :- -alc_holds_on(X1, X2, t).
-% blocks.al:27:11: covered
-holds(covered(X1), t) :- alc_holds_covered(X1, t).
--holds(covered(X1), t) :- -alc_holds_covered(X1, t).
+% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
 % blocks.al:30:9: put
 occurs(put(X1, X2), t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
 
@@ -141,6 +140,16 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 #external query(t).
 success(t) :- goal(t).
 :- query(t), not success(t).
+
+#program interface(t).
+% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
+% set (query, lint, the runtime); the planner does not ground this part.
+% blocks.al:26:9: on
+holds(on(X1, X2), t) :- alc_holds_on(X1, X2, t).
+-holds(on(X1, X2), t) :- -alc_holds_on(X1, X2, t).
+% blocks.al:27:11: covered
+holds(covered(X1), t) :- alc_holds_covered(X1, t).
+-holds(covered(X1), t) :- -alc_holds_covered(X1, t).
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading

@@ -336,8 +336,34 @@ alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1); not -alc_holds_l
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), not holds(F, t).
-:- obs(F, false, t), holds(F, t).
+% restaurant.al:67:9: has_location
+:- obs(has_location(X1, X2), true, t), not alc_holds_has_location(X1, X2, t).
+:- obs(has_location(X1, X2), false, t), alc_holds_has_location(X1, X2, t).
+% restaurant.al:68:9: in_hand
+:- obs(in_hand(X1, X2), true, t), not alc_holds_in_hand(X1, X2, t).
+:- obs(in_hand(X1, X2), false, t), alc_holds_in_hand(X1, X2, t).
+% restaurant.al:69:9: is_open
+:- obs(is_open(X1), true, t), not alc_holds_is_open(X1, t).
+:- obs(is_open(X1), false, t), alc_holds_is_open(X1, t).
+% restaurant.al:70:9: locked
+:- obs(locked(X1), true, t), not alc_holds_locked(X1, t).
+:- obs(locked(X1), false, t), alc_holds_locked(X1, t).
+% restaurant.al:71:9: located
+:- obs(located(X1, X2), true, t), not alc_holds_located(X1, X2, t).
+:- obs(located(X1, X2), false, t), alc_holds_located(X1, X2, t).
+% restaurant.al:72:11: can_move
+:- obs(can_move(X1, X2), true, t), not alc_holds_can_move(X1, X2, t).
+:- obs(can_move(X1, X2), false, t), alc_holds_can_move(X1, X2, t).
+% restaurant.al:73:11: has_color
+:- obs(has_color(X1, X2), true, t), not alc_holds_has_color(X1, X2, t).
+:- obs(has_color(X1, X2), false, t), alc_holds_has_color(X1, X2, t).
+% restaurant.al:74:11: has_size
+:- obs(has_size(X1, X2), true, t), not alc_holds_has_size(X1, X2, t).
+:- obs(has_size(X1, X2), false, t), alc_holds_has_size(X1, X2, t).
+% restaurant.al:75:11: has_wheels
+:- obs(has_wheels(X1, X2), true, t), not alc_holds_has_wheels(X1, X2, t).
+:- obs(has_wheels(X1, X2), false, t), alc_holds_has_wheels(X1, X2, t).
+
 % restaurant.al:78:9: move
 alc_occurs_move(X1, X2, t-1) :- hpd(move(X1, X2), t-1), t > 0.
 % restaurant.al:79:9: pickup
@@ -355,34 +381,7 @@ alc_occurs_ask_unlock(X1, X2, t-1) :- hpd(ask_unlock(X1, X2), t-1), t > 0.
 % restaurant.al:85:13: lock
 alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 
-% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
-% restaurant.al:67:9: has_location
-holds(has_location(X1, X2), t) :- alc_holds_has_location(X1, X2, t).
--holds(has_location(X1, X2), t) :- -alc_holds_has_location(X1, X2, t).
-% restaurant.al:68:9: in_hand
-holds(in_hand(X1, X2), t) :- alc_holds_in_hand(X1, X2, t).
--holds(in_hand(X1, X2), t) :- -alc_holds_in_hand(X1, X2, t).
-% restaurant.al:69:9: is_open
-holds(is_open(X1), t) :- alc_holds_is_open(X1, t).
--holds(is_open(X1), t) :- -alc_holds_is_open(X1, t).
-% restaurant.al:70:9: locked
-holds(locked(X1), t) :- alc_holds_locked(X1, t).
--holds(locked(X1), t) :- -alc_holds_locked(X1, t).
-% restaurant.al:71:9: located
-holds(located(X1, X2), t) :- alc_holds_located(X1, X2, t).
--holds(located(X1, X2), t) :- -alc_holds_located(X1, X2, t).
-% restaurant.al:72:11: can_move
-holds(can_move(X1, X2), t) :- alc_holds_can_move(X1, X2, t).
--holds(can_move(X1, X2), t) :- -alc_holds_can_move(X1, X2, t).
-% restaurant.al:73:11: has_color
-holds(has_color(X1, X2), t) :- alc_holds_has_color(X1, X2, t).
--holds(has_color(X1, X2), t) :- -alc_holds_has_color(X1, X2, t).
-% restaurant.al:74:11: has_size
-holds(has_size(X1, X2), t) :- alc_holds_has_size(X1, X2, t).
--holds(has_size(X1, X2), t) :- -alc_holds_has_size(X1, X2, t).
-% restaurant.al:75:11: has_wheels
-holds(has_wheels(X1, X2), t) :- alc_holds_has_wheels(X1, X2, t).
--holds(has_wheels(X1, X2), t) :- -alc_holds_has_wheels(X1, X2, t).
+% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
 % restaurant.al:78:9: move
 occurs(move(X1, X2), t-1) :- alc_occurs_move(X1, X2, t-1), t > 0.
 % restaurant.al:79:9: pickup
@@ -466,6 +465,37 @@ alc_occurs_lock(X1, t-1) :- alc_appl(alc_exogenous(lock(X1), t-1)).
 #external query(t).
 success(t) :- goal(t).
 :- query(t), not success(t).
+
+#program interface(t).
+% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
+% set (query, lint, the runtime); the planner does not ground this part.
+% restaurant.al:67:9: has_location
+holds(has_location(X1, X2), t) :- alc_holds_has_location(X1, X2, t).
+-holds(has_location(X1, X2), t) :- -alc_holds_has_location(X1, X2, t).
+% restaurant.al:68:9: in_hand
+holds(in_hand(X1, X2), t) :- alc_holds_in_hand(X1, X2, t).
+-holds(in_hand(X1, X2), t) :- -alc_holds_in_hand(X1, X2, t).
+% restaurant.al:69:9: is_open
+holds(is_open(X1), t) :- alc_holds_is_open(X1, t).
+-holds(is_open(X1), t) :- -alc_holds_is_open(X1, t).
+% restaurant.al:70:9: locked
+holds(locked(X1), t) :- alc_holds_locked(X1, t).
+-holds(locked(X1), t) :- -alc_holds_locked(X1, t).
+% restaurant.al:71:9: located
+holds(located(X1, X2), t) :- alc_holds_located(X1, X2, t).
+-holds(located(X1, X2), t) :- -alc_holds_located(X1, X2, t).
+% restaurant.al:72:11: can_move
+holds(can_move(X1, X2), t) :- alc_holds_can_move(X1, X2, t).
+-holds(can_move(X1, X2), t) :- -alc_holds_can_move(X1, X2, t).
+% restaurant.al:73:11: has_color
+holds(has_color(X1, X2), t) :- alc_holds_has_color(X1, X2, t).
+-holds(has_color(X1, X2), t) :- -alc_holds_has_color(X1, X2, t).
+% restaurant.al:74:11: has_size
+holds(has_size(X1, X2), t) :- alc_holds_has_size(X1, X2, t).
+-holds(has_size(X1, X2), t) :- -alc_holds_has_size(X1, X2, t).
+% restaurant.al:75:11: has_wheels
+holds(has_wheels(X1, X2), t) :- alc_holds_has_wheels(X1, X2, t).
+-holds(has_wheels(X1, X2), t) :- -alc_holds_has_wheels(X1, X2, t).
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading

@@ -102,8 +102,19 @@ alc_holds_power_on(t) :- alc_holds_power_on(t-1); not -alc_holds_power_on(t); t 
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), not holds(F, t).
-:- obs(F, false, t), holds(F, t).
+% circuit.al:14:9: closed
+:- obs(closed(X1), true, t), not alc_holds_closed(X1, t).
+:- obs(closed(X1), false, t), alc_holds_closed(X1, t).
+% circuit.al:15:9: broken
+:- obs(broken(X1), true, t), not alc_holds_broken(X1, t).
+:- obs(broken(X1), false, t), alc_holds_broken(X1, t).
+% circuit.al:16:9: power_on
+:- obs(power_on, true, t), not alc_holds_power_on(t).
+:- obs(power_on, false, t), alc_holds_power_on(t).
+% circuit.al:17:11: lit
+:- obs(lit(X1), true, t), not alc_holds_lit(X1, t).
+:- obs(lit(X1), false, t), alc_holds_lit(X1, t).
+
 % circuit.al:20:9: close
 alc_occurs_close(X1, t-1) :- hpd(close(X1), t-1), t > 0.
 % circuit.al:21:9: replace
@@ -113,19 +124,7 @@ alc_occurs_break(X1, t-1) :- hpd(break(X1), t-1), t > 0.
 % circuit.al:23:13: power_failure
 alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 
-% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
-% circuit.al:14:9: closed
-holds(closed(X1), t) :- alc_holds_closed(X1, t).
--holds(closed(X1), t) :- -alc_holds_closed(X1, t).
-% circuit.al:15:9: broken
-holds(broken(X1), t) :- alc_holds_broken(X1, t).
--holds(broken(X1), t) :- -alc_holds_broken(X1, t).
-% circuit.al:16:9: power_on
-holds(power_on, t) :- alc_holds_power_on(t).
--holds(power_on, t) :- -alc_holds_power_on(t).
-% circuit.al:17:11: lit
-holds(lit(X1), t) :- alc_holds_lit(X1, t).
--holds(lit(X1), t) :- -alc_holds_lit(X1, t).
+% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
 % circuit.al:20:9: close
 occurs(close(X1), t-1) :- alc_occurs_close(X1, t-1), t > 0.
 % circuit.al:21:9: replace
@@ -183,6 +182,22 @@ alc_occurs_power_failure(t-1) :- alc_appl(alc_exogenous(power_failure, t-1)).
 #external query(t).
 success(t) :- goal(t).
 :- query(t), not success(t).
+
+#program interface(t).
+% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
+% set (query, lint, the runtime); the planner does not ground this part.
+% circuit.al:14:9: closed
+holds(closed(X1), t) :- alc_holds_closed(X1, t).
+-holds(closed(X1), t) :- -alc_holds_closed(X1, t).
+% circuit.al:15:9: broken
+holds(broken(X1), t) :- alc_holds_broken(X1, t).
+-holds(broken(X1), t) :- -alc_holds_broken(X1, t).
+% circuit.al:16:9: power_on
+holds(power_on, t) :- alc_holds_power_on(t).
+-holds(power_on, t) :- -alc_holds_power_on(t).
+% circuit.al:17:11: lit
+holds(lit(X1), t) :- alc_holds_lit(X1, t).
+-holds(lit(X1), t) :- -alc_holds_lit(X1, t).
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading

@@ -65,10 +65,9 @@ alc_observed(F, t) :- obs(F, V, t), t = 0.
 
 % --- the history: what happened occurred; observations are reality checks
 occurs(A, t-1) :- hpd(A, t-1), t > 0.
-:- obs(F, true, t), not holds(F, t).
-:- obs(F, false, t), holds(F, t).
 
-% --- the interface: holds/2, -holds/2 and occurs/2 from each fluent's and action's predicate
+
+% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
 
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
@@ -110,6 +109,10 @@ expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
 #external query(t).
 success(t) :- goal(t).
 :- query(t), not success(t).
+
+#program interface(t).
+% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
+% set (query, lint, the runtime); the planner does not ground this part.
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading
