@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import hashlib
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import jinja2
 
@@ -78,17 +78,13 @@ def render_scenario(model: Model, lowered: Lowered) -> Program:
     document = model.documents[-1]
     text = _ENV.get_template("scenario.lp.j2").render(
         version=__version__, source=file_name(document.path), sha256=sha256(document.text),
-        domain=file_name(model.domain.path), current_step=lowered.current_step, **_parts(lowered))
+        domain=file_name(model.domain.path), **_parts(lowered))
     return Program(text, source_map(text, model))
 
 
 def _parts(lowered: Lowered) -> dict:
-    return {name: getattr(lowered, name) for name in (
-        "sorts", "declarations", "statics", "static_closure", "constraints",
-        "causal_laws", "impossibles", "history", "goals", "restore_static", "restore_initial",
-        "denials", "minimize", "heuristics", "indexed", "closed_world", "observed", "awareness",
-        "inertia", "happened", "holds_interface", "occurs_interface", "exogenous", "agent_choices",
-        "exogenous_choices", "frame", "framed", "reality")}
+    """Every field of the lowered rules, by name, for the templates."""
+    return {f.name: getattr(lowered, f.name) for f in fields(lowered)}
 
 
 def source_map(text: str, model: Model) -> list[dict]:

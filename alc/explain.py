@@ -196,12 +196,10 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         at = step if step is not None else compiled.lowered_scenario.current_step
         positive = f"holds({atom}, {at})"
         extra = f"#program step(t).\n#project {positive} : t = {at}.\n"
-        is_false = lambda model: not any(_same(a, wanted, False) for a in model)
     else:
         at = None
         positive = atom
         extra = f"#project {positive}.\n#project -{atom}.\n"
-        is_false = lambda model: any(_same(a, wanted, True) for a in model)
     found = history_session(compiled, semantics, at, extra)
     if found is None:
         return None
@@ -209,7 +207,8 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
     mode = session.mode
     wanted = clingo.parse_term(positive)
     holds = [any(_same(a, wanted, False) for a in m) for m in models]
-    against = [is_false(m) for m in models]
+    against = ([not h for h in holds] if at is not None
+               else [any(_same(a, wanted, True) for a in m) for m in models])
     answer = "true" if all(holds) else "false" if all(against) else "unknown"
     if literal.negated:
         answer = {"true": "false", "false": "true"}.get(answer, answer)

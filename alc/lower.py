@@ -41,7 +41,6 @@ class Vocabulary:
     whose states come as ``holds`` facts."""
 
     fluents: frozenset[str]
-    defined: frozenset[str] = frozenset()
     indexed: bool = True
     absent: frozenset[str] = frozenset()   # whose negation a law's body reads as `not holds`
 
@@ -170,7 +169,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         out.constraints.append(constraint_block(checked, text, words, sig))
     for checked in model.causal_laws:
         node = checked.node
-        body = [words.occurs(node.action, BEFORE)] + _conditions(node.body, BEFORE, words, words.absent)
+        body = [words.occurs(node.action, BEFORE)] + conditions(node.body, BEFORE, words, words.absent)
         out.causal_laws.append(_block(checked, text, _rule(
             words.holds(node.head, NOW), body + [f"{NOW} > 0"],
             _safe_guards(checked, node.body, words.absent, sig, (node.action,)))))
@@ -180,7 +179,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         # occur, so the answer sets are the same, and the solver has fewer rules.
         node = checked.node
         body = [words.occurs(a, BEFORE) for a in node.actions]
-        body += _conditions(node.body, BEFORE, words, words.absent)
+        body += conditions(node.body, BEFORE, words, words.absent)
         out.impossibles.append(_block(checked, text, _rule(
             "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, words.absent, sig, node.actions))))
     return out
@@ -193,7 +192,7 @@ def vocabulary(model: Model, indexed: bool = True, framed: bool = False) -> Voca
     fluents = model.signature.fluents()
     defined = frozenset(p.name for p in fluents if p.kind == DEFINED)
     absent = frozenset(p.name for p in fluents) if framed else defined
-    return Vocabulary(frozenset(p.name for p in fluents), defined, indexed, absent)
+    return Vocabulary(frozenset(p.name for p in fluents), indexed, absent)
 
 
 def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Block:
@@ -201,7 +200,7 @@ def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Blo
     law too, which ``lower_domain`` encodes linearly instead)."""
     node = checked.node
     return _block(checked, text, _rule(
-        words.holds(node.head, NOW), _conditions(node.body, NOW, words, words.absent),
+        words.holds(node.head, NOW), conditions(node.body, NOW, words, words.absent),
         _safe_guards(checked, node.body, words.absent, sig)))
 
 
@@ -305,7 +304,7 @@ def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) ->
             # A ground goal statement is relaxed literal by literal.
             rules = []
             for position, condition in enumerate(node.body):
-                literal = _conditions((condition,), NOW, words, words.fluents)[0]
+                literal = conditions((condition,), NOW, words, words.fluents)[0]
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- {literal}.")
                 rules.append(f"alc_goal_part({index}, {position}, {NOW}) :- alc_off(goal({index}, {position})).")
                 rules.append(f"{{ alc_off(goal({index}, {position})) }}.")
@@ -314,7 +313,7 @@ def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) ->
             rules.append(f"{head} :- {conjunction}.")
             out.goals.append(Block(node.span, _quote(text, node.span), tuple(rules)))
             continue
-        block = _block(checked, text, _rule(head, _conditions(node.body, NOW, words, words.fluents),
+        block = _block(checked, text, _rule(head, conditions(node.body, NOW, words, words.fluents),
                                             _safe_guards(checked, node.body, words.fluents, sig)))
         out.goals.append(relax_block(block, f"goal({index})") if relaxed else block)
     if parts:
@@ -420,24 +419,22 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, keyed: boo
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other. A
     ``keyed`` law leaves the last to absence: the fluent's inertia stops the old
-    value instead (``_framed_inertia``)."""
+    value instead (``_inertia``)."""
     node = unique.checked.node
     y1, y2 = unique.distinct
     head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
                                       and c.atom.name == node.head.atom.name)
     keys = [a.name for i, a in enumerate(head.args) if i != unique.position]
-    narrowing = [c for c in node.body if isinstance(c, ast.Literal) and c is not body]
-    key_narrowing = [c for c in narrowing if all(v.name in keys for v in ast.variables(c))]
     if words.indexed:   # a predicate per law, for the reason of Vocabulary
         some = indexed_atom(UNIQUE, str(number), keys, NOW)
     else:
         some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
     value = lambda y: [f"{sort}({y})" for sort in unique.sorts]
     held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
-    conditions = _conditions(key_narrowing, NOW, words)
+    narrowing = conditions(_key_narrowing(unique), NOW, words)
     false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     rules = (
-        f"{some} :- {', '.join([held] + value(y1) + conditions)}.",
+        f"{some} :- {', '.join([held] + value(y1) + narrowing)}.",
         f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
         f":- {some}, #count {{ {y1} : {', '.join([held] + value(y1))} }} > 1.",
     )
@@ -449,7 +446,7 @@ class Framing:
     """How a domain is lowered when falsity is represented by absence. ``keyed``:
     the uniqueness laws (by their number among the state constraints) whose
     falsity atoms are left out, the inertia of an old value being stopped when
-    another value is caused instead (``_framed_inertia``)."""
+    another value is caused instead (``_inertia``)."""
 
     keyed: frozenset[int]
 
@@ -542,13 +539,13 @@ def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabular
     causal, constraints = concluding.get(unique.fluent, ((), ()))
     for checked in causal:
         law = checked.node
-        body = [words.occurs(law.action, BEFORE)] + _conditions(law.body, BEFORE, words, words.absent)
+        body = [words.occurs(law.action, BEFORE)] + conditions(law.body, BEFORE, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
                            body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
                            _safe_guards(checked, law.body, words.absent, sig, (law.action,))))
     for checked in constraints:
         law = checked.node
-        body = _conditions(law.body, NOW, words, words.absent)
+        body = conditions(law.body, NOW, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
                            body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
                            _safe_guards(checked, law.body, words.absent, sig)))
@@ -568,11 +565,17 @@ def _scope(unique: Uniqueness, args, words: Vocabulary) -> list[str]:
     keys (statics and sorts: see ``framing``)."""
     head = unique.checked.node.head.atom
     mapping = {a.name: args[i] for i, a in enumerate(head.args) if i != unique.position}
-    narrowing = [c for c in unique.checked.node.body if isinstance(c, ast.Literal)
-                 and c.atom.name != unique.fluent
-                 and all(v.name in mapping for v in ast.variables(c))]
     value = [f"{sort}({term_text(args[unique.position])})" for sort in unique.sorts]
-    return value + _conditions([_substitute(c, mapping) for c in narrowing], NOW, words)
+    return value + conditions([_substitute(c, mapping) for c in _key_narrowing(unique)], NOW, words)
+
+
+def _key_narrowing(unique: Uniqueness) -> list[ast.Literal]:
+    """The sort literals of a uniqueness law over its keys alone (those over the
+    values are ``unique.sorts``)."""
+    node = unique.checked.node
+    keys = {a.name for i, a in enumerate(node.head.atom.args) if i != unique.position}
+    return [c for c in node.body if isinstance(c, ast.Literal) and c.atom.name != unique.fluent
+            and all(v.name in keys for v in ast.variables(c))]
 
 
 def _substitute(literal: ast.Literal, mapping: dict[str, ast.Term]) -> ast.Literal:
@@ -627,7 +630,7 @@ def _statics(model: Model, document: ast.Document, words: Vocabulary) -> list[Bl
     for checked in model.statics:
         node = checked.node
         if node.span.path == document.path:
-            rule = _rule(_head_static(node.head), _conditions(node.body, None, words), checked.guards)
+            rule = _rule(_head_static(node.head), conditions(node.body, None, words), checked.guards)
             blocks.append(_block(checked, document.text, rule))
     return blocks
 
@@ -699,7 +702,7 @@ def _closed_statics(model: Model, path: str) -> set[str]:
     return (consulted - open_) & statics
 
 
-def _instance(node) -> str:
+def instance_term(node) -> str:
     """The term naming one ground instance of a default or CR rule: its name
     over the variables of its head and body, in order of appearance."""
     names = instance_variables(node)
@@ -716,7 +719,7 @@ def _guards_over(guards: tuple[Guard, ...], names: set[str], inside: bool = True
 
 def _complement(literal: ast.Literal, step: str | None, words: Vocabulary) -> str:
     flipped = ast.Literal(literal.span, literal.atom, not literal.negated)
-    return _conditions((flipped,), step, words)[0]
+    return conditions((flipped,), step, words)[0]
 
 
 def denies_fluents(checked: Checked, words: Vocabulary) -> bool:
@@ -732,7 +735,7 @@ def denial_block(checked: Checked, text: str, words: Vocabulary, sig) -> Block:
     on_fluents = denies_fluents(checked, words)
     step = NOW if on_fluents else None
     absent = words.fluents if on_fluents else frozenset()
-    return _block(checked, text, _rule("", _conditions(checked.node.body, step, words, absent),
+    return _block(checked, text, _rule("", conditions(checked.node.body, step, words, absent),
                                        _safe_guards(checked, checked.node.body, absent, sig)).lstrip())
 
 
@@ -757,12 +760,12 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
         initial = node.initially
         step = NOW if initial else None
         at0 = [f"{NOW} = 0"] if initial else []
-        instance = _instance(node)
+        instance = instance_term(node)
         names = {v.name for part in (node.head, *node.body) for v in ast.variables(part)}
         inner = _guards_over(checked.guards, names)
-        head = words.holds(node.head, NOW) if initial else _conditions((node.head,), None, words)[0]
+        head = words.holds(node.head, NOW) if initial else conditions((node.head,), None, words)[0]
         complement = _complement(node.head, step, words)
-        body = _conditions(node.body, step, words)
+        body = conditions(node.body, step, words)
         rules = []
         if isinstance(node, ast.Default):
             applied = f"alc_body({instance})"
@@ -811,18 +814,18 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
         better, worse = defaults[node.preferred.name], defaults[node.over.name]
         initial = better.initially or worse.initially
         step = NOW if initial else None
-        in_force = (f"not alc_appl({_instance(better)})" if better.initially
+        in_force = (f"not alc_appl({instance_term(better)})" if better.initially
                     else f"not {_complement(better.head, None, words)}")
-        body = [f"alc_body({_instance(worse)})", f"alc_body({_instance(better)})",
-                f"not alc_ab({_instance(better)})", in_force]
+        body = [f"alc_body({instance_term(worse)})", f"alc_body({instance_term(better)})",
+                f"not alc_ab({instance_term(better)})", in_force]
         if initial:
             body.append(f"{NOW} = 0")
-        rule = f"alc_ab({_instance(worse)}) :- {', '.join(body)}."
+        rule = f"alc_ab({instance_term(worse)}) :- {', '.join(body)}."
         target = out.restore_initial if initial else out.restore_static
         target.append(Block(node.span, _quote(text, node.span), (rule,)))
 
 
-def _conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str] = frozenset()) -> list[str]:
+def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str] = frozenset()) -> list[str]:
     """A fluent literal becomes holds/-holds at the step (in ``words``); statics and
     sorts stay atoms; comparisons stay as they are. A negated fluent of ``absent``
     becomes `not holds(...)`: a defined fluent's closed world, and in a framed
@@ -843,7 +846,7 @@ def _conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str
 
 def _safe_guards(checked: Checked, body, absent: frozenset[str], sig, actions=()) -> tuple[Guard, ...]:
     """The checker's guards, and the sort guards that a negated fluent of
-    ``absent`` no longer gives: `_conditions` writes that literal as
+    ``absent`` no longer gives: `conditions` writes that literal as
     `not holds(...)`, which binds nothing and narrows nothing, where the checker
     counted it as binding its variables to its argument sorts (D is a door in
     `has_location(R, D), -is_open(D)` only because of is_open)."""

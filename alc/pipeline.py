@@ -99,7 +99,7 @@ def compile_files(domain_path: str | Path, scenario_path: str | Path | None = No
 
 
 def _compile_files(domain_path: str | Path, scenario_path: str | Path | None = None,
-                  calibration_path: str | Path | None = None) -> Compiled:
+                   calibration_path: str | Path | None = None) -> Compiled:
     """Compile a domain (and a scenario). The belief calibration is ``calibration_path``,
     or else ``<domain>.calibration.json`` / ``.toml`` beside the domain, if present."""
     diagnostics = Diagnostics()

@@ -37,8 +37,8 @@ from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
-from alc.lower import (Lowered, Vocabulary, indexed_atom, instance_variables, lower_domain, lower_scenario,
-                       relax_laws, term_text, vocabulary)
+from alc.lower import (Lowered, Vocabulary, conditions, indexed_atom, instance_term, instance_variables,
+                       lower_domain, lower_scenario, relax_laws, term_text, vocabulary)
 from alc.signature import BASIC, EXOGENOUS
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
@@ -111,11 +111,11 @@ def _rules(blocks) -> str:
 
 def _initial_state(model: Model) -> Lowered:
     """The lowered domain without its transitions (causal laws, executability
-    conditions, inertia, happenings, occurs/2): each of their rules carries t > 0,
+    conditions, inertia and what stops it, happenings, occurs/2): each of their rules carries t > 0,
     so step(0) derives nothing from them, but gringo still pays for every rule it
     is given, about a quarter of the probe's grounding at 10,000 laws."""
     return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[],
-                   occurs_interface=[])
+                   occurs_interface=[], frame=[])
 
 
 def _program(model: Model, lowered, extra: str) -> str:
@@ -131,11 +131,7 @@ def _program(model: Model, lowered, extra: str) -> str:
 
 def _condition(condition, words: Vocabulary) -> str:
     """A condition on the state at step 0, fluents written as the compiled program writes them."""
-    if isinstance(condition, ast.Comparison):
-        return f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}"
-    if condition.atom.name in words.fluents:
-        return words.holds(condition, "0")
-    return ("-" if condition.negated else "") + term_text(condition.atom)
+    return conditions((condition,), "0", words)[0]
 
 
 def _declared(predicate, args: list[str]) -> list[str]:
@@ -162,11 +158,6 @@ def _blocked_action(action: ast.Atom) -> str:
 
 def _guards(sorts, names=None) -> list[str]:
     return [f"{sort}({name})" for name, ss in sorts for sort in ss if names is None or name in names]
-
-
-def _instance(node) -> str:
-    names = instance_variables(node)
-    return f"{node.name.name}({', '.join(names)})" if names else node.name.name
 
 
 def _questions(model: Model, conflicts: list[Conflict]) -> str:
@@ -199,7 +190,7 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
                      f"not {_blocked_action(node.action)}.")
     for checked in model.defaults:
         node = checked.node
-        instance, name = _instance(node), node.name.name
+        instance, name = instance_term(node), node.name.name
         lines.append(f"alc_lint_body({name}) :- alc_body({instance}).")
         lines.append(f"alc_lint_applies({name}) :- alc_body({instance}), not alc_ab({instance}), "
                      f"not alc_appl({instance}).")
