@@ -19,7 +19,6 @@ import clingo
 from alc import ast
 from alc.lower import instance_variables, term_text
 from alc.pipeline import Compiled
-from alc.signature import AGENT
 from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, Mode, PlanResult, Session,
                        Timing, plan)
 
@@ -70,7 +69,7 @@ def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
     """Shortest plans from the scenario's current step, as `alc plan` finds them:
     with the history as recorded, or, if it is inconsistent, explained by a minimal
     set of exogenous actions. Status "inconsistent" if even that fails."""
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
+    agents = compiled.model.signature.agent_actions()
     start = compiled.lowered_scenario.current_step
     mode = Mode(sequential, semantics, None, compiled.model.restoring)
     result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)

@@ -96,9 +96,11 @@ class Lowered:
     awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
     inertia: list[Block] = field(default_factory=list)
     happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
+    acted: list[Block] = field(default_factory=list)             # alc_acted(I): an agent action occurred at I
+    explained: list[Block] = field(default_factory=list)         # expl(A, I): an exogenous action, unrecorded
     holds_interface: list[Block] = field(default_factory=list)   # interface(t): holds/2, -holds/2 from alc_holds_f
     reality: list[Block] = field(default_factory=list)           # observations checked against each fluent
-    occurs_interface: list[Block] = field(default_factory=list)  # occurs/2 from alc_occurs_a
+    occurs_interface: list[Block] = field(default_factory=list)  # interface(t): occurs/2, -occurs/2 from alc_occurs_a
     exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
     agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
     exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
@@ -240,15 +242,21 @@ def _inertia(predicate: Predicate, now: str, before: str, guards: list[str], key
 
 
 def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
-    """What happened occurred; occurs/2 from the action's predicate; the action in
-    the choices of planning (agent) or of explanations (exogenous)."""
+    """What happened occurred; the action in the choices of planning (agent, with
+    `alc_acted` for the plan's no-gaps constraint) or of explanations (exogenous,
+    with `expl` where it was not recorded); occurs/2 and its closed world from the
+    action's predicate, for the readers of an answer set (interface(t))."""
     out.happened.append(block(f"{before} :- hpd({term}, {BEFORE}), {NOW} > 0."))
-    out.occurs_interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0."))
+    later = ", ".join(guards + [f"not {before}", f"{NOW} > 0"])
+    out.occurs_interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0.",
+                                      f"-occurs({term}, {BEFORE}) :- {later}."))
     element = f"{before} : {', '.join(guards)}" if guards else before
     if predicate.kind == AGENT:
         out.agent_choices.append(element)
+        out.acted.append(block(f"alc_acted({BEFORE}) :- {before}, {NOW} > 0."))
         return
     out.exogenous_choices.append(element)
+    out.explained.append(block(f"expl({term}, {BEFORE}) :- {before}, not hpd({term}, {BEFORE}), {NOW} > 0."))
     applied = f"alc_appl(alc_exogenous({term}, {BEFORE}))"
     out.exogenous.append(block(
         f"{{ {applied} }} :- {', '.join(guards + ['alc_now(N)', f'{BEFORE} < N', f'{NOW} > 0'])}.",
@@ -259,12 +267,16 @@ def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str,
                    out: Lowered) -> None:
     """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
     defined fluent; the initial value of a basic one (observed, else aware)."""
-    out.holds_interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
     false = f"not {now}" if out.framed or predicate.kind == DEFINED else f"-{now}"
     out.reality.append(block(f":- obs({term}, true, {NOW}), {false}.", f":- obs({term}, false, {NOW}), {now}."))
     if predicate.kind == DEFINED:
-        out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}'])}."))
+        # The laws read a defined fluent's falsity as absence (``vocabulary``); only
+        # the defaults and CR rules on the initial state read -holds, at step 0.
+        out.holds_interface.append(block(f"holds({term}, {NOW}) :- {now}.",
+                                         f"-holds({term}, {NOW}) :- {', '.join(guards + [f'not {now}'])}."))
+        out.closed_world.append(block(f"-{now} :- {', '.join(guards + [f'not {now}', f'{NOW} = 0'])}."))
         return
+    out.holds_interface.append(block(f"holds({term}, {NOW}) :- {now}.", f"-holds({term}, {NOW}) :- -{now}."))
     at0 = ", ".join(guards + [f"{NOW} = 0"])
     out.observed.append(block(f"{now} :- obs({term}, true, {NOW}), {at0}.",
                               f"-{now} :- obs({term}, false, {NOW}), {at0}."))

@@ -157,5 +157,9 @@ class Signature:
     def actions(self) -> list[Predicate]:
         return [p for p in self.predicates.values() if p.is_action]
 
+    def agent_actions(self) -> dict[str, int]:
+        """The agent actions by name, each with its number of arguments."""
+        return {p.name: len(p.args) for p in self.actions() if p.kind == AGENT}
+
     def statics(self) -> list[Predicate]:
         return [p for p in self.predicates.values() if p.kind == STATIC]

@@ -10,9 +10,12 @@ never kept.
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 import clingo
+
+from alc.lower import OCCURS
 
 MESSAGE_LIMIT = 20
 # Projection onto the applications of CR rules (in base, and at step 0 for the
@@ -252,12 +255,20 @@ def _step_json(step: Step) -> dict:
     return {"step": step.step, "actions": list(step.actions)}
 
 
-def plan(programs: list[str], start: int, agent_actions: frozenset[str], max_steps: int,
+def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_steps: int,
          all_plans: bool = False, sequential: bool = True, mode: Mode | None = None) -> PlanResult:
-    """Shortest plans from ``start`` of at most ``max_steps`` actions. Returns status
-    "inconsistent" when the history up to ``start`` has no answer set in ``mode``."""
+    """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
+    maps each agent action's name to its number of arguments. Returns status
+    "inconsistent" when the history up to ``start`` has no answer set in ``mode``.
+
+    The plan is read off each action's predicate, `alc_occurs_a(X.., I)`: occurs/2
+    is derived in interface(t), which planning does not ground. (A textbook
+    program, whose actions are occurs/2 itself, is read the same way.)"""
     mode = replace(mode or Mode(sequential=sequential), interface=False)
     projection = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
+    for name, arity in sorted(agent_actions.items()):
+        atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
+        projection += f"#project {atom} : {atom}, alc_now(N), t-1 >= N.\n"
     session = Session(programs, mode, every_model=all_plans, extra=projection if all_plans else "",
                       project=all_plans)
     result = PlanResult("no-plan", start, max_steps)
@@ -280,12 +291,18 @@ def plan(programs: list[str], start: int, agent_actions: frozenset[str], max_ste
     return result
 
 
-def _plan_of(symbols, start: int, agent_actions: frozenset[str]) -> tuple[Step, ...]:
-    by_step: dict[int, list[str]] = {}
+def _plan_of(symbols, start: int, agent_actions: Mapping[str, int]) -> tuple[Step, ...]:
+    by_step: dict[int, set[str]] = {}
     for symbol in symbols:
-        if symbol.name == "occurs" and len(symbol.arguments) == 2 and symbol.positive:
-            action, step = symbol.arguments
-            if step.type == clingo.SymbolType.Number and step.number >= start \
-                    and action.name in agent_actions:
-                by_step.setdefault(step.number, []).append(str(action))
+        if not symbol.positive or not symbol.arguments:
+            continue
+        if symbol.name.startswith(OCCURS):
+            action = clingo.Function(symbol.name[len(OCCURS):], symbol.arguments[:-1])
+        elif symbol.name == "occurs" and len(symbol.arguments) == 2:
+            action = symbol.arguments[0]
+        else:
+            continue
+        step = symbol.arguments[-1]
+        if step.type == clingo.SymbolType.Number and step.number >= start and action.name in agent_actions:
+            by_step.setdefault(step.number, set()).add(str(action))
     return tuple(Step(step, tuple(sorted(actions))) for step, actions in sorted(by_step.items()))

@@ -46,7 +46,6 @@ from pathlib import Path
 import clingo
 
 from alc.pipeline import compile_files
-from alc.signature import AGENT
 from alc.solve import plan
 
 from bench.common import provenance
@@ -312,7 +311,7 @@ def _mode(compiled):
         from alc.solve import Mode
     except ImportError:
         return None
-    return Mode(sequential=True, restoring=compiled.model.restoring)
+    return Mode(sequential=True, restoring=compiled.model.restoring, interface=False)
 
 
 def alc_parts(compiled) -> tuple[str, ...]:
@@ -329,7 +328,7 @@ def run_alc(domain: Path, scenario: Path) -> tuple[float, Run]:
     started = time.perf_counter()
     compiled = compile_files(domain, scenario)
     compile_seconds = time.perf_counter() - started
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == AGENT)
+    agents = compiled.model.signature.agent_actions()
     start = compiled.lowered_scenario.current_step
     programs = compiled.programs()
     mode = _mode(compiled)

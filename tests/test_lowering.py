@@ -103,7 +103,7 @@ def test_lowerings_find_the_same_plans_in_the_restaurant(scenario):
     # Every shortest plan, as `alc plan --all` finds them (the open initial state
     # gives far too many answer sets to compare whole).
     programs, compiled = encodings(RESTAURANT / "restaurant.al", RESTAURANT / f"{scenario}.al")
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == "agent")
+    agents = compiled.model.signature.agent_actions()
     start = compiled.lowered_scenario.current_step
     mode = Mode(True, "cardinality", "minimal" if scenario == "locked_door" else None, True)
     found = {name: plan(texts, start, agents, 8, all_plans=True, mode=mode) for name, texts in programs.items()}

@@ -124,7 +124,7 @@ def test_executability_rules_carry_their_origin_and_anchor_negative_literals(com
 
 
 def test_planner_does_not_ground_the_relevance_part(compiled):
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == "agent")
+    agents = compiled.model.signature.agent_actions()
     result = plan(compiled.programs(), 0, agents, 8, mode=Mode(restoring=True))
     assert result.status == "found" and result.plans[0] == tuple(PLAN)
     session = Session(compiled.programs(), Mode(restoring=True))
@@ -179,7 +179,7 @@ def test_move_through_the_door_changes_rooms(transitions):
 
 
 def test_a_plan_result_or_steps_give_the_same(compiled, transitions):
-    agents = frozenset(p.name for p in compiled.model.signature.actions() if p.kind == "agent")
+    agents = compiled.model.signature.agent_actions()
     result = plan(compiled.programs(), 0, agents, 8, mode=Mode(restoring=True))
     assert ground_relevance(compiled, result) == transitions
 

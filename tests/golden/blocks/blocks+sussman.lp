@@ -49,9 +49,10 @@ alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents
+% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
+% initial state (the laws read a defined fluent's falsity as absence)
 % blocks.al:27:11: covered
--alc_holds_covered(X1, t) :- thing(X1), not alc_holds_covered(X1, t).
+-alc_holds_covered(X1, t) :- thing(X1), not alc_holds_covered(X1, t), t = 0.
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
@@ -87,7 +88,6 @@ alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, 
 :- alc_occurs_put(B, L, t-1), alc_holds_on(B, L, t-1), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
-occurs(A, t-1) :- hpd(A, t-1), t > 0.
 % blocks.al:26:9: on
 :- obs(on(X1, X2), true, t), not alc_holds_on(X1, X2, t).
 :- obs(on(X1, X2), false, t), alc_holds_on(X1, X2, t).
@@ -98,21 +98,14 @@ occurs(A, t-1) :- hpd(A, t-1), t > 0.
 % blocks.al:30:9: put
 alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
-% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
-% blocks.al:30:9: put
-occurs(put(X1, X2), t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
-
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
-alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% blocks.al:30:9: put
+alc_acted(t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
 % no gaps: a planned action follows an action at the step before it
 :- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
 
 % --- explanations: exogenous actions that occurred with no record of them
-expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
-
-% --- closed world for actions
--occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
@@ -142,14 +135,19 @@ success(t) :- goal(t).
 :- query(t), not success(t).
 
 #program interface(t).
-% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
-% set (query, lint, the runtime); the planner does not ground this part.
+% holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
+% closed world for actions) from each action's, for the readers of an answer set
+% (query, explain, lint, the runtime); the planner does not ground this part.
 % blocks.al:26:9: on
 holds(on(X1, X2), t) :- alc_holds_on(X1, X2, t).
 -holds(on(X1, X2), t) :- -alc_holds_on(X1, X2, t).
 % blocks.al:27:11: covered
 holds(covered(X1), t) :- alc_holds_covered(X1, t).
--holds(covered(X1), t) :- -alc_holds_covered(X1, t).
+-holds(covered(X1), t) :- thing(X1), not alc_holds_covered(X1, t).
+
+% blocks.al:30:9: put
+occurs(put(X1, X2), t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
+-occurs(put(X1, X2), t-1) :- block(X1), thing(X2), not alc_occurs_put(X1, X2, t-1), t > 0.
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading

@@ -213,15 +213,16 @@ alc_holds_has_wheels(O, 0, t) :- member(O, dish).
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents
+% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
+% initial state (the laws read a defined fluent's falsity as absence)
 % restaurant.al:72:11: can_move
--alc_holds_can_move(X1, X2, t) :- robot(X1), location(X2), not alc_holds_can_move(X1, X2, t).
+-alc_holds_can_move(X1, X2, t) :- robot(X1), location(X2), not alc_holds_can_move(X1, X2, t), t = 0.
 % restaurant.al:73:11: has_color
--alc_holds_has_color(X1, X2, t) :- object(X1), color(X2), not alc_holds_has_color(X1, X2, t).
+-alc_holds_has_color(X1, X2, t) :- object(X1), color(X2), not alc_holds_has_color(X1, X2, t), t = 0.
 % restaurant.al:74:11: has_size
--alc_holds_has_size(X1, X2, t) :- object(X1), size(X2), not alc_holds_has_size(X1, X2, t).
+-alc_holds_has_size(X1, X2, t) :- object(X1), size(X2), not alc_holds_has_size(X1, X2, t), t = 0.
 % restaurant.al:75:11: has_wheels
--alc_holds_has_wheels(X1, X2, t) :- object(X1), wheel_count(X2), not alc_holds_has_wheels(X1, X2, t).
+-alc_holds_has_wheels(X1, X2, t) :- object(X1), wheel_count(X2), not alc_holds_has_wheels(X1, X2, t), t = 0.
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
@@ -335,7 +336,6 @@ alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1); not -alc_holds_l
 :- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(P, L, t-1), alc_holds_has_location(T, L, t-1), place(L), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
-occurs(A, t-1) :- hpd(A, t-1), t > 0.
 % restaurant.al:67:9: has_location
 :- obs(has_location(X1, X2), true, t), not alc_holds_has_location(X1, X2, t).
 :- obs(has_location(X1, X2), false, t), alc_holds_has_location(X1, X2, t).
@@ -381,35 +381,28 @@ alc_occurs_ask_unlock(X1, X2, t-1) :- hpd(ask_unlock(X1, X2), t-1), t > 0.
 % restaurant.al:85:13: lock
 alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 
-% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
-% restaurant.al:78:9: move
-occurs(move(X1, X2), t-1) :- alc_occurs_move(X1, X2, t-1), t > 0.
-% restaurant.al:79:9: pickup
-occurs(pickup(X1, X2), t-1) :- alc_occurs_pickup(X1, X2, t-1), t > 0.
-% restaurant.al:80:9: putdown
-occurs(putdown(X1, X2), t-1) :- alc_occurs_putdown(X1, X2, t-1), t > 0.
-% restaurant.al:81:9: open
-occurs(open(X1, X2), t-1) :- alc_occurs_open(X1, X2, t-1), t > 0.
-% restaurant.al:82:9: seat_person
-occurs(seat_person(X1, X2, X3), t-1) :- alc_occurs_seat_person(X1, X2, X3, t-1), t > 0.
-% restaurant.al:83:9: search_person
-occurs(search_person(X1, X2), t-1) :- alc_occurs_search_person(X1, X2, t-1), t > 0.
-% restaurant.al:84:9: ask_unlock
-occurs(ask_unlock(X1, X2), t-1) :- alc_occurs_ask_unlock(X1, X2, t-1), t > 0.
-% restaurant.al:85:13: lock
-occurs(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), t > 0.
-
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
-alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% restaurant.al:78:9: move
+alc_acted(t-1) :- alc_occurs_move(X1, X2, t-1), t > 0.
+% restaurant.al:79:9: pickup
+alc_acted(t-1) :- alc_occurs_pickup(X1, X2, t-1), t > 0.
+% restaurant.al:80:9: putdown
+alc_acted(t-1) :- alc_occurs_putdown(X1, X2, t-1), t > 0.
+% restaurant.al:81:9: open
+alc_acted(t-1) :- alc_occurs_open(X1, X2, t-1), t > 0.
+% restaurant.al:82:9: seat_person
+alc_acted(t-1) :- alc_occurs_seat_person(X1, X2, X3, t-1), t > 0.
+% restaurant.al:83:9: search_person
+alc_acted(t-1) :- alc_occurs_search_person(X1, X2, t-1), t > 0.
+% restaurant.al:84:9: ask_unlock
+alc_acted(t-1) :- alc_occurs_ask_unlock(X1, X2, t-1), t > 0.
 % no gaps: a planned action follows an action at the step before it
 :- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
 
 % --- explanations: exogenous actions that occurred with no record of them
-expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
-
-% --- closed world for actions
--occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
+% restaurant.al:85:13: lock
+expl(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), not hpd(lock(X1), t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
@@ -467,8 +460,9 @@ success(t) :- goal(t).
 :- query(t), not success(t).
 
 #program interface(t).
-% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
-% set (query, lint, the runtime); the planner does not ground this part.
+% holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
+% closed world for actions) from each action's, for the readers of an answer set
+% (query, explain, lint, the runtime); the planner does not ground this part.
 % restaurant.al:67:9: has_location
 holds(has_location(X1, X2), t) :- alc_holds_has_location(X1, X2, t).
 -holds(has_location(X1, X2), t) :- -alc_holds_has_location(X1, X2, t).
@@ -486,16 +480,41 @@ holds(located(X1, X2), t) :- alc_holds_located(X1, X2, t).
 -holds(located(X1, X2), t) :- -alc_holds_located(X1, X2, t).
 % restaurant.al:72:11: can_move
 holds(can_move(X1, X2), t) :- alc_holds_can_move(X1, X2, t).
--holds(can_move(X1, X2), t) :- -alc_holds_can_move(X1, X2, t).
+-holds(can_move(X1, X2), t) :- robot(X1), location(X2), not alc_holds_can_move(X1, X2, t).
 % restaurant.al:73:11: has_color
 holds(has_color(X1, X2), t) :- alc_holds_has_color(X1, X2, t).
--holds(has_color(X1, X2), t) :- -alc_holds_has_color(X1, X2, t).
+-holds(has_color(X1, X2), t) :- object(X1), color(X2), not alc_holds_has_color(X1, X2, t).
 % restaurant.al:74:11: has_size
 holds(has_size(X1, X2), t) :- alc_holds_has_size(X1, X2, t).
--holds(has_size(X1, X2), t) :- -alc_holds_has_size(X1, X2, t).
+-holds(has_size(X1, X2), t) :- object(X1), size(X2), not alc_holds_has_size(X1, X2, t).
 % restaurant.al:75:11: has_wheels
 holds(has_wheels(X1, X2), t) :- alc_holds_has_wheels(X1, X2, t).
--holds(has_wheels(X1, X2), t) :- -alc_holds_has_wheels(X1, X2, t).
+-holds(has_wheels(X1, X2), t) :- object(X1), wheel_count(X2), not alc_holds_has_wheels(X1, X2, t).
+
+% restaurant.al:78:9: move
+occurs(move(X1, X2), t-1) :- alc_occurs_move(X1, X2, t-1), t > 0.
+-occurs(move(X1, X2), t-1) :- robot(X1), location(X2), not alc_occurs_move(X1, X2, t-1), t > 0.
+% restaurant.al:79:9: pickup
+occurs(pickup(X1, X2), t-1) :- alc_occurs_pickup(X1, X2, t-1), t > 0.
+-occurs(pickup(X1, X2), t-1) :- robot(X1), object(X2), not alc_occurs_pickup(X1, X2, t-1), t > 0.
+% restaurant.al:80:9: putdown
+occurs(putdown(X1, X2), t-1) :- alc_occurs_putdown(X1, X2, t-1), t > 0.
+-occurs(putdown(X1, X2), t-1) :- robot(X1), object(X2), not alc_occurs_putdown(X1, X2, t-1), t > 0.
+% restaurant.al:81:9: open
+occurs(open(X1, X2), t-1) :- alc_occurs_open(X1, X2, t-1), t > 0.
+-occurs(open(X1, X2), t-1) :- robot(X1), door(X2), not alc_occurs_open(X1, X2, t-1), t > 0.
+% restaurant.al:82:9: seat_person
+occurs(seat_person(X1, X2, X3), t-1) :- alc_occurs_seat_person(X1, X2, X3, t-1), t > 0.
+-occurs(seat_person(X1, X2, X3), t-1) :- robot(X1), person(X2), table(X3), not alc_occurs_seat_person(X1, X2, X3, t-1), t > 0.
+% restaurant.al:83:9: search_person
+occurs(search_person(X1, X2), t-1) :- alc_occurs_search_person(X1, X2, t-1), t > 0.
+-occurs(search_person(X1, X2), t-1) :- robot(X1), area(X2), not alc_occurs_search_person(X1, X2, t-1), t > 0.
+% restaurant.al:84:9: ask_unlock
+occurs(ask_unlock(X1, X2), t-1) :- alc_occurs_ask_unlock(X1, X2, t-1), t > 0.
+-occurs(ask_unlock(X1, X2), t-1) :- robot(X1), door(X2), not alc_occurs_ask_unlock(X1, X2, t-1), t > 0.
+% restaurant.al:85:13: lock
+occurs(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), t > 0.
+-occurs(lock(X1), t-1) :- door(X1), not alc_occurs_lock(X1, t-1), t > 0.
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading

@@ -51,9 +51,10 @@ alc_holds_lit(B, t) :- alc_holds_closed(S, t), not alc_holds_broken(B, t), alc_h
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents
+% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
+% initial state (the laws read a defined fluent's falsity as absence)
 % circuit.al:17:11: lit
--alc_holds_lit(X1, t) :- bulb(X1), not alc_holds_lit(X1, t).
+-alc_holds_lit(X1, t) :- bulb(X1), not alc_holds_lit(X1, t), t = 0.
 
 % --- the initial state: what is observed holds; defaults fill in what is not;
 % awareness gives every other basic fluent a value
@@ -101,7 +102,6 @@ alc_holds_power_on(t) :- alc_holds_power_on(t-1); not -alc_holds_power_on(t); t 
 :- alc_occurs_replace(B, t-1), not alc_holds_broken(B, t-1), t > 0.
 
 % --- the history: what happened occurred; observations are reality checks
-occurs(A, t-1) :- hpd(A, t-1), t > 0.
 % circuit.al:14:9: closed
 :- obs(closed(X1), true, t), not alc_holds_closed(X1, t).
 :- obs(closed(X1), false, t), alc_holds_closed(X1, t).
@@ -124,27 +124,20 @@ alc_occurs_break(X1, t-1) :- hpd(break(X1), t-1), t > 0.
 % circuit.al:23:13: power_failure
 alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 
-% --- the interface: occurs/2 from each action's predicate (holds/2 and -holds/2 in interface(t))
-% circuit.al:20:9: close
-occurs(close(X1), t-1) :- alc_occurs_close(X1, t-1), t > 0.
-% circuit.al:21:9: replace
-occurs(replace(X1), t-1) :- alc_occurs_replace(X1, t-1), t > 0.
-% circuit.al:22:13: break
-occurs(break(X1), t-1) :- alc_occurs_break(X1, t-1), t > 0.
-% circuit.al:23:13: power_failure
-occurs(power_failure, t-1) :- alc_occurs_power_failure(t-1), t > 0.
-
 % --- planning: agent actions from the current step on, until the goal holds,
 % chosen in sequential(t) (one at a time) or concurrent(t)
-alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.
+% circuit.al:20:9: close
+alc_acted(t-1) :- alc_occurs_close(X1, t-1), t > 0.
+% circuit.al:21:9: replace
+alc_acted(t-1) :- alc_occurs_replace(X1, t-1), t > 0.
 % no gaps: a planned action follows an action at the step before it
 :- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
 
 % --- explanations: exogenous actions that occurred with no record of them
-expl(A, t-1) :- action(exogenous, A), occurs(A, t-1), not hpd(A, t-1), t > 0.
-
-% --- closed world for actions
--occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.
+% circuit.al:22:13: break
+expl(break(X1), t-1) :- alc_occurs_break(X1, t-1), not hpd(break(X1), t-1), t > 0.
+% circuit.al:23:13: power_failure
+expl(power_failure, t-1) :- alc_occurs_power_failure(t-1), not hpd(power_failure, t-1), t > 0.
 
 #program sequential(t).
 % planning, one agent action at a time
@@ -184,8 +177,9 @@ success(t) :- goal(t).
 :- query(t), not success(t).
 
 #program interface(t).
-% holds/2 and -holds/2 from each fluent's predicate, for the readers of an answer
-% set (query, lint, the runtime); the planner does not ground this part.
+% holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
+% closed world for actions) from each action's, for the readers of an answer set
+% (query, explain, lint, the runtime); the planner does not ground this part.
 % circuit.al:14:9: closed
 holds(closed(X1), t) :- alc_holds_closed(X1, t).
 -holds(closed(X1), t) :- -alc_holds_closed(X1, t).
@@ -197,7 +191,20 @@ holds(power_on, t) :- alc_holds_power_on(t).
 -holds(power_on, t) :- -alc_holds_power_on(t).
 % circuit.al:17:11: lit
 holds(lit(X1), t) :- alc_holds_lit(X1, t).
--holds(lit(X1), t) :- -alc_holds_lit(X1, t).
+-holds(lit(X1), t) :- bulb(X1), not alc_holds_lit(X1, t).
+
+% circuit.al:20:9: close
+occurs(close(X1), t-1) :- alc_occurs_close(X1, t-1), t > 0.
+-occurs(close(X1), t-1) :- switch(X1), not alc_occurs_close(X1, t-1), t > 0.
+% circuit.al:21:9: replace
+occurs(replace(X1), t-1) :- alc_occurs_replace(X1, t-1), t > 0.
+-occurs(replace(X1), t-1) :- bulb(X1), not alc_occurs_replace(X1, t-1), t > 0.
+% circuit.al:22:13: break
+occurs(break(X1), t-1) :- alc_occurs_break(X1, t-1), t > 0.
+-occurs(break(X1), t-1) :- bulb(X1), not alc_occurs_break(X1, t-1), t > 0.
+% circuit.al:23:13: power_failure
+occurs(power_failure, t-1) :- alc_occurs_power_failure(t-1), t > 0.
+-occurs(power_failure, t-1) :- not alc_occurs_power_failure(t-1), t > 0.
 
 #program relevance(t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading
