@@ -168,8 +168,11 @@ class Session:
                 self.control.release_external(_query(query))
         return found
 
-    def models(self, query: int | None = None) -> list[list[clingo.Symbol]]:
-        """The atoms of every model found (only proven-optimal ones when optimising)."""
+    def models(self, query: int | None = None, shown: bool = False) -> list[list[clingo.Symbol]]:
+        """The atoms of every model found (only proven-optimal ones when optimising),
+        or only those the program's #show statements show."""
+        if shown:
+            return self._solve(lambda model: list(model.symbols(shown=True)), query)
         return self._solve(lambda model: list(model.symbols(atoms=True)), query)
 
     def settle(self) -> bool:
@@ -269,8 +272,12 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     for name, arity in sorted(agent_actions.items()):
         atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
         projection += f"#project {atom} : {atom}, alc_now(N), t-1 >= N.\n"
-    session = Session(programs, mode, every_model=all_plans, extra=projection if all_plans else "",
-                      project=all_plans)
+    # Only what a plan is read from is shown: copying every atom of each model out
+    # of clingo cost more than solving a small instance.
+    shown = "#show occurs/2.\n#show expl/2.\n" + "".join(
+        f"#show {OCCURS}{name}/{arity + 1}.\n" for name, arity in sorted(agent_actions.items()))
+    session = Session(programs, mode, every_model=all_plans,
+                      extra=shown + (projection if all_plans else ""), project=all_plans)
     result = PlanResult("no-plan", start, max_steps)
     session.grow(start)
     if not session.settle():
@@ -279,7 +286,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         return result
     for horizon in range(start, start + max_steps + 1):
         session.grow(horizon)
-        models = session.models(query=horizon)
+        models = session.models(query=horizon, shown=True)
         if models:
             plans = {_plan_of(atoms, start, agent_actions): None for atoms in models}
             result.status = "found"
