@@ -96,7 +96,6 @@ class Lowered:
     awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
     inertia: list[Block] = field(default_factory=list)
     happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
-    acted: list[Block] = field(default_factory=list)             # alc_acted(I): an agent action occurred at I
     explained: list[Block] = field(default_factory=list)         # expl(A, I): an exogenous action, unrecorded
     holds_interface: list[Block] = field(default_factory=list)   # interface(t): holds/2, -holds/2 from alc_holds_f
     reality: list[Block] = field(default_factory=list)           # observations checked against each fluent
@@ -242,10 +241,10 @@ def _inertia(predicate: Predicate, now: str, before: str, guards: list[str], key
 
 
 def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
-    """What happened occurred; the action in the choices of planning (agent, with
-    `alc_acted` for the plan's no-gaps constraint) or of explanations (exogenous,
-    with `expl` where it was not recorded); occurs/2 and its closed world from the
-    action's predicate, for the readers of an answer set (interface(t))."""
+    """What happened occurred; the action in the choices of planning (agent) or of
+    explanations (exogenous, with `expl` where it was not recorded); occurs/2 and
+    its closed world from the action's predicate, for the readers of an answer set
+    (interface(t))."""
     out.happened.append(block(f"{before} :- hpd({term}, {BEFORE}), {NOW} > 0."))
     later = ", ".join(guards + [f"not {before}", f"{NOW} > 0"])
     out.occurs_interface.append(block(f"occurs({term}, {BEFORE}) :- {before}, {NOW} > 0.",
@@ -253,7 +252,6 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
     element = f"{before} : {', '.join(guards)}" if guards else before
     if predicate.kind == AGENT:
         out.agent_choices.append(element)
-        out.acted.append(block(f"alc_acted({BEFORE}) :- {before}, {NOW} > 0."))
         return
     out.exogenous_choices.append(element)
     out.explained.append(block(f"expl({term}, {BEFORE}) :- {before}, not hpd({term}, {BEFORE}), {NOW} > 0."))

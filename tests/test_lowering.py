@@ -83,7 +83,8 @@ def test_lowerings_keep_the_answer_sets_of_the_blocks_world(instance, tmp_path):
 
 
 def test_lowerings_keep_the_answer_sets_of_every_plan_of_three_steps(tmp_path):
-    # Every sequence of at most three actions from a partly open tower3, goal or not.
+    # Every sequence of three actions from a partly open tower3 (no goal: the agent
+    # acts at every step).
     scenario = open_blocks("tower3", tmp_path, "")
     programs, _ = encodings(BLOCKS / "blocks.al", scenario)
     found = assert_same_answer_sets(programs, 3, ("step", "sequential"))
@@ -110,6 +111,35 @@ def test_lowerings_find_the_same_plans_in_the_restaurant(scenario):
     assert found["textbook"].status == "found"
     for name in ("linear", "framed"):
         assert (found[name].length, found[name].plans) == (found["textbook"].length, found["textbook"].plans)
+
+
+def waiting(program: str, agents: dict[str, int]) -> str:
+    """The planning module as it was: the agent may wait, but not between actions."""
+    assert program.count("\n1 { alc_occurs_") == 2  # the sequential and the concurrent choice
+    acted = "".join(f"alc_acted(t-1) :- alc_occurs_{name}({''.join(f'X{i}, ' for i in range(arity))}t-1), t > 0.\n"
+                    for name, arity in agents.items())
+    return (program.replace("\n1 { alc_occurs_", "\n{ alc_occurs_") + "#program step(t).\n" + acted
+            + ":- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).\n")
+
+
+@pytest.mark.parametrize("sequential", [True, False], ids=["sequential", "concurrent"])
+@pytest.mark.parametrize("domain,scenario", [
+    (RESTAURANT, "return_dish"), (RESTAURANT, "seat_guest"), (RESTAURANT, "locked_door"),
+    (BLOCKS, "sussman"), (BLOCKS, "tower5_reverse")])
+def test_acting_at_every_step_finds_the_plans_that_waiting_would(domain, scenario, sequential):
+    # The planner acts at every step until the goal holds; with waiting allowed
+    # (and no gaps between actions) the shortest plans are the same, since a step
+    # with no action leaves the state as it is.
+    compiled = compile_files(domain / f"{domain.name}.al", domain / f"{scenario}.al")
+    agents = compiled.model.signature.agent_actions()
+    eager = compiled.programs()
+    start = compiled.lowered_scenario.current_step
+    mode = Mode(sequential, "cardinality", "minimal" if scenario == "locked_door" else None,
+                compiled.model.restoring)
+    found = [plan(texts, start, agents, 8, all_plans=True, mode=mode)
+             for texts in (eager, [waiting(eager[0], agents), *eager[1:]])]
+    assert found[0].status == "found" and found[0].plans
+    assert (found[0].length, found[0].plans) == (found[1].length, found[1].plans)
 
 
 def test_a_keyed_law_with_sorts_of_its_own_keeps_the_answer_sets(tmp_path):

@@ -98,22 +98,17 @@ alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, 
 % blocks.al:30:9: put
 alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
-% --- planning: agent actions from the current step on, until the goal holds,
-% chosen in sequential(t) (one at a time) or concurrent(t)
-% blocks.al:30:9: put
-alc_acted(t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
-% no gaps: a planned action follows an action at the step before it
-:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
-
 % --- explanations: exogenous actions that occurred with no record of them
 
 #program sequential(t).
-% planning, one agent action at a time
-{ alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+% planning: agent actions from the current step on, until the goal holds, one at
+% each step (an idle step leaves the state as it is, so a shortest plan has none)
+1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
-% planning, any set of agent actions at once
-{ alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } :- alc_now(N), t-1 >= N, not goal(t-1).
+% planning: agent actions from the current step on, until the goal holds, any
+% nonempty set of them at each step
+1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one

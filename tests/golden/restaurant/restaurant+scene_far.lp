@@ -381,32 +381,14 @@ alc_occurs_ask_unlock(X1, X2, t-1) :- hpd(ask_unlock(X1, X2), t-1), t > 0.
 % restaurant.al:85:13: lock
 alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 
-% --- planning: agent actions from the current step on, until the goal holds,
-% chosen in sequential(t) (one at a time) or concurrent(t)
-% restaurant.al:78:9: move
-alc_acted(t-1) :- alc_occurs_move(X1, X2, t-1), t > 0.
-% restaurant.al:79:9: pickup
-alc_acted(t-1) :- alc_occurs_pickup(X1, X2, t-1), t > 0.
-% restaurant.al:80:9: putdown
-alc_acted(t-1) :- alc_occurs_putdown(X1, X2, t-1), t > 0.
-% restaurant.al:81:9: open
-alc_acted(t-1) :- alc_occurs_open(X1, X2, t-1), t > 0.
-% restaurant.al:82:9: seat_person
-alc_acted(t-1) :- alc_occurs_seat_person(X1, X2, X3, t-1), t > 0.
-% restaurant.al:83:9: search_person
-alc_acted(t-1) :- alc_occurs_search_person(X1, X2, t-1), t > 0.
-% restaurant.al:84:9: ask_unlock
-alc_acted(t-1) :- alc_occurs_ask_unlock(X1, X2, t-1), t > 0.
-% no gaps: a planned action follows an action at the step before it
-:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
-
 % --- explanations: exogenous actions that occurred with no record of them
 % restaurant.al:85:13: lock
 expl(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), not hpd(lock(X1), t-1), t > 0.
 
 #program sequential(t).
-% planning, one agent action at a time
-{ alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
+% planning: agent actions from the current step on, until the goal holds, one at
+% each step (an idle step leaves the state as it is, so a shortest plan has none)
+1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
   alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
@@ -415,8 +397,9 @@ expl(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), not hpd(lock(X1), t-1), t > 0.
   alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
-% planning, any set of agent actions at once
-{ alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
+% planning: agent actions from the current step on, until the goal holds, any
+% nonempty set of them at each step
+1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
   alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);

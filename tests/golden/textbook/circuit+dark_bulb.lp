@@ -124,15 +124,6 @@ alc_occurs_break(X1, t-1) :- hpd(break(X1), t-1), t > 0.
 % circuit.al:23:13: power_failure
 alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 
-% --- planning: agent actions from the current step on, until the goal holds,
-% chosen in sequential(t) (one at a time) or concurrent(t)
-% circuit.al:20:9: close
-alc_acted(t-1) :- alc_occurs_close(X1, t-1), t > 0.
-% circuit.al:21:9: replace
-alc_acted(t-1) :- alc_occurs_replace(X1, t-1), t > 0.
-% no gaps: a planned action follows an action at the step before it
-:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
-
 % --- explanations: exogenous actions that occurred with no record of them
 % circuit.al:22:13: break
 expl(break(X1), t-1) :- alc_occurs_break(X1, t-1), not hpd(break(X1), t-1), t > 0.
@@ -140,13 +131,15 @@ expl(break(X1), t-1) :- alc_occurs_break(X1, t-1), not hpd(break(X1), t-1), t > 
 expl(power_failure, t-1) :- alc_occurs_power_failure(t-1), not hpd(power_failure, t-1), t > 0.
 
 #program sequential(t).
-% planning, one agent action at a time
-{ alc_occurs_close(X1, t-1) : switch(X1);
+% planning: agent actions from the current step on, until the goal holds, one at
+% each step (an idle step leaves the state as it is, so a shortest plan has none)
+1 { alc_occurs_close(X1, t-1) : switch(X1);
   alc_occurs_replace(X1, t-1) : bulb(X1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
-% planning, any set of agent actions at once
-{ alc_occurs_close(X1, t-1) : switch(X1);
+% planning: agent actions from the current step on, until the goal holds, any
+% nonempty set of them at each step
+1 { alc_occurs_close(X1, t-1) : switch(X1);
   alc_occurs_replace(X1, t-1) : bulb(X1) } :- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).

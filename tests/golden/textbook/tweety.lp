@@ -67,18 +67,17 @@ alc_observed(F, t) :- obs(F, V, t), t = 0.
 % --- the history: what happened occurred; observations are reality checks
 
 
-% --- planning: agent actions from the current step on, until the goal holds,
-% chosen in sequential(t) (one at a time) or concurrent(t)
-% no gaps: a planned action follows an action at the step before it
-:- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).
-
 % --- explanations: exogenous actions that occurred with no record of them
 
 #program sequential(t).
-% planning, one agent action at a time
+% planning: agent actions from the current step on, until the goal holds, one at
+% each step (an idle step leaves the state as it is, so a shortest plan has none)
+:- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program concurrent(t).
-% planning, any set of agent actions at once
+% planning: agent actions from the current step on, until the goal holds, any
+% nonempty set of them at each step
+:- alc_now(N), t-1 >= N, not goal(t-1).
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
