@@ -49,7 +49,8 @@ class Mode:
 
     def parts(self, t: int) -> list[tuple[str, list]]:
         number = [clingo.Number(t)]
-        parts = [("step", number), ("sequential" if self.sequential else "concurrent", number)]
+        parts = [("step", number)] + [("initial", number)] * (t == 0)
+        parts.append(("sequential" if self.sequential else "concurrent", number))
         if self.diagnosis == MINIMAL:
             parts.append(("diagnose", number))
         elif self.diagnosis == EVERY:

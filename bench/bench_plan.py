@@ -45,6 +45,7 @@ from pathlib import Path
 
 import clingo
 
+from alc.lower import OCCURS
 from alc.pipeline import compile_files
 from alc.solve import plan
 
@@ -284,14 +285,16 @@ def solve_incrementally(programs: list[str], parts: tuple[str, ...], max_steps: 
     for t in range(max_steps + 1):
         number = clingo.Number(t)
         mark = time.perf_counter()
-        control.ground([(part, [number]) for part in parts])
+        # initial(t), the compiled program's initial state, is grounded with step(0) only
+        control.ground([(part, [number]) for part in parts + ("initial",) * (t == 0)])
         run.ground += time.perf_counter() - mark
         query = clingo.Function("query", [number])
         control.assign_external(query, True)
         found: list[list[str]] = []
         mark = time.perf_counter()
         control.solve(on_model=lambda model: found.append(
-            sorted(str(s) for s in model.symbols(atoms=True) if s.name == "occurs" and s.positive)))
+            sorted(str(s) for s in model.symbols(atoms=True)
+                   if (s.name == "occurs" or s.name.startswith(OCCURS)) and s.positive)))
         run.solve += time.perf_counter() - mark
         control.release_external(query)
         if found:
@@ -319,7 +322,7 @@ def alc_parts(compiled) -> tuple[str, ...]:
     mode = _mode(compiled)
     if mode is None:
         return ("step", "sequential", "check")
-    return tuple(name for name, _ in mode.parts(0))
+    return tuple(name for name, _ in mode.parts(1))
 
 
 def run_alc(domain: Path, scenario: Path) -> tuple[float, Run]:
@@ -561,7 +564,7 @@ def _grounded(programs: list[str], parts: tuple[str, ...], horizon: int) -> clin
         control.add("base", [], text)
     control.ground([("base", [])])
     for t in range(horizon + 1):
-        control.ground([(part, [clingo.Number(t)]) for part in parts])
+        control.ground([(part, [clingo.Number(t)]) for part in parts + ("initial",) * (t == 0)])
     return control
 
 

@@ -246,7 +246,8 @@ def _control(arguments: list[str], text: str, parts) -> tuple[clingo.Control, Cl
     return control, messages
 
 
-STEPS = [("base", []), ("step", [clingo.Number(0)]), ("interface", [clingo.Number(0)])]
+STEPS = [("base", []), ("step", [clingo.Number(0)]), ("initial", [clingo.Number(0)]),
+         ("interface", [clingo.Number(0)])]
 
 
 def probe(context: Context, conflicts: list[Conflict]) -> Probe:

@@ -49,21 +49,6 @@ alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
-% initial state (the laws read a defined fluent's falsity as absence)
-% blocks.al:27:11: covered
--alc_holds_covered(X1, t) :- thing(X1), not alc_holds_covered(X1, t), t = 0.
-
-% --- the initial state: what is observed holds; defaults fill in what is not;
-% awareness gives every other basic fluent a value
-% blocks.al:26:9: on
-alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0.
--alc_holds_on(X1, X2, t) :- obs(on(X1, X2), false, t), block(X1), thing(X2), t = 0.
-
-alc_observed(F, t) :- obs(F, V, t), t = 0.
-% blocks.al:26:9: on
-alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
-
 % --- causal laws: effects of the actions at t-1
 % blocks.al:34:3: put(B, L) causes on(B, L).
 alc_holds_on(B, L, t) :- alc_occurs_put(B, L, t-1), t > 0.
@@ -98,7 +83,24 @@ alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, 
 % blocks.al:30:9: put
 alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
-% --- explanations: exogenous actions that occurred with no record of them
+
+#program initial(t).
+% The initial state, grounded with step(0) only (for t = 0): what is observed holds;
+% defaults fill in what is not; awareness gives every other basic fluent a value.
+% --- closed world for defined fluents, for the defaults and CR rules on the initial
+% state (the laws read a defined fluent's falsity as absence)
+% blocks.al:27:11: covered
+-alc_holds_covered(X1, t) :- thing(X1), not alc_holds_covered(X1, t), t = 0.
+% --- observations
+% blocks.al:26:9: on
+alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0.
+-alc_holds_on(X1, X2, t) :- obs(on(X1, X2), false, t), block(X1), thing(X2), t = 0.
+% --- defaults and consistency-restoring rules on the initial state
+
+% --- awareness
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+% blocks.al:26:9: on
+alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at

@@ -213,61 +213,6 @@ alc_holds_has_wheels(O, 0, t) :- member(O, dish).
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
-% initial state (the laws read a defined fluent's falsity as absence)
-% restaurant.al:72:11: can_move
--alc_holds_can_move(X1, X2, t) :- robot(X1), location(X2), not alc_holds_can_move(X1, X2, t), t = 0.
-% restaurant.al:73:11: has_color
--alc_holds_has_color(X1, X2, t) :- object(X1), color(X2), not alc_holds_has_color(X1, X2, t), t = 0.
-% restaurant.al:74:11: has_size
--alc_holds_has_size(X1, X2, t) :- object(X1), size(X2), not alc_holds_has_size(X1, X2, t), t = 0.
-% restaurant.al:75:11: has_wheels
--alc_holds_has_wheels(X1, X2, t) :- object(X1), wheel_count(X2), not alc_holds_has_wheels(X1, X2, t), t = 0.
-
-% --- the initial state: what is observed holds; defaults fill in what is not;
-% awareness gives every other basic fluent a value
-% restaurant.al:67:9: has_location
-alc_holds_has_location(X1, X2, t) :- obs(has_location(X1, X2), true, t), thing(X1), location(X2), t = 0.
--alc_holds_has_location(X1, X2, t) :- obs(has_location(X1, X2), false, t), thing(X1), location(X2), t = 0.
-% restaurant.al:68:9: in_hand
-alc_holds_in_hand(X1, X2, t) :- obs(in_hand(X1, X2), true, t), robot(X1), object(X2), t = 0.
--alc_holds_in_hand(X1, X2, t) :- obs(in_hand(X1, X2), false, t), robot(X1), object(X2), t = 0.
-% restaurant.al:69:9: is_open
-alc_holds_is_open(X1, t) :- obs(is_open(X1), true, t), door(X1), t = 0.
--alc_holds_is_open(X1, t) :- obs(is_open(X1), false, t), door(X1), t = 0.
-% restaurant.al:70:9: locked
-alc_holds_locked(X1, t) :- obs(locked(X1), true, t), door(X1), t = 0.
--alc_holds_locked(X1, t) :- obs(locked(X1), false, t), door(X1), t = 0.
-% restaurant.al:71:9: located
-alc_holds_located(X1, X2, t) :- obs(located(X1, X2), true, t), robot(X1), person(X2), t = 0.
--alc_holds_located(X1, X2, t) :- obs(located(X1, X2), false, t), robot(X1), person(X2), t = 0.
-% restaurant.al:166:3: dish_at_table: initially has_location(D, a2) if dish(D).
-alc_body(dish_at_table(D)) :- dish(D), t = 0.
-alc_holds_has_location(D, a2, t) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
-alc_defaulted(has_location(D, a2)) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
-{ alc_appl(dish_at_table(D)) } :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
--alc_holds_has_location(D, a2, t) :- alc_appl(dish_at_table(D)), t = 0.
-% restaurant.al:167:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
-alc_body(dish_in_kitchen(D)) :- dish(D), t = 0.
-alc_holds_has_location(D, kitchen, t) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), not alc_appl(dish_in_kitchen(D)), t = 0.
-alc_defaulted(has_location(D, kitchen)) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
-{ alc_appl(dish_in_kitchen(D)) } :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
--alc_holds_has_location(D, kitchen, t) :- alc_appl(dish_in_kitchen(D)), t = 0.
-% restaurant.al:168:3: prefer dish_at_table over dish_in_kitchen.
-alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
-
-alc_observed(F, t) :- obs(F, V, t), t = 0.
-% restaurant.al:67:9: has_location
-alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- thing(X1), location(X2), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
-% restaurant.al:68:9: in_hand
-alc_holds_in_hand(X1, X2, t) | -alc_holds_in_hand(X1, X2, t) :- robot(X1), object(X2), not alc_defaulted(in_hand(X1, X2)), not alc_observed(in_hand(X1, X2), t), t = 0.
-% restaurant.al:69:9: is_open
-alc_holds_is_open(X1, t) | -alc_holds_is_open(X1, t) :- door(X1), not alc_defaulted(is_open(X1)), not alc_observed(is_open(X1), t), t = 0.
-% restaurant.al:70:9: locked
-alc_holds_locked(X1, t) | -alc_holds_locked(X1, t) :- door(X1), not alc_defaulted(locked(X1)), not alc_observed(locked(X1), t), t = 0.
-% restaurant.al:71:9: located
-alc_holds_located(X1, X2, t) | -alc_holds_located(X1, X2, t) :- robot(X1), person(X2), not alc_defaulted(located(X1, X2)), not alc_observed(located(X1, X2), t), t = 0.
-
 % --- causal laws: effects of the actions at t-1
 % restaurant.al:103:3: move(R, L) causes has_location(R, L).
 alc_holds_has_location(R, L, t) :- alc_occurs_move(R, L, t-1), t > 0.
@@ -384,6 +329,64 @@ alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 % --- explanations: exogenous actions that occurred with no record of them
 % restaurant.al:85:13: lock
 expl(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), not hpd(lock(X1), t-1), t > 0.
+
+#program initial(t).
+% The initial state, grounded with step(0) only (for t = 0): what is observed holds;
+% defaults fill in what is not; awareness gives every other basic fluent a value.
+% --- closed world for defined fluents, for the defaults and CR rules on the initial
+% state (the laws read a defined fluent's falsity as absence)
+% restaurant.al:72:11: can_move
+-alc_holds_can_move(X1, X2, t) :- robot(X1), location(X2), not alc_holds_can_move(X1, X2, t), t = 0.
+% restaurant.al:73:11: has_color
+-alc_holds_has_color(X1, X2, t) :- object(X1), color(X2), not alc_holds_has_color(X1, X2, t), t = 0.
+% restaurant.al:74:11: has_size
+-alc_holds_has_size(X1, X2, t) :- object(X1), size(X2), not alc_holds_has_size(X1, X2, t), t = 0.
+% restaurant.al:75:11: has_wheels
+-alc_holds_has_wheels(X1, X2, t) :- object(X1), wheel_count(X2), not alc_holds_has_wheels(X1, X2, t), t = 0.
+% --- observations
+% restaurant.al:67:9: has_location
+alc_holds_has_location(X1, X2, t) :- obs(has_location(X1, X2), true, t), thing(X1), location(X2), t = 0.
+-alc_holds_has_location(X1, X2, t) :- obs(has_location(X1, X2), false, t), thing(X1), location(X2), t = 0.
+% restaurant.al:68:9: in_hand
+alc_holds_in_hand(X1, X2, t) :- obs(in_hand(X1, X2), true, t), robot(X1), object(X2), t = 0.
+-alc_holds_in_hand(X1, X2, t) :- obs(in_hand(X1, X2), false, t), robot(X1), object(X2), t = 0.
+% restaurant.al:69:9: is_open
+alc_holds_is_open(X1, t) :- obs(is_open(X1), true, t), door(X1), t = 0.
+-alc_holds_is_open(X1, t) :- obs(is_open(X1), false, t), door(X1), t = 0.
+% restaurant.al:70:9: locked
+alc_holds_locked(X1, t) :- obs(locked(X1), true, t), door(X1), t = 0.
+-alc_holds_locked(X1, t) :- obs(locked(X1), false, t), door(X1), t = 0.
+% restaurant.al:71:9: located
+alc_holds_located(X1, X2, t) :- obs(located(X1, X2), true, t), robot(X1), person(X2), t = 0.
+-alc_holds_located(X1, X2, t) :- obs(located(X1, X2), false, t), robot(X1), person(X2), t = 0.
+% --- defaults and consistency-restoring rules on the initial state
+% restaurant.al:166:3: dish_at_table: initially has_location(D, a2) if dish(D).
+alc_body(dish_at_table(D)) :- dish(D), t = 0.
+alc_holds_has_location(D, a2, t) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
+alc_defaulted(has_location(D, a2)) :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
+{ alc_appl(dish_at_table(D)) } :- alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), t = 0.
+-alc_holds_has_location(D, a2, t) :- alc_appl(dish_at_table(D)), t = 0.
+% restaurant.al:167:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
+alc_body(dish_in_kitchen(D)) :- dish(D), t = 0.
+alc_holds_has_location(D, kitchen, t) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), not alc_appl(dish_in_kitchen(D)), t = 0.
+alc_defaulted(has_location(D, kitchen)) :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
+{ alc_appl(dish_in_kitchen(D)) } :- alc_body(dish_in_kitchen(D)), not alc_ab(dish_in_kitchen(D)), t = 0.
+-alc_holds_has_location(D, kitchen, t) :- alc_appl(dish_in_kitchen(D)), t = 0.
+% restaurant.al:168:3: prefer dish_at_table over dish_in_kitchen.
+alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_table(D)), not alc_ab(dish_at_table(D)), not alc_appl(dish_at_table(D)), t = 0.
+
+% --- awareness
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+% restaurant.al:67:9: has_location
+alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- thing(X1), location(X2), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
+% restaurant.al:68:9: in_hand
+alc_holds_in_hand(X1, X2, t) | -alc_holds_in_hand(X1, X2, t) :- robot(X1), object(X2), not alc_defaulted(in_hand(X1, X2)), not alc_observed(in_hand(X1, X2), t), t = 0.
+% restaurant.al:69:9: is_open
+alc_holds_is_open(X1, t) | -alc_holds_is_open(X1, t) :- door(X1), not alc_defaulted(is_open(X1)), not alc_observed(is_open(X1), t), t = 0.
+% restaurant.al:70:9: locked
+alc_holds_locked(X1, t) | -alc_holds_locked(X1, t) :- door(X1), not alc_defaulted(locked(X1)), not alc_observed(locked(X1), t), t = 0.
+% restaurant.al:71:9: located
+alc_holds_located(X1, X2, t) | -alc_holds_located(X1, X2, t) :- robot(X1), person(X2), not alc_defaulted(located(X1, X2)), not alc_observed(located(X1, X2), t), t = 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
@@ -683,9 +686,10 @@ obs(has_location(c1, a2), true, 0).
 % return_dish.al:14:3: has_location(p1, a2).
 obs(has_location(p1, a2), true, 0).
 
+#program initial(t).
+
+
 #program step(t).
-
-
 
 % --- the goal
 % return_dish.al:17:3: has_location(ds1, a3), -in_hand(rob1, ds1).

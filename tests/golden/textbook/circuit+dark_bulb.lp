@@ -51,31 +51,6 @@ alc_holds_lit(B, t) :- alc_holds_closed(S, t), not alc_holds_broken(B, t), alc_h
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
-% initial state (the laws read a defined fluent's falsity as absence)
-% circuit.al:17:11: lit
--alc_holds_lit(X1, t) :- bulb(X1), not alc_holds_lit(X1, t), t = 0.
-
-% --- the initial state: what is observed holds; defaults fill in what is not;
-% awareness gives every other basic fluent a value
-% circuit.al:14:9: closed
-alc_holds_closed(X1, t) :- obs(closed(X1), true, t), switch(X1), t = 0.
--alc_holds_closed(X1, t) :- obs(closed(X1), false, t), switch(X1), t = 0.
-% circuit.al:15:9: broken
-alc_holds_broken(X1, t) :- obs(broken(X1), true, t), bulb(X1), t = 0.
--alc_holds_broken(X1, t) :- obs(broken(X1), false, t), bulb(X1), t = 0.
-% circuit.al:16:9: power_on
-alc_holds_power_on(t) :- obs(power_on, true, t), t = 0.
--alc_holds_power_on(t) :- obs(power_on, false, t), t = 0.
-
-alc_observed(F, t) :- obs(F, V, t), t = 0.
-% circuit.al:14:9: closed
-alc_holds_closed(X1, t) | -alc_holds_closed(X1, t) :- switch(X1), not alc_defaulted(closed(X1)), not alc_observed(closed(X1), t), t = 0.
-% circuit.al:15:9: broken
-alc_holds_broken(X1, t) | -alc_holds_broken(X1, t) :- bulb(X1), not alc_defaulted(broken(X1)), not alc_observed(broken(X1), t), t = 0.
-% circuit.al:16:9: power_on
-alc_holds_power_on(t) | -alc_holds_power_on(t) :- not alc_defaulted(power_on), not alc_observed(power_on, t), t = 0.
-
 % --- causal laws: effects of the actions at t-1
 % circuit.al:26:3: close(S) causes closed(S).
 alc_holds_closed(S, t) :- alc_occurs_close(S, t-1), t > 0.
@@ -129,6 +104,34 @@ alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 expl(break(X1), t-1) :- alc_occurs_break(X1, t-1), not hpd(break(X1), t-1), t > 0.
 % circuit.al:23:13: power_failure
 expl(power_failure, t-1) :- alc_occurs_power_failure(t-1), not hpd(power_failure, t-1), t > 0.
+
+#program initial(t).
+% The initial state, grounded with step(0) only (for t = 0): what is observed holds;
+% defaults fill in what is not; awareness gives every other basic fluent a value.
+% --- closed world for defined fluents, for the defaults and CR rules on the initial
+% state (the laws read a defined fluent's falsity as absence)
+% circuit.al:17:11: lit
+-alc_holds_lit(X1, t) :- bulb(X1), not alc_holds_lit(X1, t), t = 0.
+% --- observations
+% circuit.al:14:9: closed
+alc_holds_closed(X1, t) :- obs(closed(X1), true, t), switch(X1), t = 0.
+-alc_holds_closed(X1, t) :- obs(closed(X1), false, t), switch(X1), t = 0.
+% circuit.al:15:9: broken
+alc_holds_broken(X1, t) :- obs(broken(X1), true, t), bulb(X1), t = 0.
+-alc_holds_broken(X1, t) :- obs(broken(X1), false, t), bulb(X1), t = 0.
+% circuit.al:16:9: power_on
+alc_holds_power_on(t) :- obs(power_on, true, t), t = 0.
+-alc_holds_power_on(t) :- obs(power_on, false, t), t = 0.
+% --- defaults and consistency-restoring rules on the initial state
+
+% --- awareness
+alc_observed(F, t) :- obs(F, V, t), t = 0.
+% circuit.al:14:9: closed
+alc_holds_closed(X1, t) | -alc_holds_closed(X1, t) :- switch(X1), not alc_defaulted(closed(X1)), not alc_observed(closed(X1), t), t = 0.
+% circuit.al:15:9: broken
+alc_holds_broken(X1, t) | -alc_holds_broken(X1, t) :- bulb(X1), not alc_defaulted(broken(X1)), not alc_observed(broken(X1), t), t = 0.
+% circuit.al:16:9: power_on
+alc_holds_power_on(t) | -alc_holds_power_on(t) :- not alc_defaulted(power_on), not alc_observed(power_on, t), t = 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
@@ -284,9 +287,10 @@ obs(lit(b1), false, 1).
 % dark_bulb.al:11:3: hpd(close(s1), 0).
 hpd(close(s1), 0).
 
+#program initial(t).
+
+
 #program step(t).
-
-
 
 % --- the goal
 

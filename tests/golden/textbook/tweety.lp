@@ -49,14 +49,6 @@ step(t).
 
 % --- constraints: `false if ...`
 
-% --- closed world for defined fluents at step 0, for the defaults and CR rules on the
-% initial state (the laws read a defined fluent's falsity as absence)
-
-% --- the initial state: what is observed holds; defaults fill in what is not;
-% awareness gives every other basic fluent a value
-
-alc_observed(F, t) :- obs(F, V, t), t = 0.
-
 % --- causal laws: effects of the actions at t-1
 
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
@@ -67,7 +59,17 @@ alc_observed(F, t) :- obs(F, V, t), t = 0.
 % --- the history: what happened occurred; observations are reality checks
 
 
-% --- explanations: exogenous actions that occurred with no record of them
+
+#program initial(t).
+% The initial state, grounded with step(0) only (for t = 0): what is observed holds;
+% defaults fill in what is not; awareness gives every other basic fluent a value.
+% --- closed world for defined fluents, for the defaults and CR rules on the initial
+% state (the laws read a defined fluent's falsity as absence)
+% --- observations
+% --- defaults and consistency-restoring rules on the initial state
+
+% --- awareness
+alc_observed(F, t) :- obs(F, V, t), t = 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
