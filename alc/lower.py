@@ -147,7 +147,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         rule = f"{family}({predicate.kind}, {term})" + (f" :- {', '.join(guards)}." if guards else ".")
         out.declarations.append(Block(predicate.span, _quote(text, predicate.span), (rule,)))
         if indexed:
-            _axioms(predicate, _quote(text, predicate.span), out, keyed.get(predicate.name, ()), words)
+            _axioms(predicate, _quote(text, predicate.span), out, keyed.get(predicate.name, ()), words, sig)
     out.statics.extend(_statics(model, model.domain, words))
     _restorable(model, model.domain, out, words)
     for name in sorted(_closed_statics(model, model.domain.path)):
@@ -162,7 +162,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         if unique is not None:
             is_keyed = frame is not None and number in frame.keyed
             out.constraints.append(Block(node.span, _quote(text, node.span),
-                                         _unique_rules(unique, number, words, is_keyed)))
+                                         _unique_rules(unique, number, words, sig, is_keyed)))
             if is_keyed:
                 out.frame.append(Block(node.span, _quote(text, node.span),
                                        _moved_rules(unique, number, model, words, concluding)))
@@ -205,7 +205,7 @@ def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Blo
         _safe_guards(checked, node.body, words.absent, sig)))
 
 
-def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocabulary) -> None:
+def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocabulary, sig) -> None:
     """The template's standard axioms, instantiated for one fluent or action. Its
     arguments range over its declared sorts: the guards of its declaration stand
     for `fluent(basic, F)` or `action(K, A)`, whose atoms a rule would scan.
@@ -219,25 +219,31 @@ def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocab
         now, before = (indexed_atom(HOLDS, predicate.name, variables, step) for step in (NOW, BEFORE))
         _fluent_axioms(predicate, term, guards, now, block, out)
         if predicate.kind != DEFINED:
-            out.inertia.append(block(*_inertia(predicate, now, before, guards, keyed, out.framed, words)))
+            out.inertia.append(block(*_inertia(predicate, now, before, guards, keyed, out.framed, words, sig)))
 
 
 def _inertia(predicate: Predicate, now: str, before: str, guards: list[str], keyed, framed: bool,
-             words: Vocabulary) -> tuple[str, ...]:
+             words: Vocabulary, sig) -> tuple[str, ...]:
     """Inertia of a basic fluent: its truth and its falsity each hold on unless
     the other is caused. Framed, falsity is absence: a value holds on unless a law
     makes it false or, within a keyed law's sorts, another value is caused for its
     keys. `not alc_moved_N(..) : scope` is a conditional literal over sorts, which
     the grounder settles for each value; `;` separates the body's elements, as a
     condition runs to the next one."""
-    later = ", ".join(guards + [f"{NOW} > 0"])
     if not framed:
+        later = ", ".join(guards + [f"{NOW} > 0"])
         return f"{now} :- {before}, not -{now}, {later}.", f"-{now} :- -{before}, not {now}, {later}."
+    # The fluent's atom at t-1 ranges over its declared sorts: no guards needed, and
+    # a scope's sort literal that the declaration implies is left out. So is the
+    # law's narrowing of the keys, which alc_moved_N already carries (``_moved_rules``).
     args = tuple(ast.Variable(predicate.span, f"X{i}") for i in range(1, len(predicate.args) + 1))
+    declared = {f"X{i}": (sort,) for i, sort in enumerate(predicate.args, start=1)}
     body = [before, f"not -{now}"]
     for number, law in keyed:
-        body.append(f"not {_moved(law, number, args)} : {', '.join(_scope(law, args, words))}")
-    return (f"{now} :- {'; '.join(body + guards + [f'{NOW} > 0'])}.",)
+        moved = f"not {_moved(law, number, args)}"
+        scope = _value_scope(law, args[law.position], declared, sig)
+        body.append(f"{moved} : {', '.join(scope)}" if scope else moved)
+    return (f"{now} :- {'; '.join(body + [f'{NOW} > 0'])}.",)
 
 
 def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
@@ -425,11 +431,12 @@ def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
     return Uniqueness(checked, head.name, position, inferred[y1], (y1, y2))
 
 
-def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, keyed: bool = False) -> tuple[str, ...]:
+def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed: bool = False) -> tuple[str, ...]:
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other. A
     ``keyed`` law leaves the last to absence: the fluent's inertia stops the old
-    value instead (``_inertia``)."""
+    value instead (``_inertia``). The value a held atom binds ranges over the
+    fluent's declared sort, so a value sort that this implies is left out there."""
     node = unique.checked.node
     y1, y2 = unique.distinct
     head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
@@ -440,13 +447,15 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, keyed: boo
     else:
         some = f"alc_unique({number}, ({', '.join(keys)},), {NOW})" if keys else f"alc_unique({number}, {NOW})"
     value = lambda y: [f"{sort}({y})" for sort in unique.sorts]
+    declared = {y1: (sig.predicates[unique.fluent].args[unique.position],)}
+    bound = _value_scope(unique, ast.Variable(node.span, y1), declared, sig)
     held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
     narrowing = conditions(_key_narrowing(unique), NOW, words)
     false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     rules = (
-        f"{some} :- {', '.join([held] + value(y1) + narrowing)}.",
+        f"{some} :- {', '.join([held] + bound + narrowing)}.",
         f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
-        f":- {some}, #count {{ {y1} : {', '.join([held] + value(y1))} }} > 1.",
+        f":- {some}, #count {{ {y1} : {', '.join([held] + bound)} }} > 1.",
     )
     return (rules[0], rules[2]) if keyed else rules
 
@@ -551,13 +560,15 @@ def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabular
         law = checked.node
         body = [words.occurs(law.action, BEFORE)] + conditions(law.body, BEFORE, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
-                           body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
+                           body + _scope(unique, law.head.atom.args, words, dict(checked.sorts), sig)
+                           + [f"{NOW} > 0"],
                            _safe_guards(checked, law.body, words.absent, sig, (law.action,))))
     for checked in constraints:
         law = checked.node
         body = conditions(law.body, NOW, words, words.absent)
         rules.append(_rule(_moved(unique, number, law.head.atom.args),
-                           body + _scope(unique, law.head.atom.args, words) + [f"{NOW} > 0"],
+                           body + _scope(unique, law.head.atom.args, words, dict(checked.sorts), sig)
+                           + [f"{NOW} > 0"],
                            _safe_guards(checked, law.body, words.absent, sig)))
     return tuple(rules)
 
@@ -569,14 +580,30 @@ def _moved(unique: Uniqueness, number: int, args) -> str:
     return indexed_atom(MOVED, str(number), keys, NOW)
 
 
-def _scope(unique: Uniqueness, args, words: Vocabulary) -> list[str]:
+def _scope(unique: Uniqueness, args, words: Vocabulary, known: dict, sig) -> list[str]:
     """The conditions under which a value, the fluent's arguments being ``args``,
     falls under a uniqueness law: its value sorts, and the law's narrowing of the
-    keys (statics and sorts: see ``framing``)."""
+    keys (statics and sorts: see ``framing``). ``known``: the sorts that variables
+    are known to have, whose sort literals are left out."""
     head = unique.checked.node.head.atom
     mapping = {a.name: args[i] for i, a in enumerate(head.args) if i != unique.position}
-    value = [f"{sort}({term_text(args[unique.position])})" for sort in unique.sorts]
-    return value + conditions([_substitute(c, mapping) for c in _key_narrowing(unique)], NOW, words)
+    narrowing = [_substitute(c, mapping) for c in _key_narrowing(unique)]
+    narrowing = [c for c in narrowing if not (
+        c.atom.name in sig.sorts and not c.negated and len(c.atom.args) == 1
+        and _implied(c.atom.name, c.atom.args[0], known, sig))]
+    return _value_scope(unique, args[unique.position], known, sig) + conditions(narrowing, NOW, words)
+
+
+def _value_scope(unique: Uniqueness, value, known: dict, sig) -> list[str]:
+    """The sort literals of a uniqueness law's value ``value`` that ``known`` does
+    not already imply."""
+    return [f"{sort}({term_text(value)})" for sort in unique.sorts if not _implied(sort, value, known, sig)]
+
+
+def _implied(sort: str, term, known: dict, sig) -> bool:
+    """Whether a variable ``term`` is known to lie in ``sort``: ``known`` maps
+    variable names to sorts (each of which it lies in)."""
+    return isinstance(term, ast.Variable) and any(sig.is_subsort(k, sort) for k in known.get(term.name, ()))
 
 
 def _key_narrowing(unique: Uniqueness) -> list[ast.Literal]:

@@ -452,15 +452,17 @@ def test_uniqueness_law_infers_location_and_guards_it():
     assert some.startswith("alc_unique_0(T, t) :- ") and "alc_holds_has_location(T, L1, t)" in some
     assert elsewhere.startswith("-alc_holds_has_location(T, L2, t) :- ")
     assert "location(L2)" in elsewhere and "not alc_holds_has_location(T, L2, t)" in elsewhere
-    assert "#count { L1 : alc_holds_has_location(T, L1, t), location(L1) } > 1" in at_most_one
+    # L1 is bound by the fluent's atom, whose declaration makes it a location already.
+    assert "#count { L1 : alc_holds_has_location(T, L1, t) } > 1" in at_most_one
     # Framed and keyed (no law concludes has_location), falsity elsewhere is absence:
     # the old value's inertia stops when another value is caused.
     framed = lower_domain(model)
     assert framed.constraints[-1].rules == (some, at_most_one)
     rules = [r for b in framed.inertia for r in b.rules]
+    # The atom at t-1 ranges over the declared sorts: no guards, and no condition
+    # on the value, whose sort the law does not narrow.
     assert "alc_holds_has_location(X1, X2, t) :- alc_holds_has_location(X1, X2, t-1); " \
-           "not -alc_holds_has_location(X1, X2, t); not alc_moved_0(X1, t) : location(X2); " \
-           "thing(X1); location(X2); t > 0." in rules
+           "not -alc_holds_has_location(X1, X2, t); not alc_moved_0(X1, t); t > 0." in rules
     # The textbook rule, as lowered for a law that is not a uniqueness law.
     [rule] = lower_domain(model, linear_uniqueness=False).constraints[-1].rules
     assert rule.startswith("-alc_holds_has_location(T, L2, t) :- ")

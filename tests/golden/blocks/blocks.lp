@@ -39,11 +39,11 @@ step(t).
 
 % --- state constraints at step t
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_unique_0(B, t) :- alc_holds_on(B, L1, t), thing(L1).
-:- alc_unique_0(B, t), #count { L1 : alc_holds_on(B, L1, t), thing(L1) } > 1.
+alc_unique_0(B, t) :- alc_holds_on(B, L1, t).
+:- alc_unique_0(B, t), #count { L1 : alc_holds_on(B, L1, t) } > 1.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_unique_1(X, t) :- alc_holds_on(B1, X, t), block(B1), block(X).
-:- alc_unique_1(X, t), #count { B1 : alc_holds_on(B1, X, t), block(B1) } > 1.
+alc_unique_1(X, t) :- alc_holds_on(B1, X, t), block(X).
+:- alc_unique_1(X, t), #count { B1 : alc_holds_on(B1, X, t) } > 1.
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
 alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
 
@@ -56,11 +56,11 @@ alc_holds_on(B, L, t) :- alc_occurs_put(B, L, t-1), t > 0.
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
 % at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_moved_0(B, t) :- alc_occurs_put(B, L, t-1), thing(L), t > 0.
+alc_moved_0(B, t) :- alc_occurs_put(B, L, t-1), t > 0.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_moved_1(L, t) :- alc_occurs_put(B, L, t-1), block(B), block(L), t > 0.
+alc_moved_1(L, t) :- alc_occurs_put(B, L, t-1), block(L), t > 0.
 % blocks.al:26:9: on
-alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, t); not alc_moved_0(X1, t) : thing(X2); not alc_moved_1(X2, t) : block(X1), block(X2); block(X1); thing(X2); t > 0.
+alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, t); not alc_moved_0(X1, t); not alc_moved_1(X2, t); t > 0.
 
 % --- executability conditions
 % blocks.al:45:3: impossible put(B, L) if covered(B).

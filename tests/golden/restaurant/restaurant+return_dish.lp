@@ -184,8 +184,8 @@ alc_unique_4(Th, t) :- alc_holds_has_location(Th, F1, t), floor(F1).
 % restaurant.al:119:3: -has_location(Th, R) if has_location(Th, D), door(D), room(R).
 -alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R).
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_unique_6(R, t) :- alc_holds_in_hand(R, O1, t), object(O1).
-:- alc_unique_6(R, t), #count { O1 : alc_holds_in_hand(R, O1, t), object(O1) } > 1.
+alc_unique_6(R, t) :- alc_holds_in_hand(R, O1, t).
+:- alc_unique_6(R, t), #count { O1 : alc_holds_in_hand(R, O1, t) } > 1.
 % restaurant.al:121:3: -in_hand(R, T) if robot(R), table(T).
 -alc_holds_in_hand(R, T, t) :- robot(R), table(T).
 % restaurant.al:122:3: -in_hand(R, C) if robot(R), chair(C).
@@ -236,17 +236,17 @@ alc_holds_locked(D, t) :- alc_occurs_lock(D, t-1), t > 0.
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
 % at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_moved_6(R, t) :- alc_occurs_pickup(R, O, t-1), object(O), t > 0.
+alc_moved_6(R, t) :- alc_occurs_pickup(R, O, t-1), t > 0.
 % restaurant.al:67:9: has_location
-alc_holds_has_location(X1, X2, t) :- alc_holds_has_location(X1, X2, t-1); not -alc_holds_has_location(X1, X2, t); thing(X1); location(X2); t > 0.
+alc_holds_has_location(X1, X2, t) :- alc_holds_has_location(X1, X2, t-1); not -alc_holds_has_location(X1, X2, t); t > 0.
 % restaurant.al:68:9: in_hand
-alc_holds_in_hand(X1, X2, t) :- alc_holds_in_hand(X1, X2, t-1); not -alc_holds_in_hand(X1, X2, t); not alc_moved_6(X1, t) : object(X2); robot(X1); object(X2); t > 0.
+alc_holds_in_hand(X1, X2, t) :- alc_holds_in_hand(X1, X2, t-1); not -alc_holds_in_hand(X1, X2, t); not alc_moved_6(X1, t); t > 0.
 % restaurant.al:69:9: is_open
-alc_holds_is_open(X1, t) :- alc_holds_is_open(X1, t-1); not -alc_holds_is_open(X1, t); door(X1); t > 0.
+alc_holds_is_open(X1, t) :- alc_holds_is_open(X1, t-1); not -alc_holds_is_open(X1, t); t > 0.
 % restaurant.al:70:9: locked
-alc_holds_locked(X1, t) :- alc_holds_locked(X1, t-1); not -alc_holds_locked(X1, t); door(X1); t > 0.
+alc_holds_locked(X1, t) :- alc_holds_locked(X1, t-1); not -alc_holds_locked(X1, t); t > 0.
 % restaurant.al:71:9: located
-alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1); not -alc_holds_located(X1, X2, t); robot(X1); person(X2); t > 0.
+alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1); not -alc_holds_located(X1, X2, t); t > 0.
 
 % --- executability conditions
 % restaurant.al:126:3: impossible move(R, L) if has_location(R, L).

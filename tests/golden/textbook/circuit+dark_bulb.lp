@@ -64,9 +64,9 @@ alc_holds_broken(B, t) :- alc_occurs_break(B, t-1), t > 0.
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
 % at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 % circuit.al:14:9: closed
-alc_holds_closed(X1, t) :- alc_holds_closed(X1, t-1); not -alc_holds_closed(X1, t); switch(X1); t > 0.
+alc_holds_closed(X1, t) :- alc_holds_closed(X1, t-1); not -alc_holds_closed(X1, t); t > 0.
 % circuit.al:15:9: broken
-alc_holds_broken(X1, t) :- alc_holds_broken(X1, t-1); not -alc_holds_broken(X1, t); bulb(X1); t > 0.
+alc_holds_broken(X1, t) :- alc_holds_broken(X1, t-1); not -alc_holds_broken(X1, t); t > 0.
 % circuit.al:16:9: power_on
 alc_holds_power_on(t) :- alc_holds_power_on(t-1); not -alc_holds_power_on(t); t > 0.
 
