@@ -16,11 +16,12 @@ from alc.lower import Lowered
 from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
-MANIFEST_VERSION = "1.2"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t)
+MANIFEST_VERSION = "1.2"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t)
 PARTS = [
     {"name": "base", "params": [], "externals": []},
     {"name": "step", "params": ["t"], "externals": []},
     {"name": "initial", "params": ["t"], "externals": []},
+    {"name": "history", "params": ["t"], "externals": []},
     {"name": "sequential", "params": ["t"], "externals": []},
     {"name": "concurrent", "params": ["t"], "externals": []},
     {"name": "check", "params": ["t"], "externals": ["query(t)"]},

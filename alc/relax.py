@@ -34,7 +34,7 @@ def smallest_relaxation(compiled: Compiled, laws: bool = True, horizon: int | No
     domain = render_domain(model, lowered).text
     scenario = render_scenario(model, lower_scenario(model, relaxed=True)).text
     now = compiled.lowered_scenario.current_step
-    mode = Mode(True, semantics, MINIMAL, restoring)
+    mode = Mode(True, semantics, MINIMAL, restoring, records=now)
     session = Session([domain, scenario], mode)
     target = now if horizon is None else max(horizon, now)
     session.grow(target)

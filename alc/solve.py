@@ -39,6 +39,9 @@ class Mode:
     restoring:  the program has CR rules or defaults, so it is optimised.
     interface:  holds/2 and -holds/2 are derived (the part interface(t)), for
                 readers of the fluents; planning reads only occurs/2.
+    records:    history(t) is grounded up to this step (None: at every step);
+                a planner sets it to the current step, after which there are no
+                records.
     """
 
     sequential: bool = True
@@ -46,10 +49,13 @@ class Mode:
     diagnosis: str | None = None
     restoring: bool = False
     interface: bool = True
+    records: int | None = None
 
     def parts(self, t: int) -> list[tuple[str, list]]:
         number = [clingo.Number(t)]
         parts = [("step", number)] + [("initial", number)] * (t == 0)
+        if self.records is None or t <= self.records:
+            parts.append(("history", number))
         parts.append(("sequential" if self.sequential else "concurrent", number))
         if self.diagnosis == MINIMAL:
             parts.append(("diagnose", number))
@@ -268,7 +274,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     The plan is read off each action's predicate, `alc_occurs_a(X.., I)`: occurs/2
     is derived in interface(t), which planning does not ground. (A textbook
     program, whose actions are occurs/2 itself, is read the same way.)"""
-    mode = replace(mode or Mode(sequential=sequential), interface=False)
+    mode = replace(mode or Mode(sequential=sequential), interface=False, records=start)
     projection = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
     for name, arity in sorted(agent_actions.items()):
         atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"

@@ -269,9 +269,12 @@ def _statistics(control: clingo.Control) -> dict:
 
 
 def solve_incrementally(programs: list[str], parts: tuple[str, ...], max_steps: int = MAX_STEPS,
-                        arguments: tuple[str, ...] = ("--models=1",), stats: bool = False) -> Run:
+                        arguments: tuple[str, ...] = ("--models=1",), stats: bool = False,
+                        records: int | None = None) -> Run:
     """Ground base, then the parts for t = 0, 1, ...; solve under query(t) until
-    the first satisfiable horizon. Returns the horizon as the plan length."""
+    the first satisfiable horizon. Returns the horizon as the plan length. The
+    compiled program's initial(t) is grounded with step(0), and its history(t) up
+    to step ``records`` (None: at every step), as plan() does."""
     started, cpu = time.perf_counter(), time.process_time()
     control = clingo.Control(list(arguments) + (["--stats"] if stats else []),
                              logger=lambda code, message: None)
@@ -286,7 +289,8 @@ def solve_incrementally(programs: list[str], parts: tuple[str, ...], max_steps: 
         number = clingo.Number(t)
         mark = time.perf_counter()
         # initial(t), the compiled program's initial state, is grounded with step(0) only
-        control.ground([(part, [number]) for part in parts + ("initial",) * (t == 0)])
+        extra = ("initial",) * (t == 0) + ("history",) * (records is None or t <= records)
+        control.ground([(part, [number]) for part in parts + extra])
         run.ground += time.perf_counter() - mark
         query = clingo.Function("query", [number])
         control.assign_external(query, True)
@@ -322,7 +326,7 @@ def alc_parts(compiled) -> tuple[str, ...]:
     mode = _mode(compiled)
     if mode is None:
         return ("step", "sequential", "check")
-    return tuple(name for name, _ in mode.parts(1))
+    return tuple(name for name, _ in mode.parts(1) if name != "history")
 
 
 def run_alc(domain: Path, scenario: Path) -> tuple[float, Run]:
@@ -358,7 +362,7 @@ def run_alc_program(domain: Path, scenario: Path, stats: bool = False) -> Run:
     compiled = compile_files(domain, scenario)
     gc.collect()
     return solve_incrementally(compiled.programs(), alc_parts(compiled), arguments=PROGRAM_ARGUMENTS,
-                               stats=stats)
+                               stats=stats, records=compiled.lowered_scenario.current_step)
 
 
 def run_hand(family: str, scenario: Path, stats: bool = False) -> Run:
@@ -564,7 +568,7 @@ def _grounded(programs: list[str], parts: tuple[str, ...], horizon: int) -> clin
         control.add("base", [], text)
     control.ground([("base", [])])
     for t in range(horizon + 1):
-        control.ground([(part, [clingo.Number(t)]) for part in parts + ("initial",) * (t == 0)])
+        control.ground([(part, [clingo.Number(t)]) for part in parts + ("initial", "history") * (t == 0)])
     return control
 
 
@@ -674,7 +678,8 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
     compiled = compile_files(instance.domain, instance.scenario)
     parts = alc_parts(compiled)
     hand_programs = [HAND_ENCODINGS[instance.family], scenario_facts(instance.scenario)]
-    alc_run = solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS, stats=True)
+    alc_run = solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS, stats=True,
+                                  records=compiled.lowered_scenario.current_step)
     hand_run = solve_incrementally(hand_programs, ("step", "check"), stats=True)
     horizon = alc_run.length
     print(f"\n== {instance.name}: the whole run up to the first satisfiable horizon {horizon}")
@@ -722,7 +727,9 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
               f"{stats['conflicts']:>10}{str(runs[0].length):>7}")
         sys.stdout.flush()
 
-    row("as compiled", [solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS, stats=True)
+    now = compiled.lowered_scenario.current_step
+    row("as compiled", [solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS,
+                                            stats=True, records=now)
                         for _ in range(repeat)])
     for name, (what, rewrite) in rewrites(defined).items():
         try:
@@ -730,7 +737,8 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
         except ValueError as error:
             print(f"    {name:<27} skipped: {error}")
             continue
-        row(name, [solve_incrementally([text, *rest], parts, arguments=PROGRAM_ARGUMENTS, stats=True)
+        row(name, [solve_incrementally([text, *rest], parts, arguments=PROGRAM_ARGUMENTS, stats=True,
+                                       records=now)
                    for _ in range(repeat)])
     row("hand-written", [solve_incrementally(hand_programs, ("step", "check"), stats=True)
                          for _ in range(repeat)])

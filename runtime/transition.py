@@ -142,7 +142,8 @@ def answer_sets(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
     _ground(control, [("base", [])], errors)
     for t in range(horizon + 1):
         number = [clingo.Number(t)]
-        wanted = ("initial", "cardinality", "interface") if t == 0 else ("cardinality", "interface")
+        wanted = ("initial", "history", "cardinality", "interface") if t == 0 else \
+            ("history", "cardinality", "interface")
         parts = [("step", number)] + [(part, number) for part in wanted if part in manifest.parts]
         if t > 0:
             parts.append((manifest.relevance.part, number))

@@ -384,7 +384,7 @@ def test_clingo_accepts_the_emitted_program(domain, scenario):
     for t in range(4):
         # diagnose(t): histories such as locked_door's need an exogenous action
         control.ground([(part, [clingo.Number(t)]) for part in
-                        ("step", "diagnose", "cardinality", "check", "interface") + ("initial",) * (t == 0)])
+                        ("step", "history", "diagnose", "cardinality", "check", "interface") + ("initial",) * (t == 0)])
     bad = [text for code, text in messages if code not in ALLOWED_MESSAGES]
     assert bad == []
     if scenario is not None:

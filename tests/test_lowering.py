@@ -27,7 +27,7 @@ def answer_sets(programs, steps, parts=("step",), falsity=True):
         control.add("base", [], text)
     control.ground([("base", [])])
     for t in range(steps + 1):
-        control.ground([(part, [clingo.Number(t)]) for part in (*parts, "interface") + ("initial",) * (t == 0)])
+        control.ground([(part, [clingo.Number(t)]) for part in (*parts, "history", "interface") + ("initial",) * (t == 0)])
     found = set()
 
     def on_model(model):  # returning False would stop the search
@@ -255,7 +255,7 @@ def grounded(programs, steps, parts, enum_mode="auto", at_once=True) -> clingo.C
     for text in programs:
         control.add("base", [], text)
     control.ground([("base", [])])
-    calls = [[(part, [clingo.Number(t)]) for part in (*parts, "interface") + ("initial",) * (t == 0)]
+    calls = [[(part, [clingo.Number(t)]) for part in (*parts, "history", "interface") + ("initial",) * (t == 0)]
              for t in range(steps + 1)]
     for call in ([sum(calls, [])] if at_once else calls):
         control.ground(call)

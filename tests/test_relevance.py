@@ -140,7 +140,7 @@ def test_clingo_grounds_the_relevance_part_without_errors(compiled):
     for text in compiled.programs():
         control.add("base", [], text)
     control.ground([("base", [])] + [(part, [clingo.Number(t)]) for t in range(3)
-                                     for part in ("step", "cardinality", "interface") + ("initial",) * (t == 0)])
+                                     for part in ("step", "history", "cardinality", "interface") + ("initial",) * (t == 0)])
     control.ground([(PART, [clingo.Number(t)]) for t in (1, 2)])
     assert not [t for c, t in messages if c == clingo.MessageCode.RuntimeError]
     assert control.solve().satisfiable

@@ -247,7 +247,7 @@ def _control(arguments: list[str], text: str, parts) -> tuple[clingo.Control, Cl
 
 
 STEPS = [("base", []), ("step", [clingo.Number(0)]), ("initial", [clingo.Number(0)]),
-         ("interface", [clingo.Number(0)])]
+         ("history", [clingo.Number(0)]), ("interface", [clingo.Number(0)])]
 
 
 def probe(context: Context, conflicts: list[Conflict]) -> Probe:

@@ -72,17 +72,6 @@ alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, 
 % blocks.al:48:3: impossible put(B, L) if on(B, L).
 :- alc_occurs_put(B, L, t-1), alc_holds_on(B, L, t-1), t > 0.
 
-% --- the history: what happened occurred; observations are reality checks
-% blocks.al:26:9: on
-:- obs(on(X1, X2), true, t), not alc_holds_on(X1, X2, t).
-:- obs(on(X1, X2), false, t), alc_holds_on(X1, X2, t).
-% blocks.al:27:11: covered
-:- obs(covered(X1), true, t), not alc_holds_covered(X1, t).
-:- obs(covered(X1), false, t), alc_holds_covered(X1, t).
-
-% blocks.al:30:9: put
-alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
-
 
 #program initial(t).
 % The initial state, grounded with step(0) only (for t = 0): what is observed holds;
@@ -101,6 +90,20 @@ alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0
 alc_observed(F, t) :- obs(F, V, t), t = 0.
 % blocks.al:26:9: on
 alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
+
+#program history(t).
+% The history at step t: what happened at t-1 occurred; observations are reality
+% checks. Grounded for every step that has records; a planner may leave it out
+% after the current step, where there are none.
+% blocks.al:26:9: on
+:- obs(on(X1, X2), true, t), not alc_holds_on(X1, X2, t).
+:- obs(on(X1, X2), false, t), alc_holds_on(X1, X2, t).
+% blocks.al:27:11: covered
+:- obs(covered(X1), true, t), not alc_holds_covered(X1, t).
+:- obs(covered(X1), false, t), alc_holds_covered(X1, t).
+
+% blocks.al:30:9: put
+alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at

@@ -280,52 +280,6 @@ alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1); not -alc_holds_l
 % restaurant.al:140:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
 :- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(P, L, t-1), alc_holds_has_location(T, L, t-1), place(L), t > 0.
 
-% --- the history: what happened occurred; observations are reality checks
-% restaurant.al:67:9: has_location
-:- obs(has_location(X1, X2), true, t), not alc_holds_has_location(X1, X2, t).
-:- obs(has_location(X1, X2), false, t), alc_holds_has_location(X1, X2, t).
-% restaurant.al:68:9: in_hand
-:- obs(in_hand(X1, X2), true, t), not alc_holds_in_hand(X1, X2, t).
-:- obs(in_hand(X1, X2), false, t), alc_holds_in_hand(X1, X2, t).
-% restaurant.al:69:9: is_open
-:- obs(is_open(X1), true, t), not alc_holds_is_open(X1, t).
-:- obs(is_open(X1), false, t), alc_holds_is_open(X1, t).
-% restaurant.al:70:9: locked
-:- obs(locked(X1), true, t), not alc_holds_locked(X1, t).
-:- obs(locked(X1), false, t), alc_holds_locked(X1, t).
-% restaurant.al:71:9: located
-:- obs(located(X1, X2), true, t), not alc_holds_located(X1, X2, t).
-:- obs(located(X1, X2), false, t), alc_holds_located(X1, X2, t).
-% restaurant.al:72:11: can_move
-:- obs(can_move(X1, X2), true, t), not alc_holds_can_move(X1, X2, t).
-:- obs(can_move(X1, X2), false, t), alc_holds_can_move(X1, X2, t).
-% restaurant.al:73:11: has_color
-:- obs(has_color(X1, X2), true, t), not alc_holds_has_color(X1, X2, t).
-:- obs(has_color(X1, X2), false, t), alc_holds_has_color(X1, X2, t).
-% restaurant.al:74:11: has_size
-:- obs(has_size(X1, X2), true, t), not alc_holds_has_size(X1, X2, t).
-:- obs(has_size(X1, X2), false, t), alc_holds_has_size(X1, X2, t).
-% restaurant.al:75:11: has_wheels
-:- obs(has_wheels(X1, X2), true, t), not alc_holds_has_wheels(X1, X2, t).
-:- obs(has_wheels(X1, X2), false, t), alc_holds_has_wheels(X1, X2, t).
-
-% restaurant.al:78:9: move
-alc_occurs_move(X1, X2, t-1) :- hpd(move(X1, X2), t-1), t > 0.
-% restaurant.al:79:9: pickup
-alc_occurs_pickup(X1, X2, t-1) :- hpd(pickup(X1, X2), t-1), t > 0.
-% restaurant.al:80:9: putdown
-alc_occurs_putdown(X1, X2, t-1) :- hpd(putdown(X1, X2), t-1), t > 0.
-% restaurant.al:81:9: open
-alc_occurs_open(X1, X2, t-1) :- hpd(open(X1, X2), t-1), t > 0.
-% restaurant.al:82:9: seat_person
-alc_occurs_seat_person(X1, X2, X3, t-1) :- hpd(seat_person(X1, X2, X3), t-1), t > 0.
-% restaurant.al:83:9: search_person
-alc_occurs_search_person(X1, X2, t-1) :- hpd(search_person(X1, X2), t-1), t > 0.
-% restaurant.al:84:9: ask_unlock
-alc_occurs_ask_unlock(X1, X2, t-1) :- hpd(ask_unlock(X1, X2), t-1), t > 0.
-% restaurant.al:85:13: lock
-alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
-
 % --- explanations: exogenous actions that occurred with no record of them
 % restaurant.al:85:13: lock
 expl(lock(X1), t-1) :- alc_occurs_lock(X1, t-1), not hpd(lock(X1), t-1), t > 0.
@@ -387,6 +341,55 @@ alc_holds_is_open(X1, t) | -alc_holds_is_open(X1, t) :- door(X1), not alc_defaul
 alc_holds_locked(X1, t) | -alc_holds_locked(X1, t) :- door(X1), not alc_defaulted(locked(X1)), not alc_observed(locked(X1), t), t = 0.
 % restaurant.al:71:9: located
 alc_holds_located(X1, X2, t) | -alc_holds_located(X1, X2, t) :- robot(X1), person(X2), not alc_defaulted(located(X1, X2)), not alc_observed(located(X1, X2), t), t = 0.
+
+#program history(t).
+% The history at step t: what happened at t-1 occurred; observations are reality
+% checks. Grounded for every step that has records; a planner may leave it out
+% after the current step, where there are none.
+% restaurant.al:67:9: has_location
+:- obs(has_location(X1, X2), true, t), not alc_holds_has_location(X1, X2, t).
+:- obs(has_location(X1, X2), false, t), alc_holds_has_location(X1, X2, t).
+% restaurant.al:68:9: in_hand
+:- obs(in_hand(X1, X2), true, t), not alc_holds_in_hand(X1, X2, t).
+:- obs(in_hand(X1, X2), false, t), alc_holds_in_hand(X1, X2, t).
+% restaurant.al:69:9: is_open
+:- obs(is_open(X1), true, t), not alc_holds_is_open(X1, t).
+:- obs(is_open(X1), false, t), alc_holds_is_open(X1, t).
+% restaurant.al:70:9: locked
+:- obs(locked(X1), true, t), not alc_holds_locked(X1, t).
+:- obs(locked(X1), false, t), alc_holds_locked(X1, t).
+% restaurant.al:71:9: located
+:- obs(located(X1, X2), true, t), not alc_holds_located(X1, X2, t).
+:- obs(located(X1, X2), false, t), alc_holds_located(X1, X2, t).
+% restaurant.al:72:11: can_move
+:- obs(can_move(X1, X2), true, t), not alc_holds_can_move(X1, X2, t).
+:- obs(can_move(X1, X2), false, t), alc_holds_can_move(X1, X2, t).
+% restaurant.al:73:11: has_color
+:- obs(has_color(X1, X2), true, t), not alc_holds_has_color(X1, X2, t).
+:- obs(has_color(X1, X2), false, t), alc_holds_has_color(X1, X2, t).
+% restaurant.al:74:11: has_size
+:- obs(has_size(X1, X2), true, t), not alc_holds_has_size(X1, X2, t).
+:- obs(has_size(X1, X2), false, t), alc_holds_has_size(X1, X2, t).
+% restaurant.al:75:11: has_wheels
+:- obs(has_wheels(X1, X2), true, t), not alc_holds_has_wheels(X1, X2, t).
+:- obs(has_wheels(X1, X2), false, t), alc_holds_has_wheels(X1, X2, t).
+
+% restaurant.al:78:9: move
+alc_occurs_move(X1, X2, t-1) :- hpd(move(X1, X2), t-1), t > 0.
+% restaurant.al:79:9: pickup
+alc_occurs_pickup(X1, X2, t-1) :- hpd(pickup(X1, X2), t-1), t > 0.
+% restaurant.al:80:9: putdown
+alc_occurs_putdown(X1, X2, t-1) :- hpd(putdown(X1, X2), t-1), t > 0.
+% restaurant.al:81:9: open
+alc_occurs_open(X1, X2, t-1) :- hpd(open(X1, X2), t-1), t > 0.
+% restaurant.al:82:9: seat_person
+alc_occurs_seat_person(X1, X2, X3, t-1) :- hpd(seat_person(X1, X2, X3), t-1), t > 0.
+% restaurant.al:83:9: search_person
+alc_occurs_search_person(X1, X2, t-1) :- hpd(search_person(X1, X2), t-1), t > 0.
+% restaurant.al:84:9: ask_unlock
+alc_occurs_ask_unlock(X1, X2, t-1) :- hpd(ask_unlock(X1, X2), t-1), t > 0.
+% restaurant.al:85:13: lock
+alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at

@@ -76,29 +76,6 @@ alc_holds_power_on(t) :- alc_holds_power_on(t-1); not -alc_holds_power_on(t); t 
 % circuit.al:32:3: impossible replace(B) if -broken(B).
 :- alc_occurs_replace(B, t-1), not alc_holds_broken(B, t-1), t > 0.
 
-% --- the history: what happened occurred; observations are reality checks
-% circuit.al:14:9: closed
-:- obs(closed(X1), true, t), not alc_holds_closed(X1, t).
-:- obs(closed(X1), false, t), alc_holds_closed(X1, t).
-% circuit.al:15:9: broken
-:- obs(broken(X1), true, t), not alc_holds_broken(X1, t).
-:- obs(broken(X1), false, t), alc_holds_broken(X1, t).
-% circuit.al:16:9: power_on
-:- obs(power_on, true, t), not alc_holds_power_on(t).
-:- obs(power_on, false, t), alc_holds_power_on(t).
-% circuit.al:17:11: lit
-:- obs(lit(X1), true, t), not alc_holds_lit(X1, t).
-:- obs(lit(X1), false, t), alc_holds_lit(X1, t).
-
-% circuit.al:20:9: close
-alc_occurs_close(X1, t-1) :- hpd(close(X1), t-1), t > 0.
-% circuit.al:21:9: replace
-alc_occurs_replace(X1, t-1) :- hpd(replace(X1), t-1), t > 0.
-% circuit.al:22:13: break
-alc_occurs_break(X1, t-1) :- hpd(break(X1), t-1), t > 0.
-% circuit.al:23:13: power_failure
-alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
-
 % --- explanations: exogenous actions that occurred with no record of them
 % circuit.al:22:13: break
 expl(break(X1), t-1) :- alc_occurs_break(X1, t-1), not hpd(break(X1), t-1), t > 0.
@@ -132,6 +109,32 @@ alc_holds_closed(X1, t) | -alc_holds_closed(X1, t) :- switch(X1), not alc_defaul
 alc_holds_broken(X1, t) | -alc_holds_broken(X1, t) :- bulb(X1), not alc_defaulted(broken(X1)), not alc_observed(broken(X1), t), t = 0.
 % circuit.al:16:9: power_on
 alc_holds_power_on(t) | -alc_holds_power_on(t) :- not alc_defaulted(power_on), not alc_observed(power_on, t), t = 0.
+
+#program history(t).
+% The history at step t: what happened at t-1 occurred; observations are reality
+% checks. Grounded for every step that has records; a planner may leave it out
+% after the current step, where there are none.
+% circuit.al:14:9: closed
+:- obs(closed(X1), true, t), not alc_holds_closed(X1, t).
+:- obs(closed(X1), false, t), alc_holds_closed(X1, t).
+% circuit.al:15:9: broken
+:- obs(broken(X1), true, t), not alc_holds_broken(X1, t).
+:- obs(broken(X1), false, t), alc_holds_broken(X1, t).
+% circuit.al:16:9: power_on
+:- obs(power_on, true, t), not alc_holds_power_on(t).
+:- obs(power_on, false, t), alc_holds_power_on(t).
+% circuit.al:17:11: lit
+:- obs(lit(X1), true, t), not alc_holds_lit(X1, t).
+:- obs(lit(X1), false, t), alc_holds_lit(X1, t).
+
+% circuit.al:20:9: close
+alc_occurs_close(X1, t-1) :- hpd(close(X1), t-1), t > 0.
+% circuit.al:21:9: replace
+alc_occurs_replace(X1, t-1) :- hpd(replace(X1), t-1), t > 0.
+% circuit.al:22:13: break
+alc_occurs_break(X1, t-1) :- hpd(break(X1), t-1), t > 0.
+% circuit.al:23:13: power_failure
+alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at

@@ -56,9 +56,6 @@ step(t).
 
 % --- executability conditions
 
-% --- the history: what happened occurred; observations are reality checks
-
-
 
 #program initial(t).
 % The initial state, grounded with step(0) only (for t = 0): what is observed holds;
@@ -70,6 +67,12 @@ step(t).
 
 % --- awareness
 alc_observed(F, t) :- obs(F, V, t), t = 0.
+
+#program history(t).
+% The history at step t: what happened at t-1 occurred; observations are reality
+% checks. Grounded for every step that has records; a planner may leave it out
+% after the current step, where there are none.
+
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
