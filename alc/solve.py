@@ -9,6 +9,7 @@ never kept.
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
@@ -119,7 +120,10 @@ class Session:
     """One clingo control over the compiled programs, grown one step at a time."""
 
     def __init__(self, programs: list[str], mode: Mode = Mode(), every_model: bool = False,
-                 extra: str = "", project: bool = False):
+                 extra: str = "", project: bool = False, only_mode: bool = False):
+        """``only_mode``: give clingo only base and the parts the mode grounds (the
+        compiled programs' other parts, such as relevance(t) and state(t), cost
+        parsing time); ``extra`` is always given whole."""
         self.messages = ClingoMessages()
         self.programs = programs
         self.mode = mode
@@ -128,6 +132,9 @@ class Session:
         self._models = "0" if every_model else "1"
         self.horizon = -1
         self.timing = Timing()
+        if only_mode:
+            wanted = {"base"} | {name for t in (0, 1) for name, _ in mode.parts(t)}
+            programs = [_sections(text, wanted) for text in programs]
         try:
             for text in programs + ([extra] if extra else []):
                 self.control.add("base", [], text)
@@ -228,6 +235,23 @@ class Session:
         self._ground([(part, [])])
 
 
+def _sections(text: str, wanted: set[str]) -> str:
+    """The program's text without the parts not in ``wanted``: a part runs from
+    its `#program name(..).` line, at the start of a line as alc writes it, to
+    the next one."""
+    kept, keep = [], True
+    for section in _PROGRAM.split(text):
+        if section.startswith("#program"):
+            header = section.split("\n", 1)[0][len("#program"):]
+            keep = header.split("(")[0].strip(" .") in wanted
+        if keep:
+            kept.append(section)
+    return "".join(kept)
+
+
+_PROGRAM = re.compile(r"(?m)^(?=#program\b)")
+
+
 def _query(step: int) -> clingo.Symbol:
     return clingo.Function("query", [clingo.Number(step)])
 
@@ -284,7 +308,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     shown = "#show occurs/2.\n#show expl/2.\n" + "".join(
         f"#show {OCCURS}{name}/{arity + 1}.\n" for name, arity in sorted(agent_actions.items()))
     session = Session(programs, mode, every_model=all_plans,
-                      extra=shown + (projection if all_plans else ""), project=all_plans)
+                      extra=shown + (projection if all_plans else ""), project=all_plans, only_mode=True)
     result = PlanResult("no-plan", start, max_steps)
     session.grow(start)
     if not session.settle():
