@@ -19,11 +19,11 @@ import clingo
 from alc.lower import OCCURS
 
 MESSAGE_LIMIT = 20
-# Projection onto the applications of CR rules (in base, and at step 0 for the
-# initial state): answer sets that differ elsewhere count once.
+# Projection onto the applications of CR rules (in base, and in initial(t) for
+# the initial state): answer sets that differ elsewhere count once.
 PROJECT_APPLICATIONS = (
     "#project alc_appl(X) : alc_appl(X).\n"
-    "#program step(t).\n"
+    "#program initial(t).\n"
     "#project alc_appl(X) : alc_appl(X), t = 0.\n"
 )
 CARDINALITY, SUBSET = "cardinality", "subset"

@@ -123,7 +123,7 @@ def _program(model: Model, lowered, extra: str) -> str:
     if model.has_scenario:
         scenario = lower_scenario(model)
         parts.append("#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static))
-        parts.append("#program step(t).\n" + _rules(scenario.restore_initial))
+        parts.append("#program initial(t).\n" + _rules(scenario.restore_initial))
     if extra:
         parts.append("#program alc_lint.\n" + extra)
     return "\n".join(parts)
@@ -324,7 +324,7 @@ def _culprits(model: Model) -> list[ast.Span]:
 def _relaxed_program(model: Model, lowered, scenario) -> str:
     return "\n".join([render_domain(model, lowered).text,
                       "#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static),
-                      "#program step(t).\n" + _rules(scenario.restore_initial)])
+                      "#program initial(t).\n" + _rules(scenario.restore_initial)])
 
 
 # --- from probes to diagnostics -----------------------------------------------
