@@ -22,7 +22,7 @@ from alc.pipeline import Compiled
 from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, Mode, PlanResult, Session,
                        Timing, plan)
 
-PROJECTION = PROJECT_APPLICATIONS + "#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
+PROJECTION = PROJECT_APPLICATIONS + "#program step(t).\n#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
 
 
 @dataclass(frozen=True)

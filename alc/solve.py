@@ -210,7 +210,7 @@ class Session:
         """Subset-minimal explanations: the plan keeps to one of them."""
         probe = Session(self.programs, self.mode, every_model=True, project=True,
                         extra=PROJECT_APPLICATIONS
-                        + "#project alc_appl(X) : alc_appl(X), t > 0.\n")
+                        + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n")
         probe.grow(self.horizon)
         sets = {frozenset(str(a) for a in atoms if a.name == "alc_appl") for atoms in probe.models()}
         self.timing.ground_seconds += probe.timing.ground_seconds
