@@ -2,7 +2,7 @@
 
     python -m bench.bench_plan             # every instance, median of 5
     python -m bench.bench_plan --quick     # restaurant and tower5_reverse, once
-    python -m bench.bench_plan --analyze   # also sizes, ground rules by rule, rewrites
+    python -m bench.bench_plan --analyze   # also sizes, ground rules by rule, hand variants
 
 Instances: restaurant/return_dish, blocks/tower5_reverse, blocks/tower7_build,
 and generated blocks instances (bench/gen.py; --generated BLOCKS SEED). For each,
@@ -500,9 +500,10 @@ def report(row: dict) -> None:
 #    R of every part gets a twin ``alc_bench_n(i, t, (X, ...)) :- B+.`` whose body
 #    B+ is R's positive body (atoms and comparisons, no negation, no aggregate),
 #    so the twin's ground atoms count the substitutions the grounder tries for R;
-# 3. rewrites of the compiled program, each a change lowering could make without
-#    changing the answer (the plan length is printed to show it), timed with the
-#    same loop.
+# 3. the compiled program, the hand-written encoding and its variants, timed with
+#    the same loop (the plan length is printed to show they agree). The rewrites of
+#    the compiled program that this part once timed are all in the compiler now
+#    (docs/performance.md, "Planning").
 
 COUNT = "alc_bench_n"
 
@@ -572,88 +573,6 @@ def _grounded(programs: list[str], parts: tuple[str, ...], horizon: int) -> clin
     return control
 
 
-_IMPOSSIBLE = re.compile(r"^-occurs\((.+?), t-1\) :- (.+)\.$", re.M)
-_ACTIONS_CWA = "-occurs(A, t-1) :- action(K, A), not occurs(A, t-1), t > 0.\n"
-_DEFINED_CWA = "-holds(F, t) :- fluent(defined, F), not holds(F, t).\n"
-_SEQUENTIAL = ":- alc_now(N), t-1 >= N, #count { A : occurs(A, t-1), action(agent, A) } > 1.\n"
-_CHOICE = "{ occurs(A, t-1) : action(agent, A) } :- alc_now(N), t-1 >= N, not goal(t-1)."
-_AWARENESS = re.compile(r"^holds\(F, t\) \| -holds\(F, t\) :- (.+)\.$", re.M)
-_ACTED = "alc_acted(t-1) :- occurs(A, t-1), action(agent, A), t > 0.\n"
-_NO_GAPS = ":- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).\n"
-
-
-def rewrites(defined: list[str]) -> dict:
-    """Rewrites of the compiled domain program: name -> (what it does, text -> text)."""
-    def impossible_as_constraints(text: str) -> str:
-        text = _require(text, _ACTIONS_CWA, "")
-        return _IMPOSSIBLE.sub(lambda m: f":- occurs({m[1]}, t-1), {m[2]}.", text)
-
-    def defined_by_default_negation(text: str) -> str:
-        # on top of impossible-as-constraints, which keeps the rules safe: in
-        # `-occurs(move(R, L), t-1) :- -holds(can_move(R, L), t-1)` only the
-        # negated defined fluent binds R and L
-        text = impossible_as_constraints(text)
-        for name in defined:
-            text = text.replace(f"-holds({name}(", f"not holds({name}(")
-        return _require(text, _DEFINED_CWA, "")
-
-    def at_most_one_in_choice(text: str) -> str:
-        text = _require(text, _SEQUENTIAL, "")
-        return _require(text, _CHOICE, _CHOICE.replace("} :-", "} 1 :-"))
-
-    def exactly_one_action(text: str) -> str:
-        for old in (_SEQUENTIAL, _ACTED, _NO_GAPS):
-            text = _require(text, old, "")
-        return _require(text, _CHOICE, "1 { occurs(A, t-1) : action(agent, A) } 1 :- alc_now(N), t-1 >= N.")
-
-    def awareness_as_choice(text: str) -> str:
-        if not _AWARENESS.search(text):
-            raise ValueError("the compiled program no longer holds the awareness disjunction")
-        return _AWARENESS.sub(lambda m: f"{{ holds(F, t) }} :- {m[1]}.\n"
-                                        f"-holds(F, t) :- {m[1]}, not holds(F, t).", text)
-
-    def all_of_them(text: str) -> str:
-        for rewrite in (defined_by_default_negation, at_most_one_in_choice, awareness_as_choice):
-            text = rewrite(text)
-        return text
-
-    def all_and_exactly_one(text: str) -> str:
-        for rewrite in (defined_by_default_negation, exactly_one_action, awareness_as_choice):
-            text = rewrite(text)
-        return text
-
-    chosen = {
-        "impossible-as-constraints": (
-            "executability conditions as integrity constraints `:- occurs(a, t-1), body.`"
-            " instead of `-occurs(a, t-1) :- body.`, and no closed world for actions", impossible_as_constraints),
-        "defined-by-not": (
-            "impossible-as-constraints, and also `not holds(d, T)` for a negated defined fluent"
-            " in a body, and no `-holds(F, t) :- fluent(defined, F), not holds(F, t).`",
-            defined_by_default_negation),
-        "one-action-in-choice": (
-            "the sequential part's #count constraint replaced by the bound of the choice"
-            " `{ occurs(A, t-1) : action(agent, A) } 1`", at_most_one_in_choice),
-        "exactly-one-action": (
-            "as the hand-written encoding plans: `1 { occurs(A, t-1) : action(agent, A) } 1`"
-            " at every planned step, without `not goal(t-1)`, alc_acted and the no-gaps"
-            " constraint (the shortest plans keep their length; what changes is that no"
-            " step may be idle)", exactly_one_action),
-        "awareness-as-choice": (
-            "the initial-state disjunction as a choice and a closed-world rule", awareness_as_choice),
-    }
-    chosen["all"] = ("defined-by-not (with impossible-as-constraints), one-action-in-choice and"
-                     " awareness-as-choice together: the alc semantics unchanged", all_of_them)
-    chosen["all+exactly-one"] = ("defined-by-not (with impossible-as-constraints), exactly-one-action"
-                                 " and awareness-as-choice together", all_and_exactly_one)
-    return chosen
-
-
-def _require(text: str, old: str, new: str) -> str:
-    if old not in text:
-        raise ValueError(f"the compiled program no longer holds {old.strip()!r}")
-    return text.replace(old, new)
-
-
 # The hand-written blocks encoding with AL's representation of change in place of
 # its frame axioms: falsity as -holds atoms, derived by the two uniqueness laws
 # (lowered as alc lowers them, linearly), and inertia in both directions. The
@@ -674,7 +593,7 @@ assert _HAND_FRAME in HAND_BLOCKS
 
 def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
     """Print the sizes, ground atoms and rule instances of both sides, and the
-    rewrites; add each program's cpu time and counts to ``sums``."""
+    timings of the same loop; add each program's cpu time and counts to ``sums``."""
     compiled = compile_files(instance.domain, instance.scenario)
     parts = alc_parts(compiled)
     hand_programs = [HAND_ENCODINGS[instance.family], scenario_facts(instance.scenario)]
@@ -702,9 +621,7 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
         for count, text in instances_[:10]:
             print(f"    {count:>7}  {count / max(1, total):5.1%}  {text}")
 
-    defined = [p.name for p in compiled.model.signature.fluents() if p.kind == "defined"]
-    domain_text, *rest = compiled.programs()
-    print(f"  rewrites of the alc program, solved by the same loop (median of {repeat}):")
+    print(f"  the alc program and the hand-written encodings, solved by the same loop (median of {repeat}):")
     print(f"    {'program':<27}{'wall s':>9}{'cpu s':>9}{'cpu vs':>8}{'rules':>9}{'atoms':>9}{'vars':>8}"
           f"{'constr':>8}{'choices':>9}{'conflicts':>10}{'length':>7}")
     base = None
@@ -731,22 +648,11 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
     row("as compiled", [solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS,
                                             stats=True, records=now)
                         for _ in range(repeat)])
-    for name, (what, rewrite) in rewrites(defined).items():
-        try:
-            text = rewrite(domain_text)
-        except ValueError as error:
-            print(f"    {name:<27} skipped: {error}")
-            continue
-        row(name, [solve_incrementally([text, *rest], parts, arguments=PROGRAM_ARGUMENTS, stats=True,
-                                       records=now)
-                   for _ in range(repeat)])
     row("hand-written", [solve_incrementally(hand_programs, ("step", "check"), stats=True)
                          for _ in range(repeat)])
     for name, encoding in HAND_VARIANTS.get(instance.family, {}).items():
         row(name, [solve_incrementally([encoding, hand_programs[1]], ("step", "check"), stats=True)
                    for _ in range(repeat)])
-    for name, (what, _) in rewrites(defined).items():
-        print(f"      {name}: {what}")
     if instance.family in HAND_VARIANTS:
         print("      hand, AL negation: the hand-written encoding with AL's -holds atoms (the uniqueness"
               " laws as alc lowers them) and inertia both ways instead of its frame axioms")
@@ -781,8 +687,8 @@ def main(argv: list[str] | None = None) -> int:
     options.add_argument("--no-generated", action="store_true", help="leave the generated instances out")
     options.add_argument("--only", help="run only the instances whose name holds this text")
     options.add_argument("--analyze", action="store_true",
-                         help="also print grounding sizes, ground rule instances by rule, and rewrites"
-                              " of the alc program")
+                         help="also print grounding sizes, ground rule instances by rule, and the"
+                              " hand-written variants")
     args = options.parse_args(argv)
     repeat = args.repeat or (1 if args.quick else 5)
     print(f"bench_plan: {provenance(clingo)}")
