@@ -435,8 +435,10 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other. A
     ``keyed`` law leaves the last to absence: the fluent's inertia stops the old
-    value instead (``_inertia``). The value a held atom binds ranges over the
-    fluent's declared sort, so a value sort that this implies is left out there."""
+    value instead (``_inertia``), and needs no atom for "some value": its keys
+    range over their declared sorts, with a count of the values for each. The
+    value a held atom binds ranges over the fluent's declared sort, so a value
+    sort that this implies is left out there."""
     node = unique.checked.node
     y1, y2 = unique.distinct
     head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
@@ -452,12 +454,19 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
     narrowing = conditions(_key_narrowing(unique), NOW, words)
     false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
-    rules = (
+    count = f"#count {{ {y1} : {', '.join([held] + bound)} }} > 1"
+    if keyed:
+        sorts = sig.predicates[unique.fluent].args
+        narrowed = {(c.atom.args[0].name, c.atom.name) for c in _key_narrowing(unique)
+                    if not c.negated and c.atom.name in sig.sorts and len(c.atom.args) == 1}
+        guards = [f"{sorts[i]}({a.name})" for i, a in enumerate(head.args) if i != unique.position
+                  and not any(k == a.name and sig.is_subsort(s, sorts[i]) for k, s in narrowed)]
+        return (f":- {', '.join(guards + narrowing + [count])}.",)
+    return (
         f"{some} :- {', '.join([held] + bound + narrowing)}.",
         f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
-        f":- {some}, #count {{ {y1} : {', '.join([held] + bound)} }} > 1.",
+        f":- {some}, {count}.",
     )
-    return (rules[0], rules[2]) if keyed else rules
 
 
 @dataclass(frozen=True, slots=True)

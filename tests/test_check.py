@@ -456,8 +456,10 @@ def test_uniqueness_law_infers_location_and_guards_it():
     assert "#count { L1 : alc_holds_has_location(T, L1, t) } > 1" in at_most_one
     # Framed and keyed (no law concludes has_location), falsity elsewhere is absence:
     # the old value's inertia stops when another value is caused.
+    # The count needs no atom for "some value": the keys range over their sorts.
     framed = lower_domain(model)
-    assert framed.constraints[-1].rules == (some, at_most_one)
+    assert framed.constraints[-1].rules == (
+        ":- thing(T), #count { L1 : alc_holds_has_location(T, L1, t) } > 1.",)
     rules = [r for b in framed.inertia for r in b.rules]
     # The atom at t-1 ranges over the declared sorts: no guards, and no condition
     # on the value, whose sort the law does not narrow.

@@ -39,11 +39,9 @@ step(t).
 
 % --- state constraints at step t
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_unique_0(B, t) :- alc_holds_on(B, L1, t).
-:- alc_unique_0(B, t), #count { L1 : alc_holds_on(B, L1, t) } > 1.
+:- block(B), #count { L1 : alc_holds_on(B, L1, t) } > 1.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_unique_1(X, t) :- alc_holds_on(B1, X, t), block(X).
-:- alc_unique_1(X, t), #count { B1 : alc_holds_on(B1, X, t) } > 1.
+:- block(X), #count { B1 : alc_holds_on(B1, X, t) } > 1.
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
 alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
 

@@ -184,8 +184,7 @@ alc_unique_4(Th, t) :- alc_holds_has_location(Th, F1, t), floor(F1).
 % restaurant.al:119:3: -has_location(Th, R) if has_location(Th, D), door(D), room(R).
 -alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R).
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_unique_6(R, t) :- alc_holds_in_hand(R, O1, t).
-:- alc_unique_6(R, t), #count { O1 : alc_holds_in_hand(R, O1, t) } > 1.
+:- robot(R), #count { O1 : alc_holds_in_hand(R, O1, t) } > 1.
 % restaurant.al:121:3: -in_hand(R, T) if robot(R), table(T).
 -alc_holds_in_hand(R, T, t) :- robot(R), table(T).
 % restaurant.al:122:3: -in_hand(R, C) if robot(R), chair(C).
