@@ -290,10 +290,18 @@ def _step_json(step: Step) -> dict:
 
 
 def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_steps: int,
-         all_plans: bool = False, sequential: bool = True, mode: Mode | None = None) -> PlanResult:
+         all_plans: bool = False, sequential: bool = True, mode: Mode | None = None,
+         ahead: bool = True) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
     maps each agent action's name to its number of arguments. Returns status
     "inconsistent" when the history up to ``start`` has no answer set in ``mode``.
+
+    Each ground call costs gringo something for every rule of its parts, whatever
+    the number of steps, so with ``ahead`` the horizon is grounded ahead of the
+    one asked, by as many steps as are planned already (at most twice the steps
+    needed, in a logarithmic number of calls). A solve under query(h) with later
+    steps grounded has the same plans: once the goal holds, the agent does nothing
+    and the state stays as it is. Without ``ahead``, one step a horizon.
 
     The plan is read off each action's predicate, `alc_occurs_a(X.., I)`: occurs/2
     is derived in interface(t), which planning does not ground. (A textbook
@@ -315,8 +323,10 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         result.status = "inconsistent"
         result.timing = session.timing
         return result
-    for horizon in range(start, start + max_steps + 1):
-        session.grow(horizon)
+    limit = start + max_steps
+    for horizon in range(start, limit + 1):
+        if horizon > session.horizon:
+            session.grow(min(limit, horizon + (horizon - start)) if ahead else horizon)
         models = session.models(query=horizon, shown=True)
         if models:
             plans = {_plan_of(atoms, start, agent_actions): None for atoms in models}

@@ -142,6 +142,29 @@ def test_acting_at_every_step_finds_the_plans_that_waiting_would(domain, scenari
     assert (found[0].length, found[0].plans) == (found[1].length, found[1].plans)
 
 
+@pytest.mark.parametrize("semantics", ["cardinality", "subset"])
+@pytest.mark.parametrize("domain,scenario", [
+    (RESTAURANT, "return_dish"), (RESTAURANT, "seat_guest_kitchen"), (RESTAURANT, "locked_door"),
+    (BLOCKS, "sussman"), (BLOCKS, "tower7_build")])
+def test_grounding_ahead_of_the_horizon_finds_the_plans_of_one_step_at_a_time(domain, scenario, semantics):
+    # plan() grounds later steps than the horizon it solves for; the agent does
+    # nothing once the goal holds, so every shortest plan is one found one step a
+    # horizon, and the history is explained as cheaply (locked_door has two
+    # minimal explanations: either may be reported). Also where there is no plan
+    # of the allowed length.
+    compiled = compile_files(domain / f"{domain.name}.al", domain / f"{scenario}.al")
+    agents = compiled.model.signature.agent_actions()
+    start = compiled.lowered_scenario.current_step
+    mode = Mode(True, semantics, "minimal" if scenario == "locked_door" else None, compiled.model.restoring)
+    ahead, step_by_step = (plan(compiled.programs(), start, agents, 12, all_plans=True, mode=mode, ahead=a)
+                           for a in (True, False))
+    assert ahead.status == "found" and ahead.plans
+    assert (ahead.length, ahead.plans, len(ahead.assumed)) == \
+        (step_by_step.length, step_by_step.plans, len(step_by_step.assumed))
+    short = [plan(compiled.programs(), start, agents, ahead.length - 1, mode=mode, ahead=a) for a in (True, False)]
+    assert [r.status for r in short] == ["no-plan", "no-plan"]
+
+
 def test_a_keyed_law_with_sorts_of_its_own_keeps_the_answer_sets(tmp_path):
     # Uniqueness among places only (rooms have their own law): the values'
     # sort literals narrow the values, not the keys.
