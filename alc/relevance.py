@@ -250,8 +250,7 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
                       extra=only_these_actions([(a, s.step) for s in steps for a in s.actions]))
     # Brave consequences, not every answer set: unknown initial fluents multiply those.
     session.control.configuration.solve.enum_mode = "brave"
-    session.grow(horizon)
-    session.control.ground([(PART, [clingo.Number(t)]) for t in range(1, horizon + 1)])
+    session.grow(horizon, also=[(PART, [clingo.Number(t)]) for t in range(1, horizon + 1)])
     models = session.models()
     if not models:
         raise ValueError("no answer set executes the plan from the history")

@@ -117,7 +117,11 @@ class SolveError(Exception):
 
 
 class Session:
-    """One clingo control over the compiled programs, grown one step at a time."""
+    """One clingo control over the compiled programs, grown one step at a time.
+
+    Parts that must be ground but need not be yet (base, a constraint added by
+    ``settle``) wait for the next ground call, or the next solve: each ground call
+    costs gringo something for every rule of its parts, whatever they derive."""
 
     def __init__(self, programs: list[str], mode: Mode = Mode(), every_model: bool = False,
                  extra: str = "", project: bool = False, only_mode: bool = False):
@@ -140,9 +144,11 @@ class Session:
                 self.control.add("base", [], text)
         except RuntimeError:
             raise SolveError(self.messages.errors) from None
-        self._ground([("base", [])])
+        self._pending: list = [("base", [])]
 
     def _ground(self, parts) -> None:
+        """Ground ``parts``, with the parts that wait, in one call."""
+        parts, self._pending = self._pending + list(parts), []
         started = time.perf_counter()
         try:
             self.control.ground(parts)
@@ -151,15 +157,16 @@ class Session:
         finally:
             self.timing.ground_seconds += time.perf_counter() - started
 
-    def grow(self, horizon: int) -> None:
-        """Ground the mode's parts for every step up to ``horizon``, in one call:
-        clingo's work per ground call grows with the program already there, so a
-        history of n steps grounds several times faster at once than step by step."""
-        if self.horizon >= horizon:
+    def grow(self, horizon: int, also=()) -> None:
+        """Ground the mode's parts for every step up to ``horizon``, and the parts
+        ``also``, in one call: clingo's work per ground call grows with the program
+        already there, so a history of n steps grounds several times faster at once
+        than step by step."""
+        if self.horizon >= horizon and not also:
             return
         parts = [part for t in range(self.horizon + 1, horizon + 1) for part in self.mode.parts(t)]
-        self.horizon = horizon
-        self._ground(parts)
+        self.horizon = max(self.horizon, horizon)
+        self._ground(parts + list(also))
 
     def _solve(self, keep, query: int | None = None) -> list:
         """``keep(model)`` of every model found (only proven-optimal ones while
@@ -171,6 +178,8 @@ class Session:
             if not optimising or model.optimality_proven:
                 found.append(keep(model))
 
+        if self._pending:
+            self._ground([])
         if query is not None:
             self.control.assign_external(_query(query), True)
         started = time.perf_counter()
@@ -228,11 +237,12 @@ class Session:
         return True
 
     def _add_and_ground(self, part: str, text: str) -> None:
+        """Add a part, to be ground with the next ground call or before the next solve."""
         try:
             self.control.add(part, [], text)
         except RuntimeError:
             raise SolveError(self.messages.errors) from None
-        self._ground([(part, [])])
+        self._pending.append((part, []))
 
 
 def _sections(text: str, wanted: set[str]) -> str:
@@ -324,6 +334,8 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         result.timing = session.timing
         return result
     limit = start + max_steps
+    if ahead:   # with what settle added, in one call
+        session.grow(min(limit, start + 2))
     for horizon in range(start, limit + 1):
         if horizon > session.horizon:
             session.grow(min(limit, horizon + (horizon - start)) if ahead else horizon)
