@@ -122,6 +122,15 @@ def waiting(program: str, agents: dict[str, int]) -> str:
             + ":- alc_now(N), t-2 >= N, alc_acted(t-1), not alc_acted(t-2).\n")
 
 
+def planning(domain: Path, scenario: str, sequential: bool = True, semantics: str = "cardinality"):
+    """A shipped scenario's compiled programs and what plan() needs for them, as
+    `alc plan` plans it (locked_door's history needs an explanation)."""
+    compiled = compile_files(domain / f"{domain.name}.al", domain / f"{scenario}.al")
+    mode = Mode(sequential, semantics, "minimal" if scenario == "locked_door" else None, compiled.model.restoring)
+    return (compiled.programs(), compiled.lowered_scenario.current_step,
+            compiled.model.signature.agent_actions(), mode)
+
+
 @pytest.mark.parametrize("sequential", [True, False], ids=["sequential", "concurrent"])
 @pytest.mark.parametrize("domain,scenario", [
     (RESTAURANT, "return_dish"), (RESTAURANT, "seat_guest"), (RESTAURANT, "locked_door"),
@@ -130,12 +139,7 @@ def test_acting_at_every_step_finds_the_plans_that_waiting_would(domain, scenari
     # The planner acts at every step until the goal holds; with waiting allowed
     # (and no gaps between actions) the shortest plans are the same, since a step
     # with no action leaves the state as it is.
-    compiled = compile_files(domain / f"{domain.name}.al", domain / f"{scenario}.al")
-    agents = compiled.model.signature.agent_actions()
-    eager = compiled.programs()
-    start = compiled.lowered_scenario.current_step
-    mode = Mode(sequential, "cardinality", "minimal" if scenario == "locked_door" else None,
-                compiled.model.restoring)
+    eager, start, agents, mode = planning(domain, scenario, sequential)
     found = [plan(texts, start, agents, 8, all_plans=True, mode=mode)
              for texts in (eager, [waiting(eager[0], agents), *eager[1:]])]
     assert found[0].status == "found" and found[0].plans
@@ -152,16 +156,13 @@ def test_grounding_ahead_of_the_horizon_finds_the_plans_of_one_step_at_a_time(do
     # horizon, and the history is explained as cheaply (locked_door has two
     # minimal explanations: either may be reported). Also where there is no plan
     # of the allowed length.
-    compiled = compile_files(domain / f"{domain.name}.al", domain / f"{scenario}.al")
-    agents = compiled.model.signature.agent_actions()
-    start = compiled.lowered_scenario.current_step
-    mode = Mode(True, semantics, "minimal" if scenario == "locked_door" else None, compiled.model.restoring)
-    ahead, step_by_step = (plan(compiled.programs(), start, agents, 12, all_plans=True, mode=mode, ahead=a)
+    programs, start, agents, mode = planning(domain, scenario, semantics=semantics)
+    ahead, step_by_step = (plan(programs, start, agents, 12, all_plans=True, mode=mode, ahead=a)
                            for a in (True, False))
     assert ahead.status == "found" and ahead.plans
     assert (ahead.length, ahead.plans, len(ahead.assumed)) == \
         (step_by_step.length, step_by_step.plans, len(step_by_step.assumed))
-    short = [plan(compiled.programs(), start, agents, ahead.length - 1, mode=mode, ahead=a) for a in (True, False)]
+    short = [plan(programs, start, agents, ahead.length - 1, mode=mode, ahead=a) for a in (True, False)]
     assert [r.status for r in short] == ["no-plan", "no-plan"]
 
 
