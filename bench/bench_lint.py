@@ -11,7 +11,7 @@ Figures:
   imports included), on domains/ and on the generated file (bench/gen.py);
 - in process, the generated file by stage: parse, check, the syntactic rules
   (W1, W2), and the clingo probe (W201's confirmation, W3, W401-W403: lowering
-  and rendering, grounding, solving);
+  and rendering, grounding, its solves, as ``alc.lint.states.probe`` times them);
 - the server's re-check: ``alc.lint.lint_source`` on the text of one file with one
   law changed, with and without the rules that run clingo (``semantic``), for
   restaurant.al (linted with the 7 scenarios beside it), one scenario of it
@@ -36,7 +36,7 @@ from alc.diagnostics import Diagnostics
 from alc.lint import lint_paths, lint_source
 from alc.lint.project import parse_text
 from alc.lint.shape import check_singletons, conflicts
-from alc.lint.states import STEPS, _control, _initial_state, _program, _questions, contexts
+from alc.lint.states import contexts, probe
 from alc.lint.usage import check_declarations
 
 from bench.bench_compile import provenance
@@ -79,18 +79,8 @@ def stages(path: Path) -> dict[str, float]:
     found = conflicts(model)
     seconds["W1 + W2 (syntactic)"] = time.perf_counter() - started
     (context,) = contexts(source.document, model, [])
-    program, seconds["probe: lower and render"] = _timed(
-        lambda: _program(model, _initial_state(model), _questions(model, found)))
-    (control, _), seconds["probe: ground"] = _timed(
-        _control, ["--models=1", "--heuristic=Domain"], program, STEPS + [("alc_lint", [])])
-    import clingo
-    control.assign_external(clingo.Function("alc_lint_reference"), True)
-    _, first = _timed(control.solve)
-    control.assign_external(clingo.Function("alc_lint_reference"), False)
-    control.configuration.solve.enum_mode = "brave"
-    control.configuration.solve.models = "0"
-    _, brave = _timed(control.solve)
-    seconds["probe: solve (reference and brave)"] = first + brave
+    gc.collect()
+    probe(context, found, timing=seconds)
     seconds["total in process"] = _timed(lint_paths, [path])[1]
     return seconds
 

@@ -29,6 +29,7 @@ scenarios (blocks) is judged by them, and not at all if it has none.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field, replace
 
 import clingo
@@ -37,8 +38,8 @@ from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
-from alc.lower import (Lowered, Vocabulary, conditions, indexed_atom, instance_term, instance_variables,
-                       lower_domain, lower_scenario, relax_laws, term_text, vocabulary)
+from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, indexed_atom, instance_term,
+                       instance_variables, lower_domain, lower_scenario, relax_laws, term_text, vocabulary)
 from alc.signature import BASIC, EXOGENOUS
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
@@ -206,16 +207,17 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
         body = _declared_action(model, conflict.action) + [_condition(c, words) for c in conflict.body]
         body += _guards(conflict.sorts) + [f"not {_blocked_action(conflict.action)}"]
         lines.append(f"alc_lint_conflict({index}) :- {', '.join(body)}.")
+    lines.append("#external alc_lint_questions.")
     lines.append("#show.")
     # The reference state (the first solve only): every basic fluent's value.
     lines.append("#show alc_lint_value(F, 1) : holds(F, 0), fluent(basic, F), alc_lint_reference.")
     lines.append("#show alc_lint_value(F, 0) : -holds(F, 0), fluent(basic, F), alc_lint_reference.")
     for name, arity in SHOWN:
-        lines.append(f"#show {name}/{arity}.")
-        # Brave consequences come at least one new atom per model: ask for as
-        # many as possible in each.
+        # The questions (the second solve only). Brave consequences come at least
+        # one new atom per model: ask for as many as possible in each.
         variables = ", ".join(f"X{i}" for i in range(arity))
-        lines.append(f"#heuristic {name}({variables}). [1, true]")
+        lines.append(f"#show {name}({variables}) : {name}({variables}), alc_lint_questions.")
+        lines.append(f"#heuristic {name}({variables}) : alc_lint_questions. [1, true]")
     return "\n".join(lines) + "\n"
 
 
@@ -223,14 +225,36 @@ def _differs(reference: list[clingo.Symbol]) -> str:
     """The reference state as facts, each with its fluent's name, and the rules
     that hold of a basic fluent's name in the states where some instance of it
     has the other value. Two rules in all: a rule per fluent would scan every
-    reference fact."""
-    lines = [f"alc_lint_ref({s.arguments[0].name}, {s.arguments[0]}, {s.arguments[1]})." for s in reference]
+    reference fact.
+
+    The brave enumeration that answers them stops when no state adds a name, and
+    it takes as many models as the solver needs to find them all: left to itself
+    it stays near the reference state (202 models at 10,000 laws). A heuristic
+    that makes every fluent false in the reference true where it can finds them
+    in one. Its conditions are facts of a predicate per fluent, since a condition
+    on `alc_lint_ref` would scan every reference fact once per fluent."""
+    lines = ["#external alc_lint_varies."]
+    lines += [f"alc_lint_ref({s.arguments[0].name}, {s.arguments[0]}, {s.arguments[1]})." for s in reference]
     lines.append("alc_lint_differs(N) :- alc_lint_ref(N, F, 1), -holds(F, 0).")
     lines.append("alc_lint_differs(N) :- alc_lint_ref(N, F, 0), holds(F, 0).")
+    lines.append("#show alc_lint_differs(N) : alc_lint_differs(N), alc_lint_varies.")
+    off: dict[str, int] = {}
+    for symbol in reference:
+        fluent, value = symbol.arguments
+        if value.number == 0:
+            args = ", ".join(str(a) for a in fluent.arguments)
+            lines.append(f"{OFF}{fluent.name}({args})." if args else f"{OFF}{fluent.name}.")
+            off[fluent.name] = len(fluent.arguments)
+    for name, arity in sorted(off.items()):
+        variables = [f"X{i}" for i in range(1, arity + 1)]
+        condition = f"{OFF}{name}({', '.join(variables)})" if variables else f"{OFF}{name}"
+        lines.append(f"#heuristic {indexed_atom(HOLDS, name, variables, '0')} : {condition}, alc_lint_varies."
+                     " [2, true]")
     return "\n".join(lines) + "\n"
 
 
-SHOWN = (("alc_lint_can", 1), ("alc_lint_changes", 1), ("alc_lint_differs", 1),
+OFF = "alc_lint_off_"   # an instance of the fluent named after it is false in the reference state
+SHOWN = (("alc_lint_can", 1), ("alc_lint_changes", 1),
          ("alc_lint_body", 1), ("alc_lint_applies", 1), ("alc_lint_exception", 2),
          ("alc_lint_conflict", 1))
 
@@ -250,14 +274,33 @@ STEPS = [("base", []), ("step", [clingo.Number(0)]), ("initial", [clingo.Number(
          ("history", [clingo.Number(0)]), ("interface", [clingo.Number(0)])]
 
 
-def probe(context: Context, conflicts: list[Conflict]) -> Probe:
-    """Two solves of the context's probe program: one state, for reference; then
-    the brave consequences, among them whether each basic fluent differs from
-    the reference in some state. Questions are asked per name (not per ground
-    instance), so that few models answer them all."""
+class _Clock:
+    """Laps of wall time into a dict, if there is one."""
+
+    def __init__(self, into: dict[str, float] | None):
+        self.into, self.mark = into, time.perf_counter()
+
+    def lap(self, name: str) -> None:
+        now = time.perf_counter()
+        if self.into is not None:
+            self.into[name] = self.into.get(name, 0.0) + now - self.mark
+        self.mark = now
+
+
+def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] | None = None) -> Probe:
+    """Three solves of the context's probe program: one state, for reference;
+    the brave consequences of the questions; and, apart, those of whether each
+    basic fluent differs from the reference in some state (asked together, the
+    heuristics of the two pulled against each other: 348 models at 10,000 laws,
+    against one each apart). Questions are asked per name (not per ground
+    instance), so that few models answer them all. Externals choose what each
+    solve shows. ``timing``, if given, receives the seconds of the stages."""
     model = context.model
+    clock = _Clock(timing)
     text = _program(model, _initial_state(model), _questions(model, conflicts))
+    clock.lap("probe: lower and render")
     control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])])
+    clock.lap("probe: ground")
     reference_flag = clingo.Function("alc_lint_reference")
     found: list[list[clingo.Symbol]] = []
 
@@ -267,22 +310,31 @@ def probe(context: Context, conflicts: list[Conflict]) -> Probe:
     try:
         control.assign_external(reference_flag, True)
         control.solve(on_model=on_model)
+        clock.lap("probe: solve, reference")
         if not found:
             return Probe(context, False, culprits=_culprits(model))
         reference = [s for s in found[0] if s.name == "alc_lint_value"]
         control.add("alc_lint_ref", [], _differs(reference))
         control.ground([("alc_lint_ref", [])])
+        clock.lap("probe: ground the reference")
         control.assign_external(reference_flag, False)
         control.configuration.solve.enum_mode = "brave"
         control.configuration.solve.models = "0"
-        control.solve(on_model=on_model)
+        answers = []
+        for flag in ("alc_lint_questions", "alc_lint_varies"):
+            control.assign_external(clingo.Function(flag), True)
+            found.clear()
+            control.solve(on_model=on_model)
+            control.assign_external(clingo.Function(flag), False)
+            answers += found[0] if found else []
+            clock.lap(f"probe: solve, brave ({flag[len('alc_lint_'):]})")
     except RuntimeError:
         raise ProbeError(messages.errors) from None
     result = Probe(context, True)
     for symbol in reference:
         fluent, value = symbol.arguments
         result.reference.setdefault(fluent.name, (str(fluent), value.number == 1))
-    for symbol in found[0]:
+    for symbol in answers:
         name, args = symbol.name, symbol.arguments
         if name == "alc_lint_can":
             result.executable.add(args[0].name)
