@@ -209,9 +209,12 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
         lines.append(f"alc_lint_conflict({index}) :- {', '.join(body)}.")
     lines.append("#external alc_lint_questions.")
     lines.append("#show.")
-    # The reference state (the first solve only): every basic fluent's value.
-    lines.append("#show alc_lint_value(F, 1) : holds(F, 0), fluent(basic, F), alc_lint_reference.")
-    lines.append("#show alc_lint_value(F, 0) : -holds(F, 0), fluent(basic, F), alc_lint_reference.")
+    # The reference state (the first solve only): every basic fluent's value, in
+    # the form of the facts that the next part reads (``_differs``).
+    for predicate in _basic(model):
+        now, ref = _reference_atoms(predicate)
+        lines.append(f"#show {ref(1)} : {now}, alc_lint_reference.")
+        lines.append(f"#show {ref(0)} : -{now}, alc_lint_reference.")
     for name, arity in SHOWN:
         # The questions (the second solve only). Brave consequences come at least
         # one new atom per model: ask for as many as possible in each.
@@ -221,39 +224,42 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _differs(reference: list[clingo.Symbol]) -> str:
-    """The reference state as facts, each with its fluent's name, and the rules
-    that hold of a basic fluent's name in the states where some instance of it
-    has the other value. Two rules in all: a rule per fluent would scan every
-    reference fact.
+def _basic(model: Model) -> list:
+    return [p for p in model.signature.fluents() if p.kind == BASIC]
+
+
+def _reference_atoms(predicate):
+    """A basic fluent's atom at step 0, and its reference fact for a value (1 or
+    0): a predicate per fluent, `alc_lint_ref_f(X.., V)`, so that each rule on
+    the reference scans its own fluent's facts only."""
+    variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
+    ref = lambda value: indexed_atom(REFERENCE, predicate.name, variables, str(value))  # noqa: E731
+    return indexed_atom(HOLDS, predicate.name, variables, "0"), ref
+
+
+def _differs(reference: list[clingo.Symbol], model: Model) -> str:
+    """The reference state as facts (the symbols the first solve shows), and
+    the rules that hold of a basic fluent's name in the states where some
+    instance of it has the other value.
 
     The brave enumeration that answers them stops when no state adds a name, and
     it takes as many models as the solver needs to find them all: left to itself
     it stays near the reference state (202 models at 10,000 laws). A heuristic
     that makes every fluent false in the reference true where it can finds them
-    in one. Its conditions are facts of a predicate per fluent, since a condition
-    on `alc_lint_ref` would scan every reference fact once per fluent."""
+    in one."""
     lines = ["#external alc_lint_varies."]
-    lines += [f"alc_lint_ref({s.arguments[0].name}, {s.arguments[0]}, {s.arguments[1]})." for s in reference]
-    lines.append("alc_lint_differs(N) :- alc_lint_ref(N, F, 1), -holds(F, 0).")
-    lines.append("alc_lint_differs(N) :- alc_lint_ref(N, F, 0), holds(F, 0).")
+    lines += [f"{symbol}." for symbol in reference]
+    for predicate in _basic(model):
+        now, ref = _reference_atoms(predicate)
+        name = predicate.name
+        lines.append(f"alc_lint_differs({name}) :- {ref(1)}, -{now}.")
+        lines.append(f"alc_lint_differs({name}) :- {ref(0)}, {now}.")
+        lines.append(f"#heuristic {now} : {ref(0)}, alc_lint_varies. [2, true]")
     lines.append("#show alc_lint_differs(N) : alc_lint_differs(N), alc_lint_varies.")
-    off: dict[str, int] = {}
-    for symbol in reference:
-        fluent, value = symbol.arguments
-        if value.number == 0:
-            args = ", ".join(str(a) for a in fluent.arguments)
-            lines.append(f"{OFF}{fluent.name}({args})." if args else f"{OFF}{fluent.name}.")
-            off[fluent.name] = len(fluent.arguments)
-    for name, arity in sorted(off.items()):
-        variables = [f"X{i}" for i in range(1, arity + 1)]
-        condition = f"{OFF}{name}({', '.join(variables)})" if variables else f"{OFF}{name}"
-        lines.append(f"#heuristic {indexed_atom(HOLDS, name, variables, '0')} : {condition}, alc_lint_varies."
-                     " [2, true]")
     return "\n".join(lines) + "\n"
 
 
-OFF = "alc_lint_off_"   # an instance of the fluent named after it is false in the reference state
+REFERENCE = "alc_lint_ref_"
 SHOWN = (("alc_lint_can", 1), ("alc_lint_changes", 1),
          ("alc_lint_body", 1), ("alc_lint_applies", 1), ("alc_lint_exception", 2),
          ("alc_lint_conflict", 1))
@@ -313,8 +319,8 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
         clock.lap("probe: solve, reference")
         if not found:
             return Probe(context, False, culprits=_culprits(model))
-        reference = [s for s in found[0] if s.name == "alc_lint_value"]
-        control.add("alc_lint_ref", [], _differs(reference))
+        reference = [s for s in found[0] if s.name.startswith(REFERENCE)]
+        control.add("alc_lint_ref", [], _differs(reference, model))
         control.ground([("alc_lint_ref", [])])
         clock.lap("probe: ground the reference")
         control.assign_external(reference_flag, False)
@@ -332,8 +338,11 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
         raise ProbeError(messages.errors) from None
     result = Probe(context, True)
     for symbol in reference:
-        fluent, value = symbol.arguments
-        result.reference.setdefault(fluent.name, (str(fluent), value.number == 1))
+        name = symbol.name[len(REFERENCE):]
+        if name not in result.reference:
+            *args, value = symbol.arguments
+            instance = f"{name}({','.join(str(a) for a in args)})" if args else name
+            result.reference[name] = (instance, value.number == 1)
     for symbol in answers:
         name, args = symbol.name, symbol.arguments
         if name == "alc_lint_can":
