@@ -244,7 +244,7 @@ def _differs(reference: list[clingo.Symbol], model: Model) -> str:
 
     The brave enumeration that answers them stops when no state adds a name, and
     it takes as many models as the solver needs to find them all: left to itself
-    it stays near the reference state (202 models at 10,000 laws). A heuristic
+    it stays near the reference state (201 models at 10,000 laws). A heuristic
     that makes every fluent false in the reference true where it can finds them
     in one."""
     lines = ["#external alc_lint_varies."]
@@ -298,7 +298,7 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
     the brave consequences of the questions; and, apart, those of whether each
     basic fluent differs from the reference in some state (asked together, the
     heuristics of the two pulled against each other: 348 models at 10,000 laws,
-    against one each apart). Questions are asked per name (not per ground
+    against five and one apart). Questions are asked per name (not per ground
     instance), so that few models answer them all. Externals choose what each
     solve shows. ``timing``, if given, receives the seconds of the stages."""
     model = context.model
