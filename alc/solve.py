@@ -38,8 +38,9 @@ class Mode:
     semantics:  CR rules minimised by count (cardinality) or by inclusion (subset).
     diagnosis:  None, or exogenous actions before the current step, minimal or all.
     restoring:  the program has CR rules or defaults, so it is optimised.
-    interface:  holds/2 and -holds/2 are derived (the part interface(t)), for
-                readers of the fluents; planning reads only occurs/2.
+    interface:  holds/2, -holds/2, occurs/2 and -occurs/2 are derived (the part
+                interface(t)), for readers of answer sets; planning reads each
+                action's predicate.
     records:    history(t) is grounded up to this step (None: at every step);
                 a planner sets it to the current step, after which there are no
                 records.
@@ -117,7 +118,7 @@ class SolveError(Exception):
 
 
 class Session:
-    """One clingo control over the compiled programs, grown one step at a time.
+    """One clingo control over the compiled programs, grown step by step.
 
     Parts that must be ground but need not be yet (base, a constraint added by
     ``settle``) wait for the next ground call, or the next solve: each ground call
