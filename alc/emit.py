@@ -99,22 +99,22 @@ def source_map(text: str, model: Model) -> list[dict]:
             for entry in getattr(model.signature, name).values():
                 spans.setdefault((file_name(entry.span.path), entry.span.line, entry.span.column), entry.span)
     entries: list[dict] = []
-    current = None
+    current = None   # the JSON of the span of the rules under the last origin comment
     for number, line in enumerate(text.splitlines(), start=1):
         match = _ORIGIN.match(line)
         if match:
-            key = (match["path"], int(match["line"]), int(match["column"]))
-            current = spans.get(key)
+            span = spans.get((match["path"], int(match["line"]), int(match["column"])))
+            current = _span_json(span) if span is not None else None
             continue
         if not line.strip() or line.startswith("%") or line.startswith("#"):
             current = None
             continue
         if current is None:
             continue
-        if entries and entries[-1]["lines"][1] == number - 1 and entries[-1]["span"] == _span_json(current):
+        if entries and entries[-1]["lines"][1] == number - 1 and entries[-1]["span"] == current:
             entries[-1]["lines"][1] = number
         else:
-            entries.append({"lines": [number, number], "span": _span_json(current)})
+            entries.append({"lines": [number, number], "span": current})
     return entries
 
 
