@@ -304,7 +304,8 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
          all_plans: bool = False, sequential: bool = True, mode: Mode | None = None,
          ahead: bool = True) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
-    maps each agent action's name to its number of arguments. Returns status
+    maps each agent action's name to its number of arguments; ``start`` is the
+    history's current step (ValueError if the history runs further). Returns status
     "inconsistent" when the history up to ``start`` has no answer set in ``mode``.
 
     Each ground call costs gringo something for every rule of its parts, whatever
@@ -330,6 +331,11 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
                       extra=shown + (projection if all_plans else ""), project=all_plans, only_mode=True)
     result = PlanResult("no-plan", start, max_steps)
     session.grow(start)
+    now = max((a.symbol.arguments[0].number for a in session.control.symbolic_atoms.by_signature("alc_now", 1)),
+              default=start)
+    if now > start:
+        # The history would be settled, and its records ground, only up to start.
+        raise ValueError(f"a plan from step {start} is asked for, but the history runs to step {now}")
     if not session.settle():
         result.status = "inconsistent"
         result.timing = session.timing

@@ -356,3 +356,12 @@ def test_no_rule_names_a_fluent_or_action_inside_the_interface(tmp_path):
         indexed, reference, _ = both_vocabularies(domain, scenario)
         assert literals_naming_a_fluent("\n".join(indexed)) == [], pair_id((domain, scenario))
     assert literals_naming_a_fluent("\n".join(reference))  # the check finds them where they are
+
+
+def test_planning_from_an_earlier_step_than_the_history_reaches_is_refused():
+    # plan() settles the history, and grounds its records, up to the step it plans
+    # from; dish_not_at_table's history runs to step 1.
+    programs, now, agents, mode = planning(RESTAURANT, "dish_not_at_table")
+    assert now == 1 and plan(programs, now, agents, 10, mode=mode).status == "found"
+    with pytest.raises(ValueError, match="the history runs to step 1"):
+        plan(programs, 0, agents, 10, mode=mode)
