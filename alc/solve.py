@@ -1,9 +1,9 @@
 """Solving compiled programs with clingo's Python API.
 
-The program is grounded one step at a time (``base``, then ``step(t)`` with the
-parts a ``Mode`` asks for, t = 0, 1, ...), and solved under the external
-``query(t)`` from the current step on; the first satisfiable horizon gives the
-shortest plans. Models are copied out inside ``on_model``: a ``clingo.Model`` is
+The program is grounded step by step (``base``, then ``step(t)`` with the parts
+a ``Mode`` asks for, t = 0, 1, ..., several steps to a ground call), and solved
+under the external ``query(t)`` for each horizon from the current step on; the
+first satisfiable horizon gives the shortest plans. Models are copied out inside ``on_model``: a ``clingo.Model`` is
 never kept.
 """
 

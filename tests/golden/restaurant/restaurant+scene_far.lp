@@ -1,7 +1,8 @@
 % Compiled by alc 0.1.0 from restaurant.al (sha256 d2f3f030f08db01e931511b2cc1293e7cce77c43de9243682a36d71eba73ba13).
 % The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
-% ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
-% initial state); assign query(t) true to ask for the goal at horizon t.
+% ground base, then step(t), history(t) and check(t) for t = 0, 1, 2, ..., with
+% initial(0) beside step(0) (the initial state), and interface(t) to read holds/2
+% and occurs/2; assign query(t) true to ask for the goal at horizon t.
 % Consistency-restoring rules are minimised by cardinality(t), or kept
 % subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
 % diagnose(t) explains the history by a minimal set of exogenous actions,

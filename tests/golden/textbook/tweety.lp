@@ -1,7 +1,8 @@
 % Compiled by alc 0.1.0 from tweety.al (sha256 3c886afc9564b8abe08289b4fd49b7b427628a0912861bc9d33036562df2af5a).
 % The Gelfond-Kahl translation of the AL system description, in multi-shot parts:
-% ground base, then step(t) and check(t) for t = 0, 1, 2, ... (step(0) is the
-% initial state); assign query(t) true to ask for the goal at horizon t.
+% ground base, then step(t), history(t) and check(t) for t = 0, 1, 2, ..., with
+% initial(0) beside step(0) (the initial state), and interface(t) to read holds/2
+% and occurs/2; assign query(t) true to ask for the goal at horizon t.
 % Consistency-restoring rules are minimised by cardinality(t), or kept
 % subset-minimal by subset(t) with --heuristic=Domain --enum-mode=domRec;
 % diagnose(t) explains the history by a minimal set of exogenous actions,
