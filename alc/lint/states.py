@@ -3,11 +3,12 @@
 One probe per context, a context being the domain with its own objects, or with
 the objects and static facts of one scenario beside it (scenarios that add
 nothing are the same context). The probe is the compiled domain program, less
-the transitions, which step(0) never uses, with ``base`` and ``step(0)`` grounded
-(the initial state, where awareness leaves every basic fluent free, so its
-answer sets are every state the laws allow), and a few rules that name what is
-asked; clingo enumerates its brave consequences (what holds in some answer set),
-so one solve answers every question:
+the transitions, which step(0) never uses, with ``base``, ``step(0)`` and
+``initial(0)`` grounded (the initial state, where awareness leaves every basic
+fluent free, so its answer sets are every state the laws allow), and a few rules
+that name what is asked; after a first solve for a reference state, clingo
+enumerates brave consequences (what holds in some answer set), of the questions
+and, apart, of whether each fluent differs from the reference (``probe``):
 
 - no answer set at all: no state satisfies the state constraints (W302); the
   fewest laws to drop are found with each law made droppable, as alc/relax.py
