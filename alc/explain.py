@@ -19,6 +19,7 @@ import clingo
 from alc import ast
 from alc.lower import instance_variables, term_text
 from alc.pipeline import Compiled
+from alc.signature import EXOGENOUS
 from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, Mode, PlanResult, Session,
                        Timing, plan)
 
@@ -68,37 +69,41 @@ def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
                   sequential: bool = True, semantics: str = CARDINALITY) -> PlanResult:
     """Shortest plans from the scenario's current step, as `alc plan` finds them:
     with the history as recorded, or, if it is inconsistent, explained by a minimal
-    set of exogenous actions. Status "inconsistent" if even that fails."""
+    set of exogenous actions (in the same session). Status "inconsistent" if even
+    that fails, or if the domain has no exogenous action to explain it with."""
     agents = compiled.model.signature.agent_actions()
     start = compiled.lowered_scenario.current_step
     mode = Mode(sequential, semantics, None, compiled.model.restoring)
-    result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
-    if result.status == "inconsistent":
-        mode = Mode(sequential, semantics, MINIMAL, mode.restoring)
-        result = plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode)
-    return result
+    return plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode,
+                fallback=MINIMAL if _has_exogenous(compiled) else None)
+
+
+def _has_exogenous(compiled: Compiled) -> bool:
+    return any(p.kind == EXOGENOUS for p in compiled.model.signature.actions())
 
 
 def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
                     extra: str = "", fallback: str = MINIMAL,
                     timing: Timing | None = None) -> tuple[Session, list] | None:
     """The history's answer sets, as recorded if it is consistent, else explained
-    by exogenous actions (``fallback``: a minimal set, or every set): the session
-    grown to ``horizon`` (the current step by default) in the first mode that has
-    any, and its (projected, with ``extra``) models. None if neither has one. The
-    time of both attempts is added to ``timing``."""
+    by exogenous actions (``fallback``: a minimal set, or every set; in the same
+    session, ``Session.explaining`` then true): the session grown to ``horizon``
+    (the current step by default) and its (projected, with ``extra``) models.
+    None if neither has one. The time is added to ``timing``."""
     now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
-    for diagnosis in (None, fallback):
-        mode = Mode(True, semantics, diagnosis, compiled.model.restoring)
-        session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra))
-        session.grow(max(now, horizon or 0))
+    explainable = _has_exogenous(compiled)
+    mode = Mode(True, semantics, fallback if explainable else None, compiled.model.restoring)
+    session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra))
+    session.as_recorded = explainable
+    session.grow(max(now, horizon or 0))
+    models = session.models()
+    if not models and explainable:
+        session.as_recorded = False
         models = session.models()
-        if timing is not None:
-            timing.ground_seconds += session.timing.ground_seconds
-            timing.solve_seconds += session.timing.solve_seconds
-        if models:
-            return session, models
-    return None
+    if timing is not None:
+        timing.ground_seconds += session.timing.ground_seconds
+        timing.solve_seconds += session.timing.solve_seconds
+    return (session, models) if models else None
 
 
 def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY) -> ExplainResult:
@@ -114,7 +119,7 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
     explanations = {_explanation(compiled, atoms): None for atoms in models}
     result.explanations = sorted(explanations, key=lambda e: (len(e.exogenous) + len(e.assumptions),
                                                               e.exogenous, e.assumptions, e.defaults))
-    if session.mode.diagnosis is not None or any(not e.empty for e in result.explanations):
+    if session.explaining or any(not e.empty for e in result.explanations):
         result.status = "explained"
     return result
 
@@ -203,7 +208,6 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
     if found is None:
         return None
     session, models = found
-    mode = session.mode
     wanted = clingo.parse_term(positive)
     holds = [any(_same(a, wanted, False) for a in m) for m in models]
     against = ([not h for h in holds] if at is not None
@@ -213,7 +217,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         answer = {"true": "false", "false": "true"}.get(answer, answer)
         holds, against = against, holds
     return QueryResult(("-" if literal.negated else "") + atom, at, answer, sum(holds), sum(against),
-                       len(models), mode.diagnosis is not None)
+                       len(models), session.explaining)
 
 
 def _same(atom: clingo.Symbol, wanted: clingo.Symbol, negated: bool) -> bool:

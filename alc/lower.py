@@ -263,7 +263,8 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
     out.explained.append(block(f"expl({term}, {BEFORE}) :- {before}, not hpd({term}, {BEFORE}), {NOW} > 0."))
     applied = f"alc_appl(alc_exogenous({term}, {BEFORE}))"
     out.exogenous.append(block(
-        f"{{ {applied} }} :- {', '.join(guards + ['alc_now(N)', f'{BEFORE} < N', f'{NOW} > 0'])}.",
+        f"{{ {applied} }} :- "
+        f"{', '.join(guards + ['alc_now(N)', f'{BEFORE} < N', f'{NOW} > 0', 'not alc_as_recorded'])}.",
         f"{before} :- {applied}."))
 
 

@@ -136,6 +136,12 @@ class Session:
                                       message_limit=MESSAGE_LIMIT)
         self._models = "0" if every_model else "1"
         self.horizon = -1
+        # With a diagnosis in the mode: whether it is held back (the external
+        # alc_as_recorded), so that the history is first solved as recorded. Once
+        # the diagnosis is let in, the external is released (false for good), which
+        # lets clingo simplify it away.
+        self.as_recorded = False
+        self._released = False
         self.timing = Timing()
         if only_mode:
             wanted = {"base"} | {name for t in (0, 1) for name, _ in mode.parts(t)}
@@ -176,11 +182,20 @@ class Session:
         optimising = self.mode.optimises and self.control.configuration.solve.opt_mode != "ignore"
 
         def on_model(model: clingo.Model) -> None:
-            if not optimising or model.optimality_proven:
+            # With nothing to minimise in the ground program (no CR rule, no step
+            # before the current one to assume an action at), clingo proves no
+            # optimality: the model has no cost, and is optimal.
+            if not optimising or model.optimality_proven or not model.cost:
                 found.append(keep(model))
 
         if self._pending:
             self._ground([])
+        if self.mode.diagnosis is not None and not self._released:
+            if self.as_recorded:
+                self.control.assign_external(_AS_RECORDED, True)
+            else:
+                self.control.release_external(_AS_RECORDED)
+                self._released = True
         if query is not None:
             self.control.assign_external(_query(query), True)
         started = time.perf_counter()
@@ -191,6 +206,11 @@ class Session:
             if query is not None:
                 self.control.release_external(_query(query))
         return found
+
+    @property
+    def explaining(self) -> bool:
+        """Whether exogenous actions may be assumed to explain the history."""
+        return self.mode.diagnosis is not None and not self.as_recorded
 
     def models(self, query: int | None = None, shown: bool = False) -> list[list[clingo.Symbol]]:
         """The atoms of every model found (only proven-optimal ones when optimising),
@@ -221,6 +241,7 @@ class Session:
         probe = Session(self.programs, self.mode, every_model=True, project=True,
                         extra=PROJECT_APPLICATIONS
                         + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n")
+        probe.as_recorded = self.as_recorded
         probe.grow(self.horizon)
         sets = {frozenset(str(a) for a in atoms if a.name == "alc_appl") for atoms in probe.models()}
         self.timing.ground_seconds += probe.timing.ground_seconds
@@ -263,6 +284,9 @@ def _sections(text: str, wanted: set[str]) -> str:
 _PROGRAM = re.compile(r"(?m)^(?=#program\b)")
 
 
+_AS_RECORDED = clingo.Function("alc_as_recorded")
+
+
 def _query(step: int) -> clingo.Symbol:
     return clingo.Function("query", [clingo.Number(step)])
 
@@ -302,11 +326,14 @@ def _step_json(step: Step) -> dict:
 
 def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_steps: int,
          all_plans: bool = False, sequential: bool = True, mode: Mode | None = None,
-         ahead: bool = True) -> PlanResult:
+         ahead: bool = True, fallback: str | None = None) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
     maps each agent action's name to its number of arguments; ``start`` is the
     history's current step (ValueError if the history runs further). Returns status
-    "inconsistent" when the history up to ``start`` has no answer set in ``mode``.
+    "inconsistent" when the history up to ``start`` has no answer set in ``mode``,
+    or, with a ``fallback`` diagnosis (MINIMAL), not even when it is explained by
+    it: the history is first solved as recorded, and explained in the same
+    session only if it must be.
 
     Each ground call costs gringo something for every rule of its parts, whatever
     the number of steps, so with ``ahead`` the horizon is grounded ahead of the
@@ -319,6 +346,10 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     is derived in interface(t), which planning does not ground. (A textbook
     program, whose actions are occurs/2 itself, is read the same way.)"""
     mode = replace(mode or Mode(sequential=sequential), interface=False, records=start)
+    if fallback is not None and mode.diagnosis is None:
+        mode = replace(mode, diagnosis=fallback)
+    else:
+        fallback = None
     projection = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
     for name, arity in sorted(agent_actions.items()):
         atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
@@ -330,13 +361,18 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     session = Session(programs, mode, every_model=all_plans,
                       extra=shown + (projection if all_plans else ""), project=all_plans, only_mode=True)
     result = PlanResult("no-plan", start, max_steps)
+    session.as_recorded = fallback is not None
     session.grow(start)
     now = max((a.symbol.arguments[0].number for a in session.control.symbolic_atoms.by_signature("alc_now", 1)),
               default=start)
     if now > start:
         # The history would be settled, and its records ground, only up to start.
         raise ValueError(f"a plan from step {start} is asked for, but the history runs to step {now}")
-    if not session.settle():
+    settled = session.settle()
+    if not settled and session.as_recorded:
+        session.as_recorded = False
+        settled = session.settle()
+    if not settled:
         result.status = "inconsistent"
         result.timing = session.timing
         return result

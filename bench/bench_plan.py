@@ -9,11 +9,12 @@ and generated blocks instances (bench/gen.py; --generated BLOCKS SEED). For each
 in one process, after one untimed warm-up round, repeated --repeat times:
 
 - alc plan(): ``alc.pipeline.compile_files(domain, scenario)`` (timed apart, as
-  "compile"), then ``alc.solve.plan(...)`` as ``alc plan`` calls it (sequential,
-  the default CR semantics, optimising when the domain has CR rules or defaults);
-  its planning time is the time of that call: the clingo control, grounding,
-  the consistency check of the history, and solving one horizon at a time until
-  the first satisfiable one;
+  "compile"), then ``alc.explain.plan_scenario``, which ``alc plan`` calls
+  (``alc.solve.plan``: sequential, the default CR semantics, optimising when the
+  domain has CR rules or defaults, with a diagnosis to fall back on when it has
+  exogenous actions); its planning time is the time of that call: the clingo
+  control, grounding, the consistency check of the history, and solving one
+  horizon after another (grounded ahead) until the first satisfiable one;
 - hand-written: the encoding of the same domain below (HAND_ENCODINGS), with the
   instance's facts read from the same scenario file, solved by
   ``solve_incrementally``: one control, ``base`` grounded, then ``step(t)`` and
@@ -47,7 +48,7 @@ import clingo
 
 from alc.lower import OCCURS
 from alc.pipeline import compile_files
-from alc.solve import plan
+from alc.explain import plan_scenario
 
 from bench.common import provenance
 from bench.gen import blocks_scenario
@@ -330,21 +331,16 @@ def alc_parts(compiled) -> tuple[str, ...]:
 
 
 def run_alc(domain: Path, scenario: Path) -> tuple[float, Run]:
-    """Compile (timed apart), then plan with alc.solve.plan as `alc plan` does."""
+    """Compile (timed apart), then plan as `alc plan` does (alc.explain.plan_scenario:
+    alc.solve.plan, with a diagnosis to fall back on where the domain has
+    exogenous actions)."""
     gc.collect()
     started = time.perf_counter()
     compiled = compile_files(domain, scenario)
     compile_seconds = time.perf_counter() - started
-    agents = compiled.model.signature.agent_actions()
-    start = compiled.lowered_scenario.current_step
-    programs = compiled.programs()
-    mode = _mode(compiled)
     gc.collect()
     started, cpu = time.perf_counter(), time.process_time()
-    if mode is None:
-        result = plan(programs, start, agents, MAX_STEPS)
-    else:
-        result = plan(programs, start, agents, MAX_STEPS, mode=mode)
+    result = plan_scenario(compiled, MAX_STEPS)
     seconds, cpu = time.perf_counter() - started, time.process_time() - cpu
     if result.status != "found":
         raise SystemExit(f"{scenario}: alc plan() says {result.status}")

@@ -365,3 +365,20 @@ def test_planning_from_an_earlier_step_than_the_history_reaches_is_refused():
     assert now == 1 and plan(programs, now, agents, 10, mode=mode).status == "found"
     with pytest.raises(ValueError, match="the history runs to step 1"):
         plan(programs, 0, agents, 10, mode=mode)
+
+
+@pytest.mark.parametrize("scenario", ["locked_door", "return_dish"])
+def test_the_history_is_explained_in_the_session_that_tried_it_as_recorded(scenario):
+    # plan_scenario solves the history as recorded, and lets the diagnosis in (an
+    # external) only where that fails; the plans are those of a session that
+    # explains the history from the start, or of one that never does.
+    from alc.explain import plan_scenario
+
+    compiled = compile_files(RESTAURANT / "restaurant.al", RESTAURANT / f"{scenario}.al")
+    programs, start, agents, mode = planning(RESTAURANT, scenario)
+    found = plan_scenario(compiled, 8, all_plans=True)
+    expected = plan(programs, start, agents, 8, all_plans=True, mode=mode)
+    assert found.status == expected.status == "found"
+    assert (found.length, found.plans, len(found.assumed)) == \
+        (expected.length, expected.plans, len(expected.assumed))
+    assert bool(found.assumed) == (scenario == "locked_door")

@@ -415,13 +415,18 @@ alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
+% (none while the external alc_as_recorded is true: a solver may try the history
+% as recorded first, and explain it in the same session only if it must)
+#external alc_as_recorded.
 % restaurant.al:85:13: lock
-{ alc_appl(alc_exogenous(lock(X1), t-1)) } :- door(X1), alc_now(N), t-1 < N, t > 0.
+{ alc_appl(alc_exogenous(lock(X1), t-1)) } :- door(X1), alc_now(N), t-1 < N, t > 0, not alc_as_recorded.
 alc_occurs_lock(X1, t-1) :- alc_appl(alc_exogenous(lock(X1), t-1)).
 
 #program diagnose_all(t).
-% every explanation: any exogenous actions before the current step
-{ alc_occurs_lock(X1, t-1) : door(X1) } :- alc_now(N), t-1 < N, t > 0.
+% every explanation: any exogenous actions before the current step (none while
+% alc_as_recorded is true)
+#external alc_as_recorded.
+{ alc_occurs_lock(X1, t-1) : door(X1) } :- alc_now(N), t-1 < N, t > 0, not alc_as_recorded.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)

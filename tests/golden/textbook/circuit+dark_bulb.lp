@@ -151,17 +151,22 @@ alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
+% (none while the external alc_as_recorded is true: a solver may try the history
+% as recorded first, and explain it in the same session only if it must)
+#external alc_as_recorded.
 % circuit.al:22:13: break
-{ alc_appl(alc_exogenous(break(X1), t-1)) } :- bulb(X1), alc_now(N), t-1 < N, t > 0.
+{ alc_appl(alc_exogenous(break(X1), t-1)) } :- bulb(X1), alc_now(N), t-1 < N, t > 0, not alc_as_recorded.
 alc_occurs_break(X1, t-1) :- alc_appl(alc_exogenous(break(X1), t-1)).
 % circuit.al:23:13: power_failure
-{ alc_appl(alc_exogenous(power_failure, t-1)) } :- alc_now(N), t-1 < N, t > 0.
+{ alc_appl(alc_exogenous(power_failure, t-1)) } :- alc_now(N), t-1 < N, t > 0, not alc_as_recorded.
 alc_occurs_power_failure(t-1) :- alc_appl(alc_exogenous(power_failure, t-1)).
 
 #program diagnose_all(t).
-% every explanation: any exogenous actions before the current step
+% every explanation: any exogenous actions before the current step (none while
+% alc_as_recorded is true)
+#external alc_as_recorded.
 { alc_occurs_break(X1, t-1) : bulb(X1);
-  alc_occurs_power_failure(t-1) } :- alc_now(N), t-1 < N, t > 0.
+  alc_occurs_power_failure(t-1) } :- alc_now(N), t-1 < N, t > 0, not alc_as_recorded.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)

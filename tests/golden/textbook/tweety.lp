@@ -87,9 +87,14 @@ alc_observed(F, t) :- obs(F, V, t), t = 0.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
+% (none while the external alc_as_recorded is true: a solver may try the history
+% as recorded first, and explain it in the same session only if it must)
+#external alc_as_recorded.
 
 #program diagnose_all(t).
-% every explanation: any exogenous actions before the current step
+% every explanation: any exogenous actions before the current step (none while
+% alc_as_recorded is true)
+#external alc_as_recorded.
 
 #program cardinality(t).
 % CR rules: the fewest applications restore consistency (the paper's choice)
