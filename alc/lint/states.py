@@ -277,8 +277,10 @@ def _control(arguments: list[str], text: str, parts) -> tuple[clingo.Control, Cl
     return control, messages
 
 
+# Not interface(0): the questions and the reference read each fluent's predicate, and
+# holds/2 and -holds/2 of every fluent instance would be atoms for nothing.
 STEPS = [("base", []), ("step", [clingo.Number(0)]), ("initial", [clingo.Number(0)]),
-         ("history", [clingo.Number(0)]), ("interface", [clingo.Number(0)])]
+         ("history", [clingo.Number(0)])]
 
 
 class _Clock:
