@@ -83,17 +83,21 @@ def _has_exogenous(compiled: Compiled) -> bool:
 
 
 def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
-                    extra: str = "", fallback: str = MINIMAL,
-                    timing: Timing | None = None) -> tuple[Session, list] | None:
+                    extra: str = "", fallback: str = MINIMAL, timing: Timing | None = None,
+                    interface: bool = True) -> tuple[Session, list] | None:
     """The history's answer sets, as recorded if it is consistent, else explained
     by exogenous actions (``fallback``: a minimal set, or every set; in the same
     session, ``Session.explaining`` then true): the session grown to ``horizon``
     (the current step by default) and its (projected, with ``extra``) models.
-    None if neither has one. The time is added to ``timing``."""
+    None if neither has one. The time is added to ``timing``. ``interface``: whether
+    holds/2 and occurs/2 are derived (readers of the fluents need them; explain
+    reads ``expl`` and ``alc_appl`` only)."""
     now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
     explainable = _has_exogenous(compiled)
-    mode = Mode(True, semantics, fallback if explainable else None, compiled.model.restoring)
-    session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra))
+    mode = Mode(True, semantics, fallback if explainable else None, compiled.model.restoring,
+                interface=interface)
+    session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra),
+                      only_mode=True)
     session.as_recorded = explainable
     session.grow(max(now, horizon or 0))
     models = session.models()
@@ -110,7 +114,7 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
     now = compiled.lowered_scenario.current_step
     result = ExplainResult("consistent", EVERY if every else MINIMAL, now)
     found = history_session(compiled, semantics, extra=PROJECTION, fallback=result.mode,
-                            timing=result.timing)
+                            timing=result.timing, interface=False)
     if found is None:
         result.status = "unexplainable"
         result.conflicts = conflicts(compiled, semantics)

@@ -57,7 +57,7 @@ def check_outcome(model: Model, max_steps: int, diagnostics: Diagnostics) -> Non
                     f"a plan of at most {max_steps} steps exists")
             return
     else:
-        if history_session(compiled) is not None:
+        if history_session(compiled, interface=False) is not None:
             return
     culprits = smallest_relaxation(compiled, laws=True)
     first = (model.happenings + model.observations + model.initial)
