@@ -278,9 +278,9 @@ def _control(arguments: list[str], text: str, parts) -> tuple[clingo.Control, Cl
 
 
 # Not interface(0): the questions and the reference read each fluent's predicate, and
-# holds/2 and -holds/2 of every fluent instance would be atoms for nothing.
-STEPS = [("base", []), ("step", [clingo.Number(0)]), ("initial", [clingo.Number(0)]),
-         ("history", [clingo.Number(0)])]
+# holds/2 and -holds/2 of every fluent instance would be atoms for nothing. Not
+# history(0): a context holds no observations or happenings (CONTEXT_ITEMS).
+STEPS = [("base", []), ("step", [clingo.Number(0)]), ("initial", [clingo.Number(0)])]
 
 
 class _Clock:
