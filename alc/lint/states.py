@@ -115,9 +115,12 @@ def _initial_state(model: Model) -> Lowered:
     """The lowered domain without its transitions (causal laws, executability
     conditions, inertia and what stops it, happenings, occurs/2): each of their rules carries t > 0,
     so step(0) derives nothing from them, but gringo still pays for every rule it
-    is given, about a quarter of the probe's grounding at 10,000 laws."""
+    is given, about a quarter of the probe's grounding at 10,000 laws. Nor the
+    rules of the parts the probe does not ground (STEPS), which clingo would parse
+    for nothing: the interface, the history's checks, planning and diagnosis."""
     return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[],
-                   occurs_interface=[], frame=[])
+                   occurs_interface=[], frame=[], holds_interface=[], reality=[], explained=[],
+                   exogenous=[], agent_choices=[], exogenous_choices=[], minimize=[], heuristics=[])
 
 
 def _program(model: Model, lowered, extra: str) -> str:
