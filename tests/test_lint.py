@@ -439,5 +439,5 @@ def test_the_probe_asks_per_fluent_and_action_predicate(tmp_path):
         source = parse_text(path.read_text(encoding="utf-8"), str(path))
         model = check(source.document, None, Diagnostics())
         text = _program(model, _initial_state(model), _questions(model, conflicts(model)))
-        text += "#program alc_lint_ref.\n" + _differs([], model)
+        text += "#program alc_lint_ref.\n" + _differs(model)
         assert literals_naming_a_fluent(text, predicates={**INTERFACE, "alc_lint_ref": 1}) == [], path.name

@@ -241,10 +241,10 @@ def _reference_atoms(predicate):
     return indexed_atom(HOLDS, predicate.name, variables, "0"), ref
 
 
-def _differs(reference: list[clingo.Symbol], model: Model) -> str:
-    """The reference state as facts (the symbols the first solve shows), and
-    the rules that hold of a basic fluent's name in the states where some
-    instance of it has the other value.
+def _differs(model: Model) -> str:
+    """The rules that hold of a basic fluent's name in the states where some
+    instance of it has the other value than in the reference state, whose facts
+    (the symbols the first solve shows) ``probe`` adds through clingo's backend.
 
     The brave enumeration that answers them stops when no state adds a name, and
     it takes as many models as the solver needs to find them all: left to itself
@@ -252,7 +252,6 @@ def _differs(reference: list[clingo.Symbol], model: Model) -> str:
     that makes every fluent false in the reference true where it can finds them
     in one."""
     lines = ["#external alc_lint_varies."]
-    lines += [f"{symbol}." for symbol in reference]
     for predicate in _basic(model):
         now, ref = _reference_atoms(predicate)
         name = predicate.name
@@ -326,7 +325,10 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
         if not found:
             return Probe(context, False, culprits=_culprits(model))
         reference = [s for s in found[0] if s.name.startswith(REFERENCE)]
-        control.add("alc_lint_ref", [], _differs(reference, model))
+        with control.backend() as backend:   # facts, without a text to write and parse
+            for symbol in reference:
+                backend.add_rule([backend.add_atom(symbol)])
+        control.add("alc_lint_ref", [], _differs(model))
         control.ground([("alc_lint_ref", [])])
         clock.lap("probe: ground the reference")
         control.assign_external(reference_flag, False)
