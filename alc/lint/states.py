@@ -117,10 +117,14 @@ def _initial_state(model: Model) -> Lowered:
     so step(0) derives nothing from them, but gringo still pays for every rule it
     is given, about a quarter of the probe's grounding at 10,000 laws. Nor the
     rules of the parts the probe does not ground (STEPS), which clingo would parse
-    for nothing: the interface, the history's checks, planning and diagnosis."""
+    for nothing: the interface, the history's checks, planning and diagnosis. Nor
+    the declarations `fluent(K, F)` and `action(K, A)`, an atom for every ground
+    fluent and action, which no rule of the probe reads (each fluent and action
+    has a predicate of its own)."""
     return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[],
                    occurs_interface=[], frame=[], holds_interface=[], reality=[], explained=[],
-                   exogenous=[], agent_choices=[], exogenous_choices=[], minimize=[], heuristics=[])
+                   exogenous=[], agent_choices=[], exogenous_choices=[], minimize=[], heuristics=[],
+                   declarations=[])
 
 
 def _program(model: Model, lowered, extra: str) -> str:
