@@ -141,7 +141,7 @@ success(t) :- goal(t).
 #program interface(t).
 % holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
 % closed world for actions) from each action's, for the readers of an answer set
-% (query, explain, lint, the runtime); the planner does not ground this part.
+% (query, the runtime); the planner, explain and lint do not ground this part.
 % blocks.al:26:9: on
 holds(on(X1, X2), t) :- alc_holds_on(X1, X2, t).
 -holds(on(X1, X2), t) :- -alc_holds_on(X1, X2, t).

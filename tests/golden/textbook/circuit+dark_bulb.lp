@@ -184,7 +184,7 @@ success(t) :- goal(t).
 #program interface(t).
 % holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
 % closed world for actions) from each action's, for the readers of an answer set
-% (query, explain, lint, the runtime); the planner does not ground this part.
+% (query, the runtime); the planner, explain and lint do not ground this part.
 % circuit.al:14:9: closed
 holds(closed(X1), t) :- alc_holds_closed(X1, t).
 -holds(closed(X1), t) :- -alc_holds_closed(X1, t).
