@@ -46,9 +46,10 @@ from pathlib import Path
 
 import clingo
 
+from alc.explain import plan_scenario
 from alc.lower import OCCURS
 from alc.pipeline import compile_files
-from alc.explain import plan_scenario
+from alc.solve import Mode
 
 from bench.common import provenance
 from bench.gen import blocks_scenario
@@ -269,13 +270,16 @@ def _statistics(control: clingo.Control) -> dict:
             "choices": int(solvers["choices"]), "conflicts": int(solvers["conflicts"])}
 
 
-def solve_incrementally(programs: list[str], parts: tuple[str, ...], max_steps: int = MAX_STEPS,
-                        arguments: tuple[str, ...] = ("--models=1",), stats: bool = False,
-                        records: int | None = None) -> Run:
-    """Ground base, then the parts for t = 0, 1, ...; solve under query(t) until
-    the first satisfiable horizon. Returns the horizon as the plan length. The
-    compiled program's initial(t) is grounded with step(0), and its history(t) up
-    to step ``records`` (None: at every step), as plan() does."""
+def hand_parts(t: int) -> tuple[str, ...]:
+    """The parts of a hand-written encoding, at every step."""
+    return ("step", "check")
+
+
+def solve_incrementally(programs: list[str], parts, max_steps: int = MAX_STEPS,
+                        arguments: tuple[str, ...] = ("--models=1",), stats: bool = False) -> Run:
+    """Ground base, then ``parts(t)`` (their names) for t = 0, 1, ...; solve under
+    query(t) until the first satisfiable horizon. Returns the horizon as the plan
+    length."""
     started, cpu = time.perf_counter(), time.process_time()
     control = clingo.Control(list(arguments) + (["--stats"] if stats else []),
                              logger=lambda code, message: None)
@@ -289,9 +293,7 @@ def solve_incrementally(programs: list[str], parts: tuple[str, ...], max_steps: 
     for t in range(max_steps + 1):
         number = clingo.Number(t)
         mark = time.perf_counter()
-        # initial(t), the compiled program's initial state, is grounded with step(0) only
-        extra = ("initial",) * (t == 0) + ("history",) * (records is None or t <= records)
-        control.ground([(part, [number]) for part in parts + extra])
+        control.ground([(part, [number]) for part in parts(t)])
         run.ground += time.perf_counter() - mark
         query = clingo.Function("query", [number])
         control.assign_external(query, True)
@@ -312,22 +314,14 @@ def solve_incrementally(programs: list[str], parts: tuple[str, ...], max_steps: 
     return run
 
 
-def _mode(compiled):
-    """The solving mode `alc plan` uses (sequential, default CR semantics), where
-    alc.solve has modes; None for the older plan() without them."""
-    try:
-        from alc.solve import Mode
-    except ImportError:
-        return None
-    return Mode(sequential=True, restoring=compiled.model.restoring, interface=False)
-
-
-def alc_parts(compiled) -> tuple[str, ...]:
-    """The parts plan() grounds at each step, by name."""
-    mode = _mode(compiled)
-    if mode is None:
-        return ("step", "sequential", "check")
-    return tuple(name for name, _ in mode.parts(1) if name != "history")
+def alc_parts(compiled, records: bool = True):
+    """The parts plan() grounds at step t, by name, as a function of t: its mode's
+    (sequential, the default CR semantics, no interface), with the history's parts
+    up to the current step, or (``records`` False, for happenings added after it)
+    at every step."""
+    now = compiled.lowered_scenario.current_step if records else None
+    mode = Mode(sequential=True, restoring=compiled.model.restoring, interface=False, records=now)
+    return lambda t: tuple(name for name, _ in mode.parts(t))
 
 
 def run_alc(domain: Path, scenario: Path) -> tuple[float, Run]:
@@ -358,13 +352,13 @@ def run_alc_program(domain: Path, scenario: Path, stats: bool = False) -> Run:
     compiled = compile_files(domain, scenario)
     gc.collect()
     return solve_incrementally(compiled.programs(), alc_parts(compiled), arguments=PROGRAM_ARGUMENTS,
-                               stats=stats, records=compiled.lowered_scenario.current_step)
+                               stats=stats)
 
 
 def run_hand(family: str, scenario: Path, stats: bool = False) -> Run:
     programs = [HAND_ENCODINGS[family], scenario_facts(scenario)]
     gc.collect()
-    return solve_incrementally(programs, ("step", "check"), stats=stats)
+    return solve_incrementally(programs, hand_parts, stats=stats)
 
 
 # --- instances -----------------------------------------------------------------------------
@@ -411,7 +405,7 @@ def replay_hand_plan(instance: Instance, plan: list[str], length: int) -> None:
         happenings.append(f"hpd({action}, {step.number - 1}).")
     compiled = compile_files(instance.domain, instance.scenario)
     run = solve_incrementally(compiled.programs() + ["\n".join(happenings) + "\n"],
-                              alc_parts(compiled), arguments=PROGRAM_ARGUMENTS)
+                              alc_parts(compiled, records=False), arguments=PROGRAM_ARGUMENTS)
     if run.length != length:
         raise SystemExit(f"{instance.name}: the hand-written plan {plan} does not reach the goal"
                          f" in the alc program at step {length} (first horizon: {run.length})")
@@ -504,7 +498,7 @@ def report(row: dict) -> None:
 COUNT = "alc_bench_n"
 
 
-def atoms_by_predicate(programs: list[str], parts: tuple[str, ...], horizon: int) -> dict[str, int]:
+def atoms_by_predicate(programs: list[str], parts, horizon: int) -> dict[str, int]:
     """Ground atoms by predicate, holds/occurs split by their fluent or action."""
     control = _grounded(programs, parts, horizon)
     counts: dict[str, int] = {}
@@ -518,7 +512,7 @@ def atoms_by_predicate(programs: list[str], parts: tuple[str, ...], horizon: int
     return counts
 
 
-def rule_instances(programs: list[str], parts: tuple[str, ...], horizon: int) -> list[tuple[int, str]]:
+def rule_instances(programs: list[str], parts, horizon: int) -> list[tuple[int, str]]:
     """(ground instances, rule text) for every rule of the programs, most first."""
     from clingo import ast
 
@@ -559,13 +553,13 @@ def rule_instances(programs: list[str], parts: tuple[str, ...], horizon: int) ->
     return sorted(zip(counts, texts), key=lambda pair: -pair[0])
 
 
-def _grounded(programs: list[str], parts: tuple[str, ...], horizon: int) -> clingo.Control:
+def _grounded(programs: list[str], parts, horizon: int) -> clingo.Control:
     control = clingo.Control(logger=lambda code, message: None)
     for text in programs:
         control.add("base", [], text)
     control.ground([("base", [])])
     for t in range(horizon + 1):
-        control.ground([(part, [clingo.Number(t)]) for part in parts + ("initial", "history") * (t == 0)])
+        control.ground([(part, [clingo.Number(t)]) for part in parts(t)])
     return control
 
 
@@ -593,9 +587,8 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
     compiled = compile_files(instance.domain, instance.scenario)
     parts = alc_parts(compiled)
     hand_programs = [HAND_ENCODINGS[instance.family], scenario_facts(instance.scenario)]
-    alc_run = solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS, stats=True,
-                                  records=compiled.lowered_scenario.current_step)
-    hand_run = solve_incrementally(hand_programs, ("step", "check"), stats=True)
+    alc_run = solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS, stats=True)
+    hand_run = solve_incrementally(hand_programs, hand_parts, stats=True)
     horizon = alc_run.length
     print(f"\n== {instance.name}: the whole run up to the first satisfiable horizon {horizon}")
     keys = ("atoms", "rules", "bodies", "vars", "constraints", "choices", "conflicts")
@@ -606,7 +599,7 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
                                              for k in keys))
 
     for label, programs, program_parts in (("alc program", compiled.programs(), parts),
-                                           ("hand", hand_programs, ("step", "check"))):
+                                           ("hand", hand_programs, hand_parts)):
         atoms = atoms_by_predicate(programs, program_parts, horizon)
         top = sorted(atoms.items(), key=lambda item: -item[1])[:12]
         print(f"  ground atoms of the {label} ({sum(atoms.values())} in all), the most numerous:")
@@ -640,14 +633,13 @@ def analyze(instance: Instance, repeat: int, sums: dict | None = None) -> None:
               f"{stats['conflicts']:>10}{str(runs[0].length):>7}")
         sys.stdout.flush()
 
-    now = compiled.lowered_scenario.current_step
     row("as compiled", [solve_incrementally(compiled.programs(), parts, arguments=PROGRAM_ARGUMENTS,
-                                            stats=True, records=now)
+                                            stats=True)
                         for _ in range(repeat)])
-    row("hand-written", [solve_incrementally(hand_programs, ("step", "check"), stats=True)
+    row("hand-written", [solve_incrementally(hand_programs, hand_parts, stats=True)
                          for _ in range(repeat)])
     for name, encoding in HAND_VARIANTS.get(instance.family, {}).items():
-        row(name, [solve_incrementally([encoding, hand_programs[1]], ("step", "check"), stats=True)
+        row(name, [solve_incrementally([encoding, hand_programs[1]], hand_parts, stats=True)
                    for _ in range(repeat)])
     if instance.family in HAND_VARIANTS:
         print("      hand, AL negation: the hand-written encoding with AL's -holds atoms (the uniqueness"
