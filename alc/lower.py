@@ -453,12 +453,13 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     declared = {y1: (sig.predicates[unique.fluent].args[unique.position],)}
     bound = _value_scope(unique, ast.Variable(node.span, y1), declared, sig)
     held = words.holds(ast.Literal(body.span, body.atom, False), NOW)
-    narrowing = conditions(_key_narrowing(unique), NOW, words)
+    key_narrowing = _key_narrowing(unique)
+    narrowing = conditions(key_narrowing, NOW, words)
     false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     count = f"#count {{ {y1} : {', '.join([held] + bound)} }} > 1"
     if keyed:
         sorts = sig.predicates[unique.fluent].args
-        narrowed = {(c.atom.args[0].name, c.atom.name) for c in _key_narrowing(unique)
+        narrowed = {(c.atom.args[0].name, c.atom.name) for c in key_narrowing
                     if not c.negated and c.atom.name in sig.sorts and len(c.atom.args) == 1}
         guards = [f"{sorts[i]}({a.name})" for i, a in enumerate(head.args) if i != unique.position
                   and not any(k == a.name and sig.is_subsort(s, sorts[i]) for k, s in narrowed)]
@@ -563,23 +564,18 @@ def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabular
     """For a keyed uniqueness law: `alc_moved_N(K.., t)` when a value of the fluent
     within the law's sorts is caused at t for the keys K, by a causal law or a
     state constraint that concludes it."""
-    rules = []
     sig = model.signature
+
+    def moved(checked: Checked, body: list[str], actions=()) -> str:
+        law = checked.node
+        scope = _scope(unique, law.head.atom.args, words, dict(checked.sorts), sig)
+        return _rule(_moved(unique, number, law.head.atom.args), body + scope + [f"{NOW} > 0"],
+                     _safe_guards(checked, law.body, words.absent, sig, actions))
+
     causal, constraints = concluding.get(unique.fluent, ((), ()))
-    for checked in causal:
-        law = checked.node
-        body = [words.occurs(law.action, BEFORE)] + conditions(law.body, BEFORE, words, words.absent)
-        rules.append(_rule(_moved(unique, number, law.head.atom.args),
-                           body + _scope(unique, law.head.atom.args, words, dict(checked.sorts), sig)
-                           + [f"{NOW} > 0"],
-                           _safe_guards(checked, law.body, words.absent, sig, (law.action,))))
-    for checked in constraints:
-        law = checked.node
-        body = conditions(law.body, NOW, words, words.absent)
-        rules.append(_rule(_moved(unique, number, law.head.atom.args),
-                           body + _scope(unique, law.head.atom.args, words, dict(checked.sorts), sig)
-                           + [f"{NOW} > 0"],
-                           _safe_guards(checked, law.body, words.absent, sig)))
+    rules = [moved(c, [words.occurs(c.node.action, BEFORE)] + conditions(c.node.body, BEFORE, words, words.absent),
+                   (c.node.action,)) for c in causal]
+    rules += [moved(c, conditions(c.node.body, NOW, words, words.absent)) for c in constraints]
     return tuple(rules)
 
 
