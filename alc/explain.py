@@ -100,10 +100,7 @@ def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: i
                       only_mode=True)
     session.as_recorded = explainable
     session.grow(max(now, horizon or 0))
-    models = session.models()
-    if not models and explainable:
-        session.as_recorded = False
-        models = session.models()
+    models = session.as_recorded_first(session.models)
     if timing is not None:
         timing.ground_seconds += session.timing.ground_seconds
         timing.solve_seconds += session.timing.solve_seconds

@@ -207,6 +207,15 @@ class Session:
                 self.control.release_external(_query(query))
         return found
 
+    def as_recorded_first(self, attempt):
+        """``attempt()`` with the history as recorded; if that finds nothing and a
+        diagnosis is held back, again with the diagnosis let in."""
+        found = attempt()
+        if not found and self.as_recorded:
+            self.as_recorded = False
+            found = attempt()
+        return found
+
     @property
     def explaining(self) -> bool:
         """Whether exogenous actions may be assumed to explain the history."""
@@ -368,11 +377,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     if now > start:
         # The history would be settled, and its records ground, only up to start.
         raise ValueError(f"a plan from step {start} is asked for, but the history runs to step {now}")
-    settled = session.settle()
-    if not settled and session.as_recorded:
-        session.as_recorded = False
-        settled = session.settle()
-    if not settled:
+    if not session.as_recorded_first(session.settle):
         result.status = "inconsistent"
         result.timing = session.timing
         return result
