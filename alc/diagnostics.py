@@ -145,35 +145,41 @@ def suggest(name: str, candidates: Iterable[str]) -> str | None:
     return f"did you mean `{matches[0]}`?" if matches else None
 
 
-def render(diagnostic: Diagnostic, sources: dict[str, str]) -> str:
-    """`path:line:col: CODE name: message`, the source line with carets, then `help:`."""
+def render(diagnostic: Diagnostic, sources: dict[str, str], lines: dict[str, list[str]] | None = None) -> str:
+    """`path:line:col: CODE name: message`, the source line with carets, then `help:`.
+    ``lines`` keeps each source's lines between calls (``render_all``): splitting a
+    large file once per diagnostic made printing 600 of them take half a second."""
     span = diagnostic.span
     head = f"{diagnostic.code} {diagnostic.name}: {diagnostic.message}"
     if diagnostic.severity != ERROR:
         head = f"{diagnostic.severity} {head}"
     if span is None:
-        lines = [f"alc: {head}"]
+        out = [f"alc: {head}"]
     else:
-        lines = [f"{span.path}:{span.line}:{span.column}: {head}"]
+        out = [f"{span.path}:{span.line}:{span.column}: {head}"]
         text = sources.get(span.path)
         if text is not None:
-            source_lines = text.splitlines()
+            lines = {} if lines is None else lines
+            if span.path not in lines:
+                lines[span.path] = text.splitlines()
+            source_lines = lines[span.path]
             if 1 <= span.line <= len(source_lines):
                 source = source_lines[span.line - 1]
                 end = span.end_column if span.end_line == span.line else len(source) + 1
                 width = max(1, end - span.column)
                 gutter = str(span.line)
                 pad = " " * len(gutter)
-                lines.append(f"{pad} |")
-                lines.append(f"{gutter} | {source}")
-                lines.append(f"{pad} | {' ' * (span.column - 1)}{'^' * width}")
+                out.append(f"{pad} |")
+                out.append(f"{gutter} | {source}")
+                out.append(f"{pad} | {' ' * (span.column - 1)}{'^' * width}")
     if diagnostic.help:
-        lines.append(f"help: {diagnostic.help}")
-    return "\n".join(lines)
+        out.append(f"help: {diagnostic.help}")
+    return "\n".join(out)
 
 
 def render_all(diagnostics: Iterable[Diagnostic], sources: dict[str, str]) -> str:
-    return "\n\n".join(render(d, sources) for d in diagnostics)
+    lines: dict[str, list[str]] = {}
+    return "\n\n".join(render(d, sources, lines) for d in diagnostics)
 
 
 def to_json(diagnostic: Diagnostic) -> dict:
