@@ -67,13 +67,20 @@ def sha256(text: str) -> str:
 def render_domain(model: Model, lowered: Lowered, relevance=None) -> Program:
     """The domain's program; ``relevance`` (alc.relevance.RelevanceRules) adds the
     parts ``relevance(t)`` and ``state(t)``, which the planner never grounds."""
+    text = domain_text(model, lowered, relevance)
+    return Program(text, source_map(text, model))
+
+
+def domain_text(model: Model, lowered: Lowered, relevance=None) -> str:
+    """The domain's program without its source map, for a program that is solved
+    and not written (lint's probes): the map reads every statement of the files."""
     document = model.domain
     text = _ENV.get_template("domain.lp.j2").render(
         version=__version__, source=file_name(document.path), sha256=sha256(document.text),
         **_parts(lowered))
     if relevance is not None:
         text += _ENV.get_template("relevance.lp.j2").render(rules=relevance)
-    return Program(text, source_map(text, model))
+    return text
 
 
 def render_scenario(model: Model, lowered: Lowered) -> Program:

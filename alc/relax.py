@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from alc import ast
-from alc.emit import render_domain, render_scenario
+from alc.emit import domain_text, render_scenario
 from alc.lower import history_facts, lower_scenario, relax_domain
 from alc.pipeline import Compiled
 from alc.solve import CARDINALITY, MINIMAL, Mode, Session
@@ -31,7 +31,7 @@ def smallest_relaxation(compiled: Compiled, laws: bool = True, horizon: int | No
     consistent. None if nothing droppable helps."""
     model = compiled.model
     lowered, law_spans = relax_domain(compiled.lowered_domain) if laws else (compiled.lowered_domain, {})
-    domain = render_domain(model, lowered).text
+    domain = domain_text(model, lowered)
     scenario = render_scenario(model, lower_scenario(model, relaxed=True)).text
     now = compiled.lowered_scenario.current_step
     mode = Mode(True, semantics, MINIMAL, restoring, records=now)
