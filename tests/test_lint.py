@@ -438,6 +438,61 @@ def test_the_probe_asks_per_fluent_and_action_predicate(tmp_path):
     for path in sorted({domain for domain, _ in SHIPPED} | {generated}):
         source = parse_text(path.read_text(encoding="utf-8"), str(path))
         model = check(source.document, None, Diagnostics())
-        text = _program(model, _initial_state(model), _questions(model, conflicts(model)))
+        text = _program(model, _initial_state(model), _questions(model, list(enumerate(conflicts(model)))))
         text += "#program alc_lint_ref.\n" + _differs(model)
         assert literals_naming_a_fluent(text, predicates={**INTERFACE, "alc_lint_ref": 1}) == [], path.name
+
+
+# --- the probe in parts -------------------------------------------------------
+
+def _lint_with_parts(paths, monkeypatch, size, forked):
+    from alc.lint import states
+    monkeypatch.setattr(states, "PART_SIZE", size)
+    if not forked:
+        monkeypatch.setattr(states, "workers", lambda tasks: 1)
+    found = lint_paths(paths)
+    monkeypatch.undo()
+    # Which of equally few laws W302 names is clingo's choice: compare how many.
+    return sorted(("W302",) if d.code == "W302" else
+                  (d.code, d.message, str(d.span.path), d.span.line, d.span.column) if d.span else
+                  (d.code, d.message) for d in found)
+
+
+def test_the_probe_in_parts_finds_what_the_probe_of_the_whole_finds(tmp_path, monkeypatch):
+    # Every documented example and fix, the shipped domains, and a generated
+    # domain of many modules with a module whose constraints no state satisfies:
+    # each component its own part (probed in forked workers where there are
+    # several cores, and in this process), against the whole in one probe.
+    folders = []
+    for code, (_, example, fixed) in documented().items():
+        for kind, blocks in (("example", example), ("fixed", fixed)):
+            folder = tmp_path / f"{code}-{kind}"
+            write_blocks(folder, blocks)
+            folders.append(folder)
+    generated = tmp_path / "generated"
+    generated.mkdir()
+    write(generated, "generated.al", generated_domain(300))
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    write(broken, "broken.al", generated_domain(300).replace(
+        "\nlaws\n", "\nlaws\n  false if m1_ok(I).\n  false if -m1_ok(I).\n", 1))
+    for paths in [[f] for f in folders] + [[DOMAINS], [generated], [broken]]:
+        whole = _lint_with_parts(paths, monkeypatch, 10 ** 9, forked=False)
+        assert _lint_with_parts(paths, monkeypatch, 1, forked=True) == whole, paths
+        assert _lint_with_parts(paths, monkeypatch, 1, forked=False) == whole, paths
+
+
+def _lint_codes(path) -> list[str]:
+    return codes(lint_paths([path]))
+
+
+def test_the_probe_in_parts_runs_in_a_daemonic_process(tmp_path, monkeypatch):
+    # The language server lints in a worker of a process pool, which may not
+    # fork workers of its own: the parts are then probed one after the other.
+    import multiprocessing
+
+    from alc.lint import states
+    write(tmp_path, "generated.al", generated_domain(300))
+    monkeypatch.setattr(states, "PART_SIZE", 1)
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        assert pool.apply(_lint_codes, (tmp_path,)) == _lint_codes(tmp_path)

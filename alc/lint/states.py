@@ -30,18 +30,21 @@ scenarios (blocks) is judged by them, and not at all if it has none.
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+import sys
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 import clingo
 
 from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
-from alc.emit import render_domain
+from alc.emit import domain_text
 from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, indexed_atom, instance_term,
                        instance_variables, lower_domain, lower_scenario, relax_laws, term_text, vocabulary)
-from alc.signature import BASIC, EXOGENOUS
+from alc.signature import BASIC, EXOGENOUS, Signature
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
 from alc.lint.shape import Conflict, report_conflict
@@ -58,7 +61,7 @@ class Context:
 
 @dataclass
 class Probe:
-    context: Context
+    context: Context | None
     consistent: bool
     executable: set[str] = field(default_factory=set)
     changes: set[str] = field(default_factory=set)
@@ -75,6 +78,9 @@ class ProbeError(Exception):
     def __init__(self, messages: list[str]):
         super().__init__("; ".join(messages) or "clingo failed")
         self.messages = messages
+
+    def __reduce__(self):
+        return ProbeError, (self.messages,)
 
 
 def contexts(domain: ast.Document, model: Model, scenarios) -> list[Context]:
@@ -120,15 +126,16 @@ def _initial_state(model: Model) -> Lowered:
     for nothing: the interface, the history's checks, planning and diagnosis. Nor
     the declarations `fluent(K, F)` and `action(K, A)`, an atom for every ground
     fluent and action, which no rule of the probe reads (each fluent and action
-    has a predicate of its own)."""
-    return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[],
+    has a predicate of its own). Nor the rules that read observations, of which a
+    context has none."""
+    return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[], observed=[],
                    occurs_interface=[], frame=[], holds_interface=[], reality=[], explained=[],
                    exogenous=[], agent_choices=[], exogenous_choices=[], minimize=[], heuristics=[],
                    declarations=[])
 
 
 def _program(model: Model, lowered, extra: str) -> str:
-    parts = [render_domain(model, lowered).text]
+    parts = [domain_text(model, lowered)]
     if model.has_scenario:
         scenario = lower_scenario(model)
         parts.append("#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static))
@@ -169,7 +176,7 @@ def _guards(sorts, names=None) -> list[str]:
     return [f"{sort}({name})" for name, ss in sorts for sort in ss if names is None or name in names]
 
 
-def _questions(model: Model, conflicts: list[Conflict]) -> str:
+def _questions(model: Model, conflicts: list[tuple[int, Conflict]]) -> str:
     """The rules that name what is asked, on the state at step 0. An action is
     executable where no executability condition of it alone blocks it; an
     exogenous action changes something where one of its causal laws fires while
@@ -195,7 +202,7 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
         flipped = ast.Literal(node.head.span, node.head.atom, not node.head.negated)
         body = _declared_action(model, node.action) + [_condition(flipped, words)]
         body += [_condition(c, words) for c in node.body] + _guards(checked.sorts)
-        lines.append(f"alc_lint_changes({node.action.name}) :- {', '.join(body)}, "
+        lines.append(f"alc_lint_changes({node.action.name}) :- {', '.join(dict.fromkeys(body))}, "
                      f"not {_blocked_action(node.action)}.")
     for checked in model.defaults:
         node = checked.node
@@ -211,10 +218,10 @@ def _questions(model: Model, conflicts: list[Conflict]) -> str:
             guards = _guards(checked.sorts, extra)
             lines.append(f"alc_lint_exception({name}, {k}) :- "
                          + ", ".join([f"alc_body({instance})", f"not {complement}", *guards]) + ".")
-    for index, conflict in enumerate(conflicts):
+    for index, conflict in conflicts:
         body = _declared_action(model, conflict.action) + [_condition(c, words) for c in conflict.body]
         body += _guards(conflict.sorts) + [f"not {_blocked_action(conflict.action)}"]
-        lines.append(f"alc_lint_conflict({index}) :- {', '.join(body)}.")
+        lines.append(f"alc_lint_conflict({index}) :- {', '.join(dict.fromkeys(body))}.")
     lines.append("#external alc_lint_questions.")
     lines.append("#show.")
     # The reference state (the first solve only): every basic fluent's value, in
@@ -303,15 +310,95 @@ class _Clock:
 
 
 def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] | None = None) -> Probe:
-    """Three solves of the context's probe program: one state, for reference;
+    """The context's probe, one part of the domain at a time (``parts``): the
+    parts share no fluent, static, action or default, so a state of the whole is
+    a state of each, and what some state allows in one part some state of the
+    whole allows. Where there are several parts and several cores, the parts are
+    probed in worker processes (``_probe_all``). ``timing``, if given, receives
+    the seconds of the stages, each summed over the parts, and of the whole
+    probe ("probe: in all")."""
+    started = time.perf_counter()
+    cut = parts(context.model, conflicts)
+    laps = {"probe: parts": time.perf_counter() - started}
+    found = _probe_all(cut, laps)
+    laps["probe: in all"] = time.perf_counter() - started
+    if timing is not None:
+        for name, seconds in laps.items():
+            timing[name] = timing.get(name, 0.0) + seconds
+    if not all(p.consistent for p in found):
+        culprits = sorted({s for p in found for s in p.culprits}, key=lambda s: (s.path, s.line, s.column))
+        return Probe(context, False, culprits=culprits)
+    result = Probe(context, True)
+    for p in found:
+        result.executable |= p.executable
+        result.changes |= p.changes
+        result.reference.update(p.reference)
+        result.varies |= p.varies
+        result.bodies |= p.bodies
+        result.applies |= p.applies
+        result.exceptions |= p.exceptions
+        result.conflicts |= p.conflicts
+    return result
+
+
+# The parts that forked workers probe, by index: set in the parent before the
+# fork, so that the workers receive them with its memory and not through pickling.
+_PARTS: list = []
+
+
+def workers(tasks: int) -> int:
+    """How many processes probe ``tasks`` parts: one per core this process may
+    run on, at most one per part; one (no worker at all) where there is one part,
+    where processes cannot be forked safely (only Linux is assumed to), or in a
+    daemonic process, which may not have children (the language server lints in
+    one)."""
+    if tasks < 2 or not sys.platform.startswith("linux") or multiprocessing.current_process().daemon:
+        return 1
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(cores, tasks))
+
+
+def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
+    global _PARTS
+    count = workers(len(cut))
+    if count == 1:
+        results = [_probe_task(k, cut) for k in range(len(cut))]
+    else:
+        _PARTS = cut
+        try:
+            with multiprocessing.get_context("fork").Pool(count) as pool:
+                results = pool.map(_probe_task, range(len(cut)), chunksize=1)
+        finally:
+            _PARTS = []
+    found = []
+    for outcome, laps in results:
+        for name, seconds in laps.items():
+            timing[name] = timing.get(name, 0.0) + seconds
+        if isinstance(outcome, ProbeError):
+            raise outcome
+        found.append(outcome)
+    return found
+
+
+def _probe_task(index: int, cut=None) -> tuple[Probe | ProbeError, dict[str, float]]:
+    """One part's probe and its timing; clingo's refusal is returned, not raised,
+    to cross from a worker process whole."""
+    model, questions = (cut if cut is not None else _PARTS)[index]
+    laps: dict[str, float] = {}
+    try:
+        return _probe_part(model, questions, _Clock(laps)), laps
+    except ProbeError as error:
+        return error, laps
+
+
+def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], clock: _Clock) -> Probe:
+    """Three solves of one part's probe program: one state, for reference;
     the brave consequences of the questions; and, apart, those of whether each
     basic fluent differs from the reference in some state (asked together, the
     heuristics of the two pulled against each other: 348 models at 10,000 laws,
     against five and one apart). Questions are asked per name (not per ground
     instance), so that few models answer them all. Externals choose what each
-    solve shows. ``timing``, if given, receives the seconds of the stages."""
-    model = context.model
-    clock = _Clock(timing)
+    solve shows. The result's context is left for ``probe`` to set."""
     text = _program(model, _initial_state(model), _questions(model, conflicts))
     clock.lap("probe: lower and render")
     control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])])
@@ -327,7 +414,7 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
         control.solve(on_model=on_model)
         clock.lap("probe: solve, reference")
         if not found:
-            return Probe(context, False, culprits=_culprits(model))
+            return Probe(None, False, culprits=_culprits(model))
         reference = [s for s in found[0] if s.name.startswith(REFERENCE)]
         with control.backend() as backend:   # facts, without a text to write and parse
             for symbol in reference:
@@ -348,7 +435,7 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
             clock.lap(f"probe: solve, brave ({flag[len('alc_lint_'):]})")
     except RuntimeError:
         raise ProbeError(messages.errors) from None
-    result = Probe(context, True)
+    result = Probe(None, True)
     for symbol in reference:
         name = symbol.name[len(REFERENCE):]
         if name not in result.reference:
@@ -374,6 +461,111 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
     return result
 
 
+# --- the parts of a domain ----------------------------------------------------
+
+LAWS = ("statics", "causal_laws", "constraints", "impossibles", "denials", "cr_rules", "defaults",
+        "preferences", "initial", "observations", "happenings", "goals")
+RULE = "rule "        # a default's or CR rule's name, apart from the predicates' names
+PART_SIZE = 500       # laws and predicates per part, at least (but for the last)
+
+
+def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tuple[int, Conflict]]]]:
+    """The model cut into parts that share no static, fluent, action or default
+    name, each with its conflicts (by their index in ``conflicts``): the
+    components of the graph in which a law joins every name it mentions, packed
+    in order into parts of at least PART_SIZE laws and predicates. Every part has
+    every sort and object.
+
+    gringo's and clasp's cost per rule rises with the size of the program: at
+    10,000 generated laws the probe of the whole took 0.34 ms a law, of 500 laws
+    0.16 ms."""
+    sig = model.signature
+    root = {name: name for name in sig.predicates}
+
+    def find(name: str) -> str:
+        root.setdefault(name, name)
+        while root[name] != name:
+            root[name] = root[root[name]]
+            name = root[name]
+        return name
+
+    mentions = {}
+    for group in LAWS:
+        for checked in getattr(model, group):
+            names = _mentions(checked.node, set())
+            mentions[id(checked)] = names
+            first, *rest = sorted(names) or [""]
+            for name in rest:
+                root[find(name)] = find(first)
+    # Components in the order of their first predicate's declaration.
+    order: dict[str, int] = {}
+    for name in list(sig.predicates) + [""]:
+        order.setdefault(find(name), len(order))
+    size: dict[str, int] = {}
+    for name in list(sig.predicates) + [min(names, default="") for names in mentions.values()]:
+        size[find(name)] = size.get(find(name), 0) + 1
+    part_of, count, filled = {}, 0, 0
+    for component in sorted(size, key=lambda c: order.get(c, len(order))):
+        part_of[component] = count
+        filled += size[component]
+        if filled >= PART_SIZE:
+            count, filled = count + 1, 0
+    total = max(part_of.values(), default=0) + 1
+    if total == 1:
+        return [(model, list(enumerate(conflicts)))]
+    laws = [{group: [] for group in LAWS} for _ in range(total)]
+    for group in LAWS:
+        for checked in getattr(model, group):
+            laws[part_of[find(min(mentions[id(checked)], default=""))]][group].append(checked)
+    predicates: list[dict] = [{} for _ in range(total)]
+    for name, predicate in sig.predicates.items():
+        predicates[part_of[find(name)]][name] = predicate
+    mine: list[list] = [[] for _ in range(total)]
+    for index, conflict in enumerate(conflicts):
+        mine[part_of[find(conflict.action.name)]].append((index, conflict))
+    return [(replace(model, signature=_signature(sig, predicates[k], laws[k], mentions), **laws[k]), mine[k])
+            for k in range(total)]
+
+
+def _signature(sig: Signature, predicates: dict, laws: dict, mentions: dict[int, set[str]]) -> Signature:
+    """The signature of a part: its predicates, and the sorts (with their
+    objects) that their arguments and the laws' variables range over, with
+    every subsort of these. A part's program grounds no sort it does not use."""
+    used = {s for p in predicates.values() for s in p.args}
+    for group in laws.values():
+        for checked in group:
+            used.update(s for _, sorts in checked.sorts for s in sorts)
+            used.update(n for n in mentions[id(checked)] if n in sig.sorts)
+    kept = set().union(*(sig.descendants(s) for s in used)) & set(sig.sorts)
+    sorts = {n: replace(s, parents=tuple(p for p in s.parents if p in kept))
+             for n, s in sig.sorts.items() if n in kept}
+    constants = {n: c for n, c in sig.constants.items() if c.sort in kept}
+    return Signature(sorts, constants, predicates)
+
+
+def _mentions(node, into: set[str]) -> set[str]:
+    """The names of statics, fluents and actions a law mentions, and of the
+    defaults and CR rules it names (``RULE`` before each)."""
+    if isinstance(node, ast.Atom):
+        into.add(node.name)
+    elif isinstance(node, ast.Literal):
+        into.add(node.atom.name)
+    elif isinstance(node, tuple):
+        for item in node:
+            _mentions(item, into)
+    elif isinstance(node, ast.Preference):
+        into.update((RULE + node.preferred.name, RULE + node.over.name))
+    elif isinstance(node, (ast.CausalLaw, ast.StateConstraint, ast.Impossible, ast.Constraint,
+                           ast.CrRule, ast.Default, ast.InitialFact, ast.Observation, ast.Happening,
+                           ast.Goal)):
+        if isinstance(node, (ast.CrRule, ast.Default)):
+            into.add(RULE + node.name.name)
+        for f in fields(node):
+            if f.name not in ("span", "name"):
+                _mentions(getattr(node, f.name), into)
+    return into
+
+
 def _culprits(model: Model) -> list[ast.Span]:
     """The fewest laws (state constraints, `false if`, statics, defaults) whose
     removal lets some state satisfy the rest."""
@@ -384,7 +576,7 @@ def _culprits(model: Model) -> list[ast.Span]:
                                       spans)
         text = _relaxed_program(model, relaxed, relaxed_scenario)
     else:
-        text = render_domain(model, relaxed).text
+        text = domain_text(model, relaxed)
     control, messages = _control(["--opt-mode=opt", "--models=0"], text, STEPS)
     best: list[list[clingo.Symbol]] = []
     control.solve(on_model=lambda m: best.__setitem__(slice(None), [list(m.symbols(atoms=True))]))
@@ -395,7 +587,7 @@ def _culprits(model: Model) -> list[ast.Span]:
 
 
 def _relaxed_program(model: Model, lowered, scenario) -> str:
-    return "\n".join([render_domain(model, lowered).text,
+    return "\n".join([domain_text(model, lowered),
                       "#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static),
                       "#program initial(t).\n" + _rules(scenario.restore_initial)])
 
