@@ -9,8 +9,10 @@ so one run reports every broken statement.
 
 from __future__ import annotations
 
+import gc
 import re
 import threading
+from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
@@ -59,9 +61,24 @@ def _run(text: str, start: str, path: str):
     The callbacks read the path from the one ``_Builder``, so the parses whose AST
     is kept take turns (the language server may lint in a thread while it parses);
     ``_keyword_as_name`` parses only to see where an error is, and sets no path."""
-    with _PARSING:
+    with _PARSING, _without_collection():
         _BUILDER.path = path
         return parser().parse(text, start=start)
+
+
+@contextmanager
+def _without_collection():
+    """The cycle collector off while Lark parses: a parse allocates an object or
+    more per token and frees none of them in cycles, and the collections that
+    the allocations set off (each young one, and the old ones that walk every
+    object kept so far) took about a fifth of the parse of a large file."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
