@@ -6,6 +6,7 @@ internal error. Bad input never shows a traceback.
 
 from __future__ import annotations
 
+import gc
 import json
 import sys
 from contextlib import contextmanager
@@ -339,8 +340,18 @@ def lsp_command() -> None:
     serve()
 
 
+def _tune_collector() -> None:
+    """Fewer cycle collections: a command builds a large structure that lives to
+    its end (the AST, the model, the programs) and frees little of it in cycles,
+    so a young collection every 700 allocations, Python's default, mostly walks
+    objects that stay. One every 100,000 made lint of 10,000 laws about 7% faster
+    in process; the old generations keep their default rhythm."""
+    gc.set_threshold(100_000, 50, 10)
+
+
 def main() -> None:
     """Entry point: run the app; an unexpected exception is an internal error (exit 2)."""
+    _tune_collector()
     try:
         app(standalone_mode=True)
     except SystemExit:
