@@ -415,7 +415,7 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], clock: _Clo
         clock.lap("probe: solve, reference")
         if not found:
             return Probe(None, False, culprits=_culprits(model))
-        reference = [s for s in found[0] if s.name.startswith(REFERENCE)]
+        reference = found[0]   # the first solve shows only the reference state
         with control.backend() as backend:   # facts, without a text to write and parse
             for symbol in reference:
                 backend.add_rule([backend.add_atom(symbol)])
@@ -523,7 +523,13 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
     mine: list[list] = [[] for _ in range(total)]
     for index, conflict in enumerate(conflicts):
         mine[part_of[find(conflict.action.name)]].append((index, conflict))
-    return [(replace(model, signature=_signature(sig, predicates[k], laws[k], mentions), **laws[k]), mine[k])
+    # Of a document's statements, lowering reads only the object declarations
+    # (the laws come from the model): each part scanning all of them cost more
+    # than lowering its own laws.
+    documents = [replace(d, items=tuple(i for i in d.items if isinstance(i, ast.ObjectDecl)))
+                 for d in model.documents]
+    return [(replace(model, signature=_signature(sig, predicates[k], laws[k], mentions), documents=documents,
+                     **laws[k]), mine[k])
             for k in range(total)]
 
 
