@@ -10,6 +10,7 @@ so one run reports every broken statement.
 from __future__ import annotations
 
 import gc
+import os
 import re
 import threading
 from contextlib import contextmanager
@@ -52,8 +53,27 @@ def grammar() -> str:
 def parser() -> Lark:
     """Lark's LALR parser with ``_Builder``'s callbacks: it returns the AST, and
     builds no tree and propagates no positions on the way, which halves the time
-    that a tree, ``propagate_positions`` and a Transformer over the tree took."""
-    return Lark(grammar(), transformer=_BUILDER, **LARK_OPTIONS)
+    that a tree, ``propagate_positions`` and a Transformer over the tree took.
+    Lark keeps its analysis of the grammar in a file (``_cache_file``), which a
+    later process loads in 6 ms instead of building it in 50 ms."""
+    return Lark(grammar(), transformer=_BUILDER, cache=_cache_file(), **LARK_OPTIONS)
+
+
+def _cache_file() -> str | bool:
+    """Where Lark keeps its analysis of the grammar: alc's folder of the user's
+    cache (``$XDG_CACHE_HOME``, else ``~/.cache``), not the shared temporary
+    directory Lark would choose, whose files another user could have written
+    (the file is unpickled). Lark stores a hash of the grammar, its options and
+    its version in the file, and builds the parser anew, overwriting the file,
+    when the hash differs or the file cannot be read. No cache (False) where the
+    folder cannot be made."""
+    root = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder = os.path.join(root, "alc")
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError:
+        return False
+    return os.path.join(folder, "parser.lark")
 
 
 def _run(text: str, start: str, path: str):

@@ -510,3 +510,25 @@ def test_too_many_errors_stops():
     assert 1 <= len(diagnostics) <= 50
     assert {d.code for d in diagnostics} == {"S101"}
     assert len({d.span for d in diagnostics}) == len(diagnostics)
+
+
+def test_the_parser_is_kept_in_the_users_cache_and_rebuilt_from_a_bad_file(tmp_path, monkeypatch):
+    from alc import parse as module
+
+    text = "sorts\n  room :: location.\n\nfluents\n  basic at(room).\n"
+    expected = items(text)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    cache = tmp_path / "alc" / "parser.lark"
+    try:
+        module.parser.cache_clear()
+        assert items(text) == expected and cache.stat().st_size > 0
+        module.parser.cache_clear()
+        assert items(text) == expected   # loaded from the file
+        cache.write_bytes(b"not a parser\n")
+        module.parser.cache_clear()
+        assert items(text) == expected and cache.read_bytes() != b"not a parser\n"
+        monkeypatch.setenv("XDG_CACHE_HOME", str(cache))   # a file: no folder can be made there
+        module.parser.cache_clear()
+        assert items(text) == expected
+    finally:
+        module.parser.cache_clear()
