@@ -1,7 +1,7 @@
 """Lint time: the shipped domains, a generated domain of 10,000 laws, and the
 re-check of one edited file as the language server asks for it.
 
-    python -m bench.bench_lint              # 10,000 laws, median of 3 (the big CLI run once)
+    python -m bench.bench_lint              # 10,000 laws, medians of 3
     python -m bench.bench_lint --quick      # 1,000 laws, one run
     python -m bench.bench_lint --laws 3000  # another size
 
@@ -10,8 +10,11 @@ Figures:
 - CLI: the wall time of `alc lint` in a new process (interpreter start and
   imports included), on domains/ and on the generated file (bench/gen.py);
 - in process, the generated file by stage: parse, check, the syntactic rules
-  (W1, W2), and the clingo probe (W201's confirmation, W3, W401-W403: lowering
-  and rendering, grounding, its solves, as ``alc.lint.states.probe`` times them);
+  (W1, W2), and the clingo probe (W201's confirmation, W3, W401-W403: cutting
+  the domain into parts, then the lowering and rendering, grounding and solves
+  of the parts, each summed over the parts, which run in worker processes where
+  there are cores, and the probe's wall time, "probe: in all", as
+  ``alc.lint.states.probe`` times them);
 - the server's re-check: ``alc.lint.lint_source`` on the text of one file with one
   law changed, with and without the rules that run clingo (``semantic``), for
   restaurant.al (linted with the 7 scenarios beside it), one scenario of it
@@ -119,8 +122,10 @@ def main() -> None:
         found = lint_paths([DOMAINS])
         print(f"alc lint domains/ (CLI, new process): {shipped:.2f} s, {len(found)} diagnostic(s)"
               f" [target {CLI_TARGET:.0f} s: {shipped / CLI_TARGET:.2f}]")
-        generated = cli_seconds(big)
+        runs = [cli_seconds(big) for _ in range(repeat)]
+        generated = statistics.median(runs)
         print(f"alc lint of {laws:,} generated laws (CLI, new process): {generated:.2f} s"
+              f" (runs: {', '.join(f'{r:.2f}' for r in runs)})"
               f" [target {CLI_TARGET:.0f} s: {generated / CLI_TARGET:.2f}]")
         print(f"in process, {laws:,} laws, by stage:")
         for name, value in stages(big).items():
