@@ -57,23 +57,25 @@ def lifted_relevance(model: Model) -> dict[str, ActionRelevance]:
     """For every action (by name), its relevant fluents and their argument sorts."""
     sig = model.signature
     fluents = {p.name for p in sig.fluents()}
+    changed: dict[str, set[str]] = {}
+    conditions: dict[str, set[str]] = {}
+    for checked in model.causal_laws:
+        name = checked.node.action.name
+        changed.setdefault(name, set()).add(checked.node.head.atom.name)
+        conditions.setdefault(name, set()).update(_body_fluents(checked.node.body, fluents))
+    for checked in model.impossibles:
+        for atom in checked.node.actions:
+            conditions.setdefault(atom.name, set()).update(_body_fluents(checked.node.body, fluents))
+    linked = _linked(model.constraints, fluents)
     result = {}
     for action in sorted(sig.actions(), key=lambda p: p.name):
-        changed = {c.node.head.atom.name for c in model.causal_laws
-                   if c.node.action.name == action.name}
-        conditions = set()
-        for checked in model.causal_laws:
-            if checked.node.action.name == action.name:
-                conditions |= _body_fluents(checked.node.body, fluents)
-        for checked in model.impossibles:
-            if any(atom.name == action.name for atom in checked.node.actions):
-                conditions |= _body_fluents(checked.node.body, fluents)
-        relevant = _close(changed | conditions, model.constraints, fluents)
+        mine, needed = changed.get(action.name, set()), conditions.get(action.name, set())
+        relevant = set().union(*(linked.get(name, {name}) for name in mine | needed))
         sorts = set(action.args)
         for name in relevant:
             sorts |= set(sig.predicates[name].args)
-        result[action.name] = ActionRelevance(action.name, tuple(sorted(changed)),
-                                              tuple(sorted(conditions)), tuple(sorted(relevant)),
+        result[action.name] = ActionRelevance(action.name, tuple(sorted(mine)),
+                                              tuple(sorted(needed)), tuple(sorted(relevant)),
                                               tuple(sorted(sorts)))
     return result
 
@@ -82,21 +84,32 @@ def _body_fluents(body, fluents: set[str]) -> set[str]:
     return {c.atom.name for c in body if isinstance(c, ast.Literal) and c.atom.name in fluents}
 
 
-def _close(relevant: set[str], constraints: list[Checked], fluents: set[str]) -> set[str]:
-    """Add the head of a constraint whose body has a relevant fluent, and the body
-    fluents of a constraint whose head is relevant, until nothing changes."""
-    relevant = set(relevant)
-    grown = True
-    while grown:
-        grown = False
-        for checked in constraints:
-            head = checked.node.head.atom.name
-            body = _body_fluents(checked.node.body, fluents)
-            linked = {head} | body
-            if (head in relevant or body & relevant) and not linked <= relevant:
-                relevant |= linked
-                grown = True
-    return relevant
+def _linked(constraints: list[Checked], fluents: set[str]) -> dict[str, set[str]]:
+    """For each fluent in a state constraint, every fluent joined to it through
+    state constraints (a constraint joins its head and its body's fluents): the
+    closure of a set of relevant fluents under "a constraint whose head or body
+    has a relevant fluent makes all of its fluents relevant" is the union of the
+    sets of its members. Computed once for all actions: one scan of the
+    constraints per action and round made the manifest of 10,000 laws take
+    seconds."""
+    root: dict[str, str] = {}
+
+    def find(name: str) -> str:
+        root.setdefault(name, name)
+        while root[name] != name:
+            root[name] = root[root[name]]
+            name = root[name]
+        return name
+
+    for checked in constraints:
+        head = checked.node.head.atom.name
+        for name in _body_fluents(checked.node.body, fluents):
+            root[find(name)] = find(head)
+        find(head)
+    members: dict[str, set[str]] = {}
+    for name in root:
+        members.setdefault(find(name), set()).add(name)
+    return {name: members[find(name)] for name in root}
 
 
 # --- the ASP rules of ground relevance ---------------------------------------------

@@ -101,6 +101,36 @@ laws
     assert relevance["b"].sorts == ("s",)
 
 
+def _closed_by_rounds(start, model):
+    """The closure as its definition reads: add a constraint's fluents while its
+    head or a body fluent is relevant, until nothing changes."""
+    fluents = {p.name for p in model.signature.fluents()}
+    relevant, grown = set(start), True
+    while grown:
+        grown = False
+        for checked in model.constraints:
+            names = {checked.node.head.atom.name} | {c.atom.name for c in checked.node.body
+                                                     if hasattr(c, "atom") and c.atom.name in fluents}
+            if names & relevant and not names <= relevant:
+                relevant |= names
+                grown = True
+    return relevant
+
+
+@pytest.mark.parametrize("name", ["restaurant", "blocks", "circuit", "tweety", "generated"])
+def test_lifted_relevance_is_the_closure_by_rounds(name, tmp_path):
+    from bench.gen import domain as generated
+    if name == "generated":
+        path = tmp_path / "generated.al"
+        path.write_text(generated(600), encoding="utf-8")
+    else:
+        (path,) = (ROOT / "domains").glob(f"*/{name}.al")
+    model = compile_files(path).model
+    for action, relevance in lifted_relevance(model).items():
+        start = set(relevance.changed) | set(relevance.conditions)
+        assert set(relevance.fluents) == _closed_by_rounds(start, model), action
+
+
 # --- ground: the rules --------------------------------------------------------------
 
 def test_relevance_part_is_separate_and_after_the_planning_parts(compiled):
