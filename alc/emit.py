@@ -136,6 +136,9 @@ def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[s
     and the belief schemas of the actions with their calibration (alc.schema)."""
     sig = model.signature
     document = model.domain
+    objects: dict[str, list[str]] = {}
+    for constant in sorted(sig.constants.values(), key=lambda c: c.name):
+        objects.setdefault(constant.sort, []).append(constant.name)
     sorts = []
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
@@ -143,8 +146,7 @@ def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[s
             "name": name,
             "parents": list(sort.parents),
             "range": list(sort.range) if sort.range else None,
-            "objects": [c.name for c in sorted(sig.constants.values(), key=lambda c: c.name)
-                        if c.sort == name],
+            "objects": objects.get(name, []),
         })
     def predicates(items):
         return [{"name": p.name, "kind": p.kind, "args": list(p.args)}

@@ -265,6 +265,9 @@ def belief_schemas(model: Model, calibration: Calibration = DEFAULT) -> dict[str
         groups.setdefault(unique.fluent, []).append(unique)
     for fluent, found in groups.items():
         found.sort(key=lambda u: -len(sig.members(u.values)))
+    effects: dict[str, list[dict]] = {}
+    for checked in model.causal_laws:
+        effects.setdefault(checked.node.action.name, []).append(_effect(checked.node))
     schemas = {}
     for name, relevance in lifted_relevance(model).items():
         action = sig.predicates[name]
@@ -282,7 +285,7 @@ def belief_schemas(model: Model, calibration: Calibration = DEFAULT) -> dict[str
             "variables": variables,
             "derived": derived,
             "outcome": {P_SUCCESS: calibration.action(name, P_SUCCESS),
-                        "effects": _effects(model, name)},
+                        "effects": effects.get(name, [])},
         }
     return schemas
 
@@ -306,16 +309,10 @@ def _families(fluent, found: list[Uniqueness], model: Model, calibration: Calibr
     return families
 
 
-def _effects(model: Model, action: str) -> list[dict]:
-    effects = []
-    for checked in model.causal_laws:
-        node = checked.node
-        if node.action.name != action:
-            continue
-        effects.append({"action": term_text(node.action), "literal": term_text(node.head.atom),
-                        "negated": node.head.negated,
-                        "if": [_condition_text(c) for c in node.body], "source": _where(node.span)})
-    return effects
+def _effect(node: ast.CausalLaw) -> dict:
+    return {"action": term_text(node.action), "literal": term_text(node.head.atom),
+            "negated": node.head.negated,
+            "if": [_condition_text(c) for c in node.body], "source": _where(node.span)}
 
 
 def _condition_text(condition) -> str:
@@ -325,7 +322,7 @@ def _condition_text(condition) -> str:
 
 
 def _where(span: ast.Span) -> str:
-    return f"{Path(span.path).name}:{span.line}:{span.column}"
+    return f"{ast.file_name(span.path)}:{span.line}:{span.column}"
 
 
 def manifest_fields(model: Model, calibration: Calibration | None) -> dict:
