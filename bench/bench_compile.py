@@ -15,18 +15,24 @@ parser and one untimed compile:
   of comments for error recovery and the Document), ``alc.check.check``,
   ``alc.lower.lower_domain``, ``alc.emit.render_domain``;
 - the total: ``alc.pipeline.compile_files`` on the file, end to end, and the same
-  with Python's garbage collector off.
+  with Python's garbage collector off;
+- the manifest: ``Compiled.manifest()`` and its JSON text, which ``alc compile``
+  writes beside the program (compile_files does not build it);
+- the command: ``alc compile FILE -o DIR`` in a new process, interpreter start,
+  program and manifest included: what a user waits for.
 
 Wall and process CPU time are printed; each figure is the median of the runs. The
-target is a total under 2 s for 10,000 laws; the ratios printed are total / target
-and total / floor.
+target is under 2 s for 10,000 laws, which the total and the command are each held
+to; the ratios printed are total / target, command / target and total / floor.
 """
 
 from __future__ import annotations
 
 import argparse
 import gc
+import json
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -129,6 +135,27 @@ def total_without_gc_once(path: Path) -> tuple[float, float]:
         gc.enable()
 
 
+def manifest_once(path: Path) -> tuple[float, float]:
+    """The manifest of a compiled file and its JSON text, as `alc compile` writes it (wall, cpu)."""
+    compiled = compile_files(path)
+    gc.collect()
+    started, cpu = time.perf_counter(), time.process_time()
+    json.dumps(compiled.manifest(), indent=2, sort_keys=True)
+    return time.perf_counter() - started, time.process_time() - cpu
+
+
+def command_once(path: Path, out: Path) -> float:
+    """`alc compile FILE -o DIR` in a new process (wall); it must succeed."""
+    alc = Path(sys.executable).with_name("alc")
+    command = [str(alc)] if alc.exists() else [sys.executable, "-m", "alc"]
+    started = time.perf_counter()
+    done = subprocess.run(command + ["compile", str(path), "-o", str(out)], capture_output=True, text=True)
+    seconds = time.perf_counter() - started
+    if done.returncode != 0:
+        raise SystemExit(f"alc compile failed: {done.stderr[:500]}")
+    return seconds
+
+
 def warm_up(folder: Path) -> None:
     """Build the Lark parser and load the templates once, outside every timing,
     and print what that costs (a one-time cost of each process)."""
@@ -149,8 +176,10 @@ def run(sizes: list[int], repeat: int) -> list[dict]:
         for n_laws in sizes:
             path = Path(folder) / f"generated{n_laws}.al"
             path.write_text(domain(n_laws), encoding="utf-8")
-            floors, stage_runs, totals, below, no_gc = [], [], [], [], []
+            floors, stage_runs, totals, below, no_gc, manifests, commands = [], [], [], [], [], [], []
             for _ in range(repeat):
+                commands.append(command_once(path, Path(folder) / "out"))
+                manifests.append(manifest_once(path))
                 floors.append(floor_once(path))
                 below.append(below_floor_once(path))
                 stage_runs.append(stages_once(path, n_laws))
@@ -168,6 +197,10 @@ def run(sizes: list[int], repeat: int) -> list[dict]:
                 "total_no_gc_cpu": statistics.median(n[1] for n in no_gc),
                 "lex": statistics.median(b[0] for b in below),
                 "lark_tree": statistics.median(b[1] for b in below),
+                "manifest": statistics.median(m[0] for m in manifests),
+                "manifest_cpu": statistics.median(m[1] for m in manifests),
+                "command": statistics.median(commands),
+                "commands": commands,
                 "runs": repeat,
             }
             for stage in STAGES:
@@ -193,10 +226,14 @@ def report(row: dict) -> None:
           f" (cpu {row['total_no_gc_cpu']:.3f} s);"
           f" Lark parse into Lark's tree, no callbacks {row['lark_tree']:.3f} s;"
           f" Lark lexer alone {row['lex']:.3f} s")
+    print(f"  manifest {row['manifest']:9.3f} s   (Compiled.manifest() and its JSON; cpu {row['manifest_cpu']:.3f} s)")
+    print(f"  command  {row['command']:9.3f} s   (alc compile FILE -o DIR, new process; runs: "
+          f"{', '.join(f'{c:.2f}' for c in row['commands'])})")
     if row["laws"] == TARGET_LAWS:
-        verdict = "met" if row["total"] < TARGET_SECONDS else "NOT met"
-        print(f"  total/target = {row['total'] / TARGET_SECONDS:.2f}x wall, {row['total_cpu'] / TARGET_SECONDS:.2f}x cpu"
-              f"  (target: under {TARGET_SECONDS:g} s for {TARGET_LAWS} laws): {verdict}")
+        for key, label in (("total", "total"), ("command", "command")):
+            verdict = "met" if row[key] < TARGET_SECONDS else "NOT met"
+            print(f"  {label}/target = {row[key] / TARGET_SECONDS:.2f}x wall"
+                  f"  (target: under {TARGET_SECONDS:g} s for {TARGET_LAWS} laws): {verdict}")
     else:
         print(f"  (the target, under {TARGET_SECONDS:g} s, is for {TARGET_LAWS} laws)")
     sys.stdout.flush()
@@ -208,7 +245,7 @@ def scaling(results: list[dict]) -> None:
     small, large = results[0], results[-1]
     factor = large["laws"] / small["laws"]
     print(f"scaling {small['laws']} -> {large['laws']} laws ({factor:g}x the laws):")
-    for key in (*STAGES, "total", "floor"):
+    for key in (*STAGES, "total", "floor", "manifest"):
         if small[key] > 0 and small[key + "_cpu"] > 0:
             print(f"  {key:<8} {large[key] / small[key]:8.1f}x wall, {large[key + '_cpu'] / small[key + '_cpu']:.1f}x cpu")
 
