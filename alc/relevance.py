@@ -33,6 +33,7 @@ import clingo
 from alc import ast
 from alc.check import Checked, Model
 from alc.lower import Block, _quote, constraint_block, denial_block, denies_fluents, term_text as _term, vocabulary
+from alc.partition import Partition
 from alc.signature import Predicate
 
 BEFORE = "t-1"
@@ -92,24 +93,11 @@ def _linked(constraints: list[Checked], fluents: set[str]) -> dict[str, set[str]
     sets of its members. Computed once for all actions: one scan of the
     constraints per action and round made the manifest of 10,000 laws take
     seconds."""
-    root: dict[str, str] = {}
-
-    def find(name: str) -> str:
-        root.setdefault(name, name)
-        while root[name] != name:
-            root[name] = root[root[name]]
-            name = root[name]
-        return name
-
+    joined = Partition()
     for checked in constraints:
-        head = checked.node.head.atom.name
-        for name in _body_fluents(checked.node.body, fluents):
-            root[find(name)] = find(head)
-        find(head)
-    members: dict[str, set[str]] = {}
-    for name in root:
-        members.setdefault(find(name), set()).add(name)
-    return {name: members[find(name)] for name in root}
+        joined.join([checked.node.head.atom.name, *_body_fluents(checked.node.body, fluents)])
+    members = joined.classes()
+    return {name: members[joined.root(name)] for name in joined}
 
 
 # --- the ASP rules of ground relevance ---------------------------------------------

@@ -44,6 +44,7 @@ from alc.diagnostics import Diagnostics
 from alc.emit import domain_text
 from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, indexed_atom, instance_term,
                        instance_variables, lower_domain, lower_scenario, relax_laws, term_text, vocabulary)
+from alc.partition import Partition
 from alc.signature import BASIC, EXOGENOUS, Signature
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
@@ -473,30 +474,21 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
     """The model cut into parts that share no static, fluent, action or default
     name, each with its conflicts (by their index in ``conflicts``): the
     components of the graph in which a law joins every name it mentions, packed
-    in order into parts of at least PART_SIZE laws and predicates. Every part has
-    every sort and object.
+    in order into parts of at least PART_SIZE laws and predicates. A part has the
+    sorts and objects its predicates and laws range over (``_signature``).
 
-    gringo's and clasp's cost per rule rises with the size of the program: at
-    10,000 generated laws the probe of the whole took 0.34 ms a law, of 500 laws
-    0.16 ms."""
+    Most of what parts gain is that they can run in parallel; in one process
+    the probe of the 27 parts of 10,000 generated laws took about 10% less than
+    the probe of the whole (its solves shrink, its grounding does not)."""
     sig = model.signature
-    root = {name: name for name in sig.predicates}
-
-    def find(name: str) -> str:
-        root.setdefault(name, name)
-        while root[name] != name:
-            root[name] = root[root[name]]
-            name = root[name]
-        return name
-
+    joined = Partition(sig.predicates)
+    find = joined.root
     mentions = {}
     for group in LAWS:
         for checked in getattr(model, group):
             names = _mentions(checked.node, set())
             mentions[id(checked)] = names
-            first, *rest = sorted(names) or [""]
-            for name in rest:
-                root[find(name)] = find(first)
+            joined.join(sorted(names) or [""])
     # Components in the order of their first predicate's declaration.
     order: dict[str, int] = {}
     for name in list(sig.predicates) + [""]:
