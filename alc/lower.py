@@ -137,7 +137,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         for parent in sort.parents:
             rules.append(f"{parent}(X) :- {name}(X).")
         if rules:
-            out.sorts.append(Block(sort.span, _quote(text, sort.span), tuple(rules)))
+            out.sorts.append(Block(sort.span, quote(text, sort.span), tuple(rules)))
     out.sorts.extend(_objects(model.domain, model))
     for predicate in sig.predicates.values():
         if predicate.kind == STATIC:
@@ -145,9 +145,9 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         family = "fluent" if predicate.is_fluent else "action"
         term, guards = _schema(predicate)
         rule = f"{family}({predicate.kind}, {term})" + (f" :- {', '.join(guards)}." if guards else ".")
-        out.declarations.append(Block(predicate.span, _quote(text, predicate.span), (rule,)))
+        out.declarations.append(Block(predicate.span, quote(text, predicate.span), (rule,)))
         if indexed:
-            _axioms(predicate, _quote(text, predicate.span), out, keyed.get(predicate.name, ()), words, sig)
+            _axioms(predicate, quote(text, predicate.span), out, keyed.get(predicate.name, ()), words, sig)
     out.statics.extend(_statics(model, model.domain, words))
     _restorable(model, model.domain, out, words)
     for name in sorted(_closed_statics(model, model.domain.path)):
@@ -161,10 +161,10 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         unique = uniqueness(checked, sig.sorts) if linear_uniqueness else None
         if unique is not None:
             is_keyed = frame is not None and number in frame.keyed
-            out.constraints.append(Block(node.span, _quote(text, node.span),
+            out.constraints.append(Block(node.span, quote(text, node.span),
                                          _unique_rules(unique, number, words, sig, is_keyed)))
             if is_keyed:
-                out.frame.append(Block(node.span, _quote(text, node.span),
+                out.frame.append(Block(node.span, quote(text, node.span),
                                        _moved_rules(unique, number, model, words, concluding)))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
@@ -328,7 +328,7 @@ def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) ->
                 rules.append(f"#minimize {{ 1@3, goal({index}, {position}) : alc_off(goal({index}, {position})) }}.")
             conjunction = ", ".join(f"alc_goal_part({index}, {p}, {NOW})" for p in range(len(node.body)))
             rules.append(f"{head} :- {conjunction}.")
-            out.goals.append(Block(node.span, _quote(text, node.span), tuple(rules)))
+            out.goals.append(Block(node.span, quote(text, node.span), tuple(rules)))
             continue
         block = _block(checked, text, _rule(head, conditions(node.body, NOW, words, words.fluents),
                                             _safe_guards(checked, node.body, words.fluents, sig)))
@@ -662,7 +662,7 @@ def _objects(document: ast.Document, model: Model) -> list[Block]:
         if isinstance(item, ast.ObjectDecl):
             names = [i.name for i in item.names if i.name in model.signature.constants]
             if names:
-                blocks.append(Block(item.span, _quote(document.text, item.span),
+                blocks.append(Block(item.span, quote(document.text, item.span),
                                     (f"{item.sort.name}({';'.join(names)}).",)))
     return blocks
 
@@ -679,10 +679,10 @@ def _statics(model: Model, document: ast.Document, words: Vocabulary) -> list[Bl
 
 
 def _block(checked: Checked, text: str, rule: str) -> Block:
-    return Block(checked.node.span, _quote(text, checked.node.span), (rule,))
+    return Block(checked.node.span, quote(text, checked.node.span), (rule,))
 
 
-def _quote(text: str, span: ast.Span) -> str:
+def quote(text: str, span: ast.Span) -> str:
     """The statement's own text on one line, for the comment above its rules."""
     chunk = list(_lines(text)[span.line - 1:span.end_line])
     if not chunk:
@@ -840,14 +840,14 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
                 # the rule would never restore anything: it is unknown unless assumed.
                 rules.append(_rule(f"alc_defaulted({term_text(node.head.atom)})", body + at0, inner))
         target = out.restore_initial if initial else out.restore_static
-        target.append(Block(node.span, _quote(text, node.span), tuple(rules)))
+        target.append(Block(node.span, quote(text, node.span), tuple(rules)))
         domain = [f"{sort}({name})" for name, sorts in checked.sorts if name in names for sort in sorts]
         # One ground statement per instance: under t = 0, whether its atoms are in base or step(0).
         condition = ", ".join([f"alc_appl({instance})", f"{NOW} = 0"])
-        out.minimize.append(Block(node.span, _quote(text, node.span),
+        out.minimize.append(Block(node.span, quote(text, node.span),
                                   (f"#minimize {{ 1@1, {instance} : {condition} }}.",)))
         heuristic_condition = ", ".join(domain + [f"{NOW} = 0"])
-        out.heuristics.append(Block(node.span, _quote(text, node.span),
+        out.heuristics.append(Block(node.span, quote(text, node.span),
                                     (f"#heuristic alc_appl({instance})"
                                      + (f" : {heuristic_condition}" if heuristic_condition else "")
                                      + ". [1, false]",)))
@@ -865,7 +865,7 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
             body.append(f"{NOW} = 0")
         rule = f"alc_ab({instance_term(worse)}) :- {', '.join(body)}."
         target = out.restore_initial if initial else out.restore_static
-        target.append(Block(node.span, _quote(text, node.span), (rule,)))
+        target.append(Block(node.span, quote(text, node.span), (rule,)))
 
 
 def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str] = frozenset()) -> list[str]:

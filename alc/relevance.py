@@ -32,7 +32,7 @@ import clingo
 
 from alc import ast
 from alc.check import Checked, Model
-from alc.lower import Block, _quote, constraint_block, denial_block, denies_fluents, term_text as _term, vocabulary
+from alc.lower import Block, constraint_block, denial_block, denies_fluents, quote, term_text as _term, vocabulary
 from alc.partition import Partition
 from alc.signature import Predicate
 
@@ -170,7 +170,7 @@ def _state(model: Model, fluents: frozenset[str]) -> tuple[tuple[Block, ...], tu
             rule = f"-holds({atom}, t) :- {', '.join(guards + [f'not holds({atom}, t)'])}."
             if rule not in seen:
                 seen.add(rule)
-                closure.append(Block(checked.node.span, _quote(model.domain.text, checked.node.span), (rule,)))
+                closure.append(Block(checked.node.span, quote(model.domain.text, checked.node.span), (rule,)))
     return state, tuple(closure)
 
 
@@ -208,7 +208,7 @@ def _condition_block(checked: Checked, model: Model, fluents: frozenset[str]) ->
                      f"{', '.join(body + guards + ['t > 0'])}.")
     if not rules:
         return None
-    return Block(node.span, _quote(model.domain.text, node.span), tuple(rules))
+    return Block(node.span, quote(model.domain.text, node.span), tuple(rules))
 
 
 def _holds(literal: ast.Literal) -> str:

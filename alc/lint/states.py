@@ -43,7 +43,8 @@ from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import domain_text
 from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, indexed_atom, instance_term,
-                       instance_variables, lower_domain, lower_scenario, relax_laws, term_text, vocabulary)
+                       instance_variables, lower_domain, lower_scenario, quote, relax_laws, term_text,
+                       vocabulary)
 from alc.partition import Partition
 from alc.signature import BASIC, EXOGENOUS, Signature
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
@@ -91,7 +92,7 @@ def contexts(domain: ast.Document, model: Model, scenarios) -> list[Context]:
     seen = {()}
     for document in scenarios:
         items = tuple(i for i in document.items if isinstance(i, CONTEXT_ITEMS))
-        key = tuple(_snippet(document.text, i.span) for i in items)
+        key = tuple(quote(document.text, i.span) for i in items)
         if key in seen:
             continue
         seen.add(key)
@@ -101,15 +102,6 @@ def contexts(domain: ast.Document, model: Model, scenarios) -> list[Context]:
             name = ast.file_name(document.path)
             found.append(Context(f"the objects of {name}", combined))
     return found
-
-
-def _snippet(text: str, span: ast.Span) -> str:
-    lines = text.splitlines()[span.line - 1:span.end_line]
-    if not lines:
-        return ""
-    if len(lines) == 1:
-        return lines[0][span.column - 1:span.end_column - 1]
-    return " ".join([lines[0][span.column - 1:], *lines[1:-1], lines[-1][:span.end_column - 1]])
 
 
 # --- the probe program --------------------------------------------------------
