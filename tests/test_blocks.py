@@ -2,7 +2,7 @@
 
 Each instance is written twice: as an AL scenario file and as a Python dict below.
 A regex read of the scenario files keeps the two in step. The expected shortest
-plan length comes from a breadth-first search over states written here, which
+plan length comes from a breadth-first search (tests/blocks_oracle.py), which
 shares no code with alc. The planner is run through its command line,
 ``python -m alc plan DOMAIN SCENARIO --format json``, whose output must hold
 ``length`` (an int) and ``plan`` (a list of ``{"step": int, "actions": [str]}``);
@@ -16,17 +16,17 @@ import json
 import re
 import subprocess
 import sys
-from collections import deque
 from functools import lru_cache
 from itertools import product
 from pathlib import Path
 
 import pytest
 
+from blocks_oracle import TABLE, State, moves, shortest_plan_length, state_of
+
 ROOT = Path(__file__).resolve().parent.parent
 BLOCKS = ROOT / "domains" / "blocks"
 DOMAIN = BLOCKS / "blocks.al"
-TABLE = "tab"
 
 
 def towers(*stacks: str) -> dict[str, str]:
@@ -92,13 +92,6 @@ TOWER7_HAND_PLAN = [
 
 # --- an independent simulator and breadth-first search ------------------------
 
-State = frozenset  # of (block, location) pairs, one per block
-
-
-def state_of(on: dict[str, str]) -> State:
-    return frozenset(on.items())
-
-
 def legal(state: State, blocks: list[str], block: str, dest: str) -> str | None:
     """Why put(block, dest) cannot happen in state, or None if it can."""
     on = dict(state)
@@ -125,36 +118,15 @@ def apply(state: State, block: str, dest: str) -> State:
 
 
 def successors(state: State, blocks: list[str]):
-    """The states one legal put away; the same rules as legal(), computed once
-    per state for speed (test_successors_agree_with_legal checks they agree)."""
-    on = dict(state)
-    clear = [b for b in blocks if b not in set(on.values())]
-    for block in clear:
-        for dest in [*clear, TABLE]:
-            if dest != block and on[block] != dest:
-                yield apply(state, block, dest)
+    """The states one legal put away, by the oracle's moves
+    (test_successors_agree_with_legal checks them against legal())."""
+    return [after for _, after in moves(state)]
 
 
 @lru_cache(maxsize=None)
 def bfs_length(name: str) -> int | None:
     inst = INSTANCES[name]
-    return shortest_plan_length(inst["blocks"], inst["initial"], inst["goal"])
-
-
-def shortest_plan_length(blocks: list[str], initial: dict[str, str],
-                         goal: set[tuple[str, str]]) -> int | None:
-    start = state_of(initial)
-    depth = {start: 0}
-    queue = deque([start])
-    while queue:
-        state = queue.popleft()
-        if goal <= state:
-            return depth[state]
-        for nxt in successors(state, blocks):
-            if nxt not in depth:
-                depth[nxt] = depth[state] + 1
-                queue.append(nxt)
-    return None
+    return shortest_plan_length(inst["initial"], inst["goal"])
 
 
 def is_well_formed(blocks: list[str], on: dict[str, str]) -> bool:

@@ -6,7 +6,6 @@ from __future__ import annotations
 import hashlib
 import json
 import re
-from collections import deque
 from pathlib import Path
 
 import clingo
@@ -16,6 +15,7 @@ from typer.testing import CliRunner
 from alc.cli import app
 from alc.pipeline import compile_files
 
+from blocks_oracle import TABLE, shortest_plans as oracle_plans
 from helpers import BLOCKS, RESTAURANT, SHIPPED, write
 
 RETURN_DISH = RESTAURANT.parent / "return_dish.al"
@@ -169,7 +169,6 @@ def test_plan_without_a_goal(tmp_path):
 
 # --- alc plan --all, against shortest plans counted here by breadth-first search ---
 
-TABLE = "tab"
 # name -> (initial on-map, bottom first per tower; goal pairs)
 ALL_INSTANCES = {
     # the Sussman anomaly with a spare block: c may go to the table or onto d
@@ -199,57 +198,8 @@ def _scenario_text(towers: list[str], goal) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _moves(state: frozenset):
-    on = dict(state)
-    covered = set(on.values())
-    for block in sorted(on):
-        if block in covered:
-            continue
-        for target in sorted(set(on) | {TABLE}):
-            if target == block or target == on[block] or (target != TABLE and target in covered):
-                continue
-            after = dict(on)
-            after[block] = target
-            yield f"put({block},{target})", frozenset(after.items())
-
-
 def shortest_plans(towers: list[str], goal) -> list[tuple[str, ...]]:
-    """Every shortest action sequence to the goal: BFS for the depth, then every
-    path along BFS layers."""
-    start = frozenset(_initial(towers).items())
-    goal = set(goal)
-    depth = {start: 0}
-    queue = deque([start])
-    best = None
-    while queue:
-        state = queue.popleft()
-        if best is not None and depth[state] >= best:
-            continue
-        if goal <= state:
-            best = depth[state]
-            continue
-        for _, after in _moves(state):
-            if after not in depth:
-                depth[after] = depth[state] + 1
-                queue.append(after)
-    for state in depth:
-        if goal <= state:
-            best = depth[state] if best is None else min(best, depth[state])
-    assert best is not None
-
-    plans = []
-
-    def extend(state, prefix):
-        if len(prefix) == best:
-            if goal <= state:
-                plans.append(tuple(prefix))
-            return
-        for action, after in _moves(state):
-            if depth.get(after) == len(prefix) + 1:
-                extend(after, prefix + [action])
-
-    extend(start, [])
-    return plans
+    return oracle_plans(_initial(towers), goal)
 
 
 def test_breadth_first_oracle():
