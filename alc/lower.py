@@ -119,16 +119,16 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
     predicate of its own (see ``Vocabulary``); ``framed``, with both, represents
     falsity by absence where that keeps the answer sets (see ``framing``). All
     off, every law is lowered as the textbook does."""
-    frame = framing(model) if framed and linear_uniqueness and indexed else None
-    out = Lowered(indexed=indexed, framed=frame is not None)
     sig = model.signature
+    unique = uniqueness_laws(model) if linear_uniqueness else {}
+    concluding = _concluding(model)
+    frame = framing(model, unique, concluding) if framed and linear_uniqueness and indexed else None
+    out = Lowered(indexed=indexed, framed=frame is not None)
     text = model.domain.text
     words = vocabulary(model, indexed, out.framed)
-    concluding = _concluding(model) if frame else {}
     keyed: dict[str, list[tuple[int, Uniqueness]]] = {}
     for number in sorted(frame.keyed if frame else ()):
-        law = uniqueness(model.constraints[number], sig.sorts)
-        keyed.setdefault(law.fluent, []).append((number, law))
+        keyed.setdefault(unique[number].fluent, []).append((number, unique[number]))
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
         rules = []
@@ -158,14 +158,14 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
                                         (f"-{term} :- {body}.",)))
     for number, checked in enumerate(model.constraints):
         node = checked.node
-        unique = uniqueness(checked, sig.sorts) if linear_uniqueness else None
-        if unique is not None:
+        law = unique.get(number)
+        if law is not None:
             is_keyed = frame is not None and number in frame.keyed
             out.constraints.append(Block(node.span, quote(text, node.span),
-                                         _unique_rules(unique, number, words, sig, is_keyed)))
+                                         _unique_rules(law, number, words, sig, is_keyed)))
             if is_keyed:
                 out.frame.append(Block(node.span, quote(text, node.span),
-                                       _moved_rules(unique, number, model, words, concluding)))
+                                       _moved_rules(law, number, model, words, concluding)))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
     for checked in model.causal_laws:
@@ -481,7 +481,15 @@ class Framing:
     keyed: frozenset[int]
 
 
-def framing(model: Model) -> Framing | None:
+def uniqueness_laws(model: Model) -> dict[int, Uniqueness]:
+    """The state constraints that are uniqueness laws, by their number among the
+    state constraints (``uniqueness``), found once per lowering."""
+    sorts = model.signature.sorts
+    return {n: u for n, c in enumerate(model.constraints) if (u := uniqueness(c, sorts))}
+
+
+def framing(model: Model, unique: dict[int, Uniqueness] | None = None,
+            by_fluent: dict[str, tuple[list[Checked], list[Checked]]] | None = None) -> Framing | None:
     """Whether a fluent literal `-f` may be read as "f does not hold" at every step
     after the first, and which uniqueness laws may be keyed; None where the
     textbook lowering must stay.
@@ -503,11 +511,12 @@ def framing(model: Model) -> Framing | None:
     on f (the law itself narrows its variables by sorts only). Then "another
     value is caused" is known before inertia is, and stopping the old value's
     inertia with it keeps the answer sets (the old and the caused value cannot
-    both have held the step before)."""
+    both have held the step before). ``unique`` and ``by_fluent``, the model's
+    uniqueness laws and ``_concluding``, are computed here if not given."""
     sig = model.signature
     fluents = {p.name for p in sig.fluents()}
     basic = {p.name for p in sig.fluents() if p.kind != DEFINED}
-    unique = {n: u for n, c in enumerate(model.constraints) if (u := uniqueness(c, sig.sorts))}
+    unique = uniqueness_laws(model) if unique is None else unique
     depends: dict[str, set[str]] = {}
     negated = []
     for checked in model.constraints:
@@ -521,7 +530,7 @@ def framing(model: Model) -> Framing | None:
     if any(head == name or head in reach.get(name, ()) for head, name in negated):
         return None
     keyed = set()
-    by_fluent = _concluding(model)
+    by_fluent = _concluding(model) if by_fluent is None else by_fluent
     for number, law in unique.items():
         concluding = by_fluent.get(law.fluent, ((), ()))[1]
         read = {name for c in concluding for condition in c.node.body
