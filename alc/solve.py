@@ -359,16 +359,13 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         mode = replace(mode, diagnosis=fallback)
     else:
         fallback = None
-    projection = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
-    for name, arity in sorted(agent_actions.items()):
-        atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
-        projection += f"#project {atom} : {atom}, alc_now(N), t-1 >= N.\n"
     # Only what a plan is read from is shown: copying every atom of each model out
     # of clingo cost more than solving a small instance.
     shown = "#show occurs/2.\n#show expl/2.\n" + "".join(
         f"#show {OCCURS}{name}/{arity + 1}.\n" for name, arity in sorted(agent_actions.items()))
     session = Session(programs, mode, every_model=all_plans,
-                      extra=shown + (projection if all_plans else ""), project=all_plans, only_mode=True)
+                      extra=shown + (_projection(agent_actions) if all_plans else ""), project=all_plans,
+                      only_mode=True)
     result = PlanResult("no-plan", start, max_steps)
     session.as_recorded = fallback is not None
     session.grow(start)
@@ -397,6 +394,16 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
             break
     result.timing = session.timing
     return result
+
+
+def _projection(agent_actions: Mapping[str, int]) -> str:
+    """For --all: project the models onto the agent's actions from the current
+    step on, so that each plan comes once."""
+    text = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
+    for name, arity in sorted(agent_actions.items()):
+        atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
+        text += f"#project {atom} : {atom}, alc_now(N), t-1 >= N.\n"
+    return text
 
 
 def _plan_of(symbols, start: int, agent_actions: Mapping[str, int]) -> tuple[Step, ...]:
