@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import gc
 import json
+import os
 import sys
 from contextlib import contextmanager
 from enum import Enum
@@ -354,11 +355,31 @@ def main() -> None:
     _tune_collector()
     try:
         app(standalone_mode=True)
-    except SystemExit:
-        raise
+    except SystemExit as done:
+        _leave(done.code)
     except KeyboardInterrupt:
-        sys.exit(130)
+        _leave(130)
     except Exception as error:  # an alc bug, not bad input: say so without a traceback
         typer.echo(f"alc: internal error: {type(error).__name__}: {error}", err=True)
         typer.echo("alc: please report this with the files that caused it", err=True)
-        sys.exit(2)
+        _leave(2)
+    _leave(0)
+
+
+def _leave(code) -> None:
+    """Exit with ``code`` (as SystemExit reads it) once the output is flushed,
+    without the interpreter's teardown: freeing, one by one, the objects of a
+    large run (the AST, the model, clingo's controls) took 0.4 to 0.8 s after
+    `alc lint` of 10,000 laws had printed everything. Every file alc writes is
+    closed by then, and alc registers no exit handlers."""
+    if code is None:
+        code = 0
+    elif not isinstance(code, int):
+        print(code, file=sys.stderr)
+        code = 1
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (BrokenPipeError, OSError):   # a reader that went away (`alc plan ... | head`)
+            pass
+    os._exit(code)
