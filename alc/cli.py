@@ -380,6 +380,6 @@ def _leave(code) -> None:
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
-        except (BrokenPipeError, OSError):   # a reader that went away (`alc plan ... | head`)
-            pass
+        except (OSError, ValueError):   # a reader that went away (`alc plan ... | head`), or
+            pass                        # a stream closed already (the language server's)
     os._exit(code)
