@@ -61,13 +61,19 @@ def parser() -> Lark:
 
 def _cache_file() -> str | bool:
     """Where Lark keeps its analysis of the grammar: alc's folder of the user's
-    cache (``$XDG_CACHE_HOME``, else ``~/.cache``), not the shared temporary
+    cache (``$XDG_CACHE_HOME`` if it is an absolute path, as the XDG base
+    directory specification asks, else ``~/.cache``), not the shared temporary
     directory Lark would choose, whose files another user could have written
     (the file is unpickled). Lark stores a hash of the grammar, its options and
     its version in the file, and builds the parser anew, overwriting the file,
     when the hash differs or the file cannot be read. No cache (False) where the
-    folder cannot be made."""
-    root = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder cannot be made, or where there is no home to put it in (``~`` left as
+    it is, which would make a folder named `~` wherever alc runs)."""
+    root = os.environ.get("XDG_CACHE_HOME", "")
+    if not os.path.isabs(root):
+        root = os.path.join(os.path.expanduser("~"), ".cache")
+    if not os.path.isabs(root):
+        return False
     folder = os.path.join(root, "alc")
     try:
         os.makedirs(folder, exist_ok=True)

@@ -530,5 +530,8 @@ def test_the_parser_is_kept_in_the_users_cache_and_rebuilt_from_a_bad_file(tmp_p
         monkeypatch.setenv("XDG_CACHE_HOME", str(cache))   # a file: no folder can be made there
         module.parser.cache_clear()
         assert items(text) == expected
+        monkeypatch.setenv("XDG_CACHE_HOME", "relative")    # ignored, as the XDG specification asks
+        monkeypatch.setenv("HOME", str(tmp_path / "home"))
+        assert module._cache_file() == str(tmp_path / "home" / ".cache" / "alc" / "parser.lark")
     finally:
         module.parser.cache_clear()
