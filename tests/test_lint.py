@@ -496,3 +496,26 @@ def test_the_probe_in_parts_runs_in_a_daemonic_process(tmp_path, monkeypatch):
     monkeypatch.setattr(states, "PART_SIZE", 1)
     with multiprocessing.get_context("fork").Pool(1) as pool:
         assert pool.apply(_lint_codes, (tmp_path,)) == _lint_codes(tmp_path)
+
+
+def _die_in_a_worker(index, cut=None):
+    import multiprocessing
+    import os
+
+    from alc.lint import states
+    if multiprocessing.parent_process() is not None:
+        os._exit(9)
+    return states._probe_task.__wrapped__(index, cut)
+
+
+def test_the_probe_in_parts_survives_a_worker_that_dies(tmp_path, monkeypatch):
+    # A worker killed (for its memory, say) breaks the pool; the parts are then
+    # probed in the linting process, with the same findings.
+    from alc.lint import states
+    write(tmp_path, "generated.al", generated_domain(300))
+    monkeypatch.setattr(states, "PART_SIZE", 1)
+    monkeypatch.setattr(states, "workers", lambda tasks: 2)
+    expected = _lint_codes(tmp_path)
+    _die_in_a_worker.__wrapped__ = states._probe_task
+    monkeypatch.setattr(states, "_probe_task", _die_in_a_worker)
+    assert _lint_codes(tmp_path) == expected

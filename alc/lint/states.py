@@ -34,6 +34,8 @@ import multiprocessing
 import os
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field, fields, replace
 
 import clingo
@@ -352,17 +354,22 @@ def workers(tasks: int) -> int:
 
 
 def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
+    """Every part's probe, in order. A worker that dies (killed for its memory,
+    say) breaks the pool, and the parts are then probed in this process."""
     global _PARTS
     count = workers(len(cut))
-    if count == 1:
-        results = [_probe_task(k, cut) for k in range(len(cut))]
-    else:
+    results = None
+    if count > 1:
         _PARTS = cut
         try:
-            with multiprocessing.get_context("fork").Pool(count) as pool:
-                results = pool.map(_probe_task, range(len(cut)), chunksize=1)
+            with ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork")) as pool:
+                results = list(pool.map(_probe_task, range(len(cut))))
+        except BrokenProcessPool:
+            results = None
         finally:
             _PARTS = []
+    if results is None:
+        results = [_probe_task(k, cut) for k in range(len(cut))]
     found = []
     for outcome, laps in results:
         for name, seconds in laps.items():
