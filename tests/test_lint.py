@@ -476,7 +476,34 @@ def test_the_probe_in_parts_finds_what_the_probe_of_the_whole_finds(tmp_path, mo
     broken.mkdir()
     write(broken, "broken.al", generated_domain(300).replace(
         "\nlaws\n", "\nlaws\n  false if m1_ok(I).\n  false if -m1_ok(I).\n", 1))
-    for paths in [[f] for f in folders] + [[DOMAINS], [generated], [broken]]:
+    # A loop of negated fluents in one component keeps the textbook lowering for
+    # the whole domain; a part without the loop must be lowered so too (the two
+    # differ on an initial state where a CR rule leaves `h` unknown: W301, W303).
+    looped = tmp_path / "looped"
+    looped.mkdir()
+    write(looped, "looped.al", """
+        sorts
+          s.
+        objects
+          o : s.
+        fluents
+          basic f.
+          basic g.
+          basic h.
+          defined k.
+        actions
+          agent a.
+          agent b.
+        laws
+          -f if -g.
+          -g if -f.
+          b causes f.
+          k if -h.
+          impossible a if -k.
+          r: initially h :+ .
+    """)
+    assert {"W301", "W303"} <= set(codes(lint_paths([looped])))
+    for paths in [[f] for f in folders] + [[DOMAINS], [generated], [broken], [looped]]:
         whole = _lint_with_parts(paths, monkeypatch, 10 ** 9, forked=False)
         assert _lint_with_parts(paths, monkeypatch, 1, forked=True) == whole, paths
         assert _lint_with_parts(paths, monkeypatch, 1, forked=False) == whole, paths

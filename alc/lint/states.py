@@ -33,6 +33,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import sys
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -44,7 +45,7 @@ from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import domain_text
-from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, indexed_atom, instance_term,
+from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, framing, indexed_atom, instance_term,
                        instance_variables, lower_domain, lower_scenario, quote, relax_laws, term_text,
                        vocabulary)
 from alc.partition import Partition
@@ -112,7 +113,7 @@ def _rules(blocks) -> str:
     return "".join(rule + "\n" for block in blocks for rule in block.rules)
 
 
-def _initial_state(model: Model) -> Lowered:
+def _initial_state(model: Model, framed: bool = True) -> Lowered:
     """The lowered domain without its transitions (causal laws, executability
     conditions, inertia and what stops it, happenings, occurs/2): each of their rules carries t > 0,
     so step(0) derives nothing from them, but gringo still pays for every rule it
@@ -122,8 +123,11 @@ def _initial_state(model: Model) -> Lowered:
     the declarations `fluent(K, F)` and `action(K, A)`, an atom for every ground
     fluent and action, which no rule of the probe reads (each fluent and action
     has a predicate of its own). Nor the rules that read observations, of which a
-    context has none."""
-    return replace(lower_domain(model), causal_laws=[], impossibles=[], inertia=[], happened=[], observed=[],
+    context has none. ``framed``: whether the lowering may represent falsity by
+    absence, as it would for the whole domain (a part is lowered as its domain is,
+    see ``parts``)."""
+    return replace(lower_domain(model, framed=framed), causal_laws=[], impossibles=[], inertia=[], happened=[],
+                   observed=[],
                    occurs_interface=[], frame=[], holds_interface=[], reality=[], explained=[],
                    exogenous=[], agent_choices=[], exogenous_choices=[], minimize=[], heuristics=[],
                    declarations=[])
@@ -344,10 +348,12 @@ _PARTS: list = []
 def workers(tasks: int) -> int:
     """How many processes probe ``tasks`` parts: one per core this process may
     run on, at most one per part; one (no worker at all) where there is one part,
-    where processes cannot be forked safely (only Linux is assumed to), or in a
-    daemonic process, which may not have children (the language server lints in
-    one)."""
-    if tasks < 2 or not sys.platform.startswith("linux") or multiprocessing.current_process().daemon:
+    where processes cannot be forked safely (only Linux is assumed to, and only
+    from a process with one thread: a lock another thread holds would stay held
+    in the child), or in a daemonic process, which may not have children (the
+    language server lints in one)."""
+    if (tasks < 2 or not sys.platform.startswith("linux") or multiprocessing.current_process().daemon
+            or threading.active_count() > 1):
         return 1
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     return max(1, min(cores, tasks))
@@ -361,12 +367,13 @@ def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
     results = None
     if count > 1:
         _PARTS = cut
+        pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork"))
         try:
-            with ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork")) as pool:
-                results = list(pool.map(_probe_task, range(len(cut))))
+            results = list(pool.map(_probe_task, range(len(cut))))
         except BrokenProcessPool:
             results = None
         finally:
+            pool.shutdown(cancel_futures=True)   # on Ctrl-C, no part waiting is started
             _PARTS = []
     if results is None:
         results = [_probe_task(k, cut) for k in range(len(cut))]
@@ -383,15 +390,15 @@ def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
 def _probe_task(index: int, cut=None) -> tuple[Probe | ProbeError, dict[str, float]]:
     """One part's probe and its timing; clingo's refusal is returned, not raised,
     to cross from a worker process whole."""
-    model, questions = (cut if cut is not None else _PARTS)[index]
+    model, questions, framed = (cut if cut is not None else _PARTS)[index]
     laps: dict[str, float] = {}
     try:
-        return _probe_part(model, questions, _Clock(laps)), laps
+        return _probe_part(model, questions, framed, _Clock(laps)), laps
     except ProbeError as error:
         return error, laps
 
 
-def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], clock: _Clock) -> Probe:
+def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: bool, clock: _Clock) -> Probe:
     """Three solves of one part's probe program: one state, for reference;
     the brave consequences of the questions; and, apart, those of whether each
     basic fluent differs from the reference in some state (asked together, the
@@ -399,7 +406,7 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], clock: _Clo
     against five and one apart). Questions are asked per name (not per ground
     instance), so that few models answer them all. Externals choose what each
     solve shows. The result's context is left for ``probe`` to set."""
-    text = _program(model, _initial_state(model), _questions(model, conflicts))
+    text = _program(model, _initial_state(model, framed), _questions(model, conflicts))
     clock.lap("probe: lower and render")
     control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])])
     clock.lap("probe: ground")
@@ -414,7 +421,7 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], clock: _Clo
         control.solve(on_model=on_model)
         clock.lap("probe: solve, reference")
         if not found:
-            return Probe(None, False, culprits=_culprits(model))
+            return Probe(None, False, culprits=_culprits(model, framed))
         reference = found[0]   # the first solve shows only the reference state
         with control.backend() as backend:   # facts, without a text to write and parse
             for symbol in reference:
@@ -469,12 +476,17 @@ RULE = "rule "        # a default's or CR rule's name, apart from the predicates
 PART_SIZE = 500       # laws and predicates per part, at least (but for the last)
 
 
-def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tuple[int, Conflict]]]]:
+def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tuple[int, Conflict]], bool]]:
     """The model cut into parts that share no static, fluent, action or default
     name, each with its conflicts (by their index in ``conflicts``): the
     components of the graph in which a law joins every name it mentions, packed
     in order into parts of at least PART_SIZE laws and predicates. A part has the
     sorts and objects its predicates and laws range over (``_signature``).
+
+    Each part is lowered as the whole domain is (the third of each triple): a
+    loop of negated fluents anywhere keeps the textbook lowering for every part
+    (``alc.lower.framing``), since the two lowerings differ on the initial state
+    where a CR rule leaves a fluent unknown.
 
     Most of what parts gain is that they can run in parallel; in one process
     the probe of the 27 parts of 10,000 generated laws took about 10% less than
@@ -503,7 +515,8 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
             count, filled = count + 1, 0
     total = max(part_of.values(), default=0) + 1
     if total == 1:
-        return [(model, list(enumerate(conflicts)))]
+        return [(model, list(enumerate(conflicts)), True)]
+    framed = framing(model) is not None
     laws = [{group: [] for group in LAWS} for _ in range(total)]
     for group in LAWS:
         for checked in getattr(model, group):
@@ -520,7 +533,7 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
     documents = [replace(d, items=tuple(i for i in d.items if isinstance(i, ast.ObjectDecl)))
                  for d in model.documents]
     return [(replace(model, signature=_signature(sig, predicates[k], laws[k], mentions), documents=documents,
-                     **laws[k]), mine[k])
+                     **laws[k]), mine[k], framed)
             for k in range(total)]
 
 
@@ -563,11 +576,11 @@ def _mentions(node, into: set[str]) -> set[str]:
     return into
 
 
-def _culprits(model: Model) -> list[ast.Span]:
+def _culprits(model: Model, framed: bool = True) -> list[ast.Span]:
     """The fewest laws (state constraints, `false if`, statics, defaults) whose
     removal lets some state satisfy the rest."""
     spans: dict[str, ast.Span] = {}
-    relaxed = relax_laws(_initial_state(model), RELAXED, spans)
+    relaxed = relax_laws(_initial_state(model, framed), RELAXED, spans)
     if model.has_scenario:
         relaxed_scenario = relax_laws(lower_scenario(model), ("statics", "restore_static", "restore_initial"),
                                       spans)
