@@ -375,9 +375,12 @@ def _leave(code) -> None:
     if code is None:
         code = 0
     elif not isinstance(code, int):
-        print(code, file=sys.stderr)
+        if sys.stderr is not None:
+            print(code, file=sys.stderr)
         code = 1
     for stream in (sys.stdout, sys.stderr):
+        if stream is None:   # its descriptor was closed when alc started (`alc ... >&-`)
+            continue
         try:
             stream.flush()
         except (OSError, ValueError):   # a reader that went away (`alc plan ... | head`), or

@@ -359,3 +359,21 @@ def test_compile_refuses_to_overwrite_the_domain_program_with_the_scenario(tmp_p
     assert result.exit_code == 2
     assert "overwrite" in result.stderr
     assert not (tmp_path / "out" / "x.lp").exists()
+
+
+def test_a_command_with_its_output_closed_still_works(tmp_path):
+    # With a descriptor closed at start (`alc ... >&-`), Python has no stream for
+    # it; alc writes its files and leaves with its own exit code, no traceback.
+    import os
+    import subprocess
+    import sys
+
+    out = tmp_path / "out"
+    for closed in (1, 2):
+        done = subprocess.run([sys.executable, "-m", "alc", "compile", str(BLOCKS), "-o", str(out)],
+                              preexec_fn=lambda: os.close(closed), capture_output=False,
+                              stdout=None if closed == 1 else subprocess.PIPE,
+                              stderr=None if closed == 2 else subprocess.PIPE, text=True)
+        assert done.returncode == 0, done
+        assert "Traceback" not in ((done.stdout or "") + (done.stderr or ""))
+        assert (out / "blocks.lp").exists() and (out / "blocks.json").exists()
