@@ -15,6 +15,8 @@ Figures:
   of the parts, each summed over the parts, which run in worker processes where
   there are cores, and the probe's wall time, "probe: in all", as
   ``alc.lint.states.probe`` times them);
+- the CLI's time against the parse's in the same run (the least any lint
+  does, which moves with the machine's speed as the CLI does);
 - the server's re-check: ``alc.lint.lint_source`` on the text of one file with one
   law changed, with and without the rules that run clingo (``semantic``), for
   restaurant.al (linted with the 7 scenarios beside it), one scenario of it
@@ -128,8 +130,12 @@ def main() -> None:
               f" (runs: {', '.join(f'{r:.2f}' for r in runs)})"
               f" [target {CLI_TARGET:.0f} s: {generated / CLI_TARGET:.2f}]")
         print(f"in process, {laws:,} laws, by stage:")
-        for name, value in stages(big).items():
+        by_stage = stages(big)
+        for name, value in by_stage.items():
             print(f"  {name:<38} {value:7.3f} s")
+        # The parse is the least any lint does, and moves with the machine's speed:
+        # the CLI against it is a figure that runs at other moments can compare.
+        print(f"  CLI / parse in this run: {generated / by_stage['parse']:.2f}x")
         print("re-check of one edited file (lint_source), median of", repeat)
         for label, path, domain_path in (("restaurant.al", RESTAURANT, None),
                                          ("return_dish.al", SCENARIO, RESTAURANT),
