@@ -53,6 +53,7 @@ from alc.signature import BASIC, EXOGENOUS, Signature
 from alc.solve import MESSAGE_LIMIT, ClingoMessages
 
 from alc.lint.shape import Conflict, report_conflict
+from alc.lint.usage import mentions
 
 CONTEXT_ITEMS = (ast.ObjectDecl, ast.StateConstraint, ast.Default, ast.CrRule, ast.Preference)
 RELAXED = ("statics", "restore_static", "constraints", "denials", "restore_initial")
@@ -77,6 +78,9 @@ class Probe:
     exceptions: set[tuple[str, int]] = field(default_factory=set)
     conflicts: set[int] = field(default_factory=set)
     culprits: list[ast.Span] = field(default_factory=list)
+
+
+FINDINGS = tuple(f.name for f in fields(Probe) if f.name not in ("context", "consistent", "culprits"))
 
 
 class ProbeError(Exception):
@@ -133,10 +137,13 @@ def _initial_state(model: Model, framed: bool = True) -> Lowered:
                    declarations=[])
 
 
-def _program(model: Model, lowered, extra: str) -> str:
+def _program(model: Model, lowered, extra: str, scenario: Lowered | None = None) -> str:
+    """The probe's program: the domain's ``lowered`` rules, the context's
+    scenario's objects, statics and initial-state rules (``scenario``, lowered
+    here if not given), and the rules ``extra`` in a part of their own."""
     parts = [domain_text(model, lowered)]
     if model.has_scenario:
-        scenario = lower_scenario(model)
+        scenario = scenario or lower_scenario(model)
         parts.append("#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static))
         parts.append("#program initial(t).\n" + _rules(scenario.restore_initial))
     if extra:
@@ -328,15 +335,9 @@ def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] 
         culprits = sorted({s for p in found for s in p.culprits}, key=lambda s: (s.path, s.line, s.column))
         return Probe(context, False, culprits=culprits)
     result = Probe(context, True)
-    for p in found:
-        result.executable |= p.executable
-        result.changes |= p.changes
-        result.reference.update(p.reference)
-        result.varies |= p.varies
-        result.bodies |= p.bodies
-        result.applies |= p.applies
-        result.exceptions |= p.exceptions
-        result.conflicts |= p.conflicts
+    for p in found:   # the parts' names are apart: their findings add up
+        for name in FINDINGS:
+            getattr(result, name).update(getattr(p, name))
     return result
 
 
@@ -470,8 +471,7 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: boo
 
 # --- the parts of a domain ----------------------------------------------------
 
-LAWS = ("statics", "causal_laws", "constraints", "impossibles", "denials", "cr_rules", "defaults",
-        "preferences", "initial", "observations", "happenings", "goals")
+LAWS = tuple(f.name for f in fields(Model) if f.name not in ("signature", "documents"))  # its statements
 RULE = "rule "        # a default's or CR rule's name, apart from the predicates' names
 PART_SIZE = 500       # laws and predicates per part, at least (but for the last)
 
@@ -494,19 +494,20 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
     sig = model.signature
     joined = Partition(sig.predicates)
     find = joined.root
-    mentions = {}
+    named = {}
     for group in LAWS:
         for checked in getattr(model, group):
-            names = _mentions(checked.node, set())
-            mentions[id(checked)] = names
+            names = _names(checked.node)
+            named[id(checked)] = names
             joined.join(sorted(names) or [""])
+    home = {key: find(min(names, default="")) for key, names in named.items()}   # each law's component
     # Components in the order of their first predicate's declaration.
     order: dict[str, int] = {}
     for name in list(sig.predicates) + [""]:
         order.setdefault(find(name), len(order))
     size: dict[str, int] = {}
-    for name in list(sig.predicates) + [min(names, default="") for names in mentions.values()]:
-        size[find(name)] = size.get(find(name), 0) + 1
+    for component in [find(name) for name in sig.predicates] + list(home.values()):
+        size[component] = size.get(component, 0) + 1
     part_of, count, filled = {}, 0, 0
     for component in sorted(size, key=lambda c: order.get(c, len(order))):
         part_of[component] = count
@@ -520,7 +521,7 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
     laws = [{group: [] for group in LAWS} for _ in range(total)]
     for group in LAWS:
         for checked in getattr(model, group):
-            laws[part_of[find(min(mentions[id(checked)], default=""))]][group].append(checked)
+            laws[part_of[home[id(checked)]]][group].append(checked)
     predicates: list[dict] = [{} for _ in range(total)]
     for name, predicate in sig.predicates.items():
         predicates[part_of[find(name)]][name] = predicate
@@ -532,12 +533,12 @@ def parts(model: Model, conflicts: list[Conflict]) -> list[tuple[Model, list[tup
     # than lowering its own laws.
     documents = [replace(d, items=tuple(i for i in d.items if isinstance(i, ast.ObjectDecl)))
                  for d in model.documents]
-    return [(replace(model, signature=_signature(sig, predicates[k], laws[k], mentions), documents=documents,
+    return [(replace(model, signature=_signature(sig, predicates[k], laws[k], named), documents=documents,
                      **laws[k]), mine[k], framed)
             for k in range(total)]
 
 
-def _signature(sig: Signature, predicates: dict, laws: dict, mentions: dict[int, set[str]]) -> Signature:
+def _signature(sig: Signature, predicates: dict, laws: dict, named: dict[int, set[str]]) -> Signature:
     """The signature of a part: its predicates, and the sorts (with their
     objects) that their arguments and the laws' variables range over, with
     every subsort of these. A part's program grounds no sort it does not use."""
@@ -545,7 +546,7 @@ def _signature(sig: Signature, predicates: dict, laws: dict, mentions: dict[int,
     for group in laws.values():
         for checked in group:
             used.update(s for _, sorts in checked.sorts for s in sorts)
-            used.update(n for n in mentions[id(checked)] if n in sig.sorts)
+            used.update(n for n in named[id(checked)] if n in sig.sorts)
     kept = set().union(*(sig.descendants(s) for s in used)) & set(sig.sorts)
     sorts = {n: replace(s, parents=tuple(p for p in s.parents if p in kept))
              for n, s in sig.sorts.items() if n in kept}
@@ -553,27 +554,16 @@ def _signature(sig: Signature, predicates: dict, laws: dict, mentions: dict[int,
     return Signature(sorts, constants, predicates)
 
 
-def _mentions(node, into: set[str]) -> set[str]:
-    """The names of statics, fluents and actions a law mentions, and of the
-    defaults and CR rules it names (``RULE`` before each)."""
-    if isinstance(node, ast.Atom):
-        into.add(node.name)
-    elif isinstance(node, ast.Literal):
-        into.add(node.atom.name)
-    elif isinstance(node, tuple):
-        for item in node:
-            _mentions(item, into)
+def _names(node) -> set[str]:
+    """The names of statics, fluents and actions a statement mentions
+    (``alc.lint.usage.mentions``), and of the defaults and CR rules it names
+    (``RULE`` before each)."""
+    names = {atom.name for _, atom in mentions(node)}
+    if isinstance(node, (ast.CrRule, ast.Default)):
+        names.add(RULE + node.name.name)
     elif isinstance(node, ast.Preference):
-        into.update((RULE + node.preferred.name, RULE + node.over.name))
-    elif isinstance(node, (ast.CausalLaw, ast.StateConstraint, ast.Impossible, ast.Constraint,
-                           ast.CrRule, ast.Default, ast.InitialFact, ast.Observation, ast.Happening,
-                           ast.Goal)):
-        if isinstance(node, (ast.CrRule, ast.Default)):
-            into.add(RULE + node.name.name)
-        for f in fields(node):
-            if f.name not in ("span", "name"):
-                _mentions(getattr(node, f.name), into)
-    return into
+        names.update((RULE + node.preferred.name, RULE + node.over.name))
+    return names
 
 
 def _culprits(model: Model, framed: bool = True) -> list[ast.Span]:
@@ -581,12 +571,9 @@ def _culprits(model: Model, framed: bool = True) -> list[ast.Span]:
     removal lets some state satisfy the rest."""
     spans: dict[str, ast.Span] = {}
     relaxed = relax_laws(_initial_state(model, framed), RELAXED, spans)
-    if model.has_scenario:
-        relaxed_scenario = relax_laws(lower_scenario(model), ("statics", "restore_static", "restore_initial"),
-                                      spans)
-        text = _relaxed_program(model, relaxed, relaxed_scenario)
-    else:
-        text = domain_text(model, relaxed)
+    scenario = relax_laws(lower_scenario(model), ("statics", "restore_static", "restore_initial"), spans) \
+        if model.has_scenario else None
+    text = _program(model, relaxed, "", scenario)
     control, messages = _control(["--opt-mode=opt", "--models=0"], text, STEPS)
     best: list[list[clingo.Symbol]] = []
     control.solve(on_model=lambda m: best.__setitem__(slice(None), [list(m.symbols(atoms=True))]))
@@ -594,12 +581,6 @@ def _culprits(model: Model, framed: bool = True) -> list[ast.Span]:
         return []
     keys = sorted(str(a.arguments[0]) for a in best[0] if a.name == "alc_off")
     return sorted({spans[k] for k in keys if k in spans}, key=lambda s: (s.path, s.line, s.column))
-
-
-def _relaxed_program(model: Model, lowered, scenario) -> str:
-    return "\n".join([domain_text(model, lowered),
-                      "#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static),
-                      "#program initial(t).\n" + _rules(scenario.restore_initial)])
 
 
 # --- from probes to diagnostics -----------------------------------------------
