@@ -459,10 +459,12 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     count = f"#count {{ {y1} : {', '.join([held] + bound)} }} > 1"
     if keyed:
         sorts = sig.predicates[unique.fluent].args
-        narrowed = {(c.atom.args[0].name, c.atom.name) for c in key_narrowing
-                    if not c.negated and c.atom.name in sig.sorts and len(c.atom.args) == 1}
+        narrowed: dict[str, list[str]] = {}   # the sorts the law's narrowing puts each key in
+        for sort, term in filter(None, (_sort_literal(c, sig) for c in key_narrowing)):
+            if isinstance(term, ast.Variable):
+                narrowed.setdefault(term.name, []).append(sort)
         guards = [f"{sorts[i]}({a.name})" for i, a in enumerate(head.args) if i != unique.position
-                  and not any(k == a.name and sig.is_subsort(s, sorts[i]) for k, s in narrowed)]
+                  and not _implied(sorts[i], a, narrowed, sig)]
         return (f":- {', '.join(guards + narrowing + [count])}.",)
     return (
         f"{some} :- {', '.join([held] + bound + narrowing)}.",
@@ -603,9 +605,7 @@ def _scope(unique: Uniqueness, args, words: Vocabulary, known: dict, sig) -> lis
     head = unique.checked.node.head.atom
     mapping = {a.name: args[i] for i, a in enumerate(head.args) if i != unique.position}
     narrowing = [_substitute(c, mapping) for c in _key_narrowing(unique)]
-    narrowing = [c for c in narrowing if not (
-        c.atom.name in sig.sorts and not c.negated and len(c.atom.args) == 1
-        and _implied(c.atom.name, c.atom.args[0], known, sig))]
+    narrowing = [c for c in narrowing if not ((literal := _sort_literal(c, sig)) and _implied(*literal, known, sig))]
     return _value_scope(unique, args[unique.position], known, sig) + conditions(narrowing, NOW, words)
 
 
@@ -613,6 +613,14 @@ def _value_scope(unique: Uniqueness, value, known: dict, sig) -> list[str]:
     """The sort literals of a uniqueness law's value ``value`` that ``known`` does
     not already imply."""
     return [f"{sort}({term_text(value)})" for sort in unique.sorts if not _implied(sort, value, known, sig)]
+
+
+def _sort_literal(condition, sig) -> tuple[str, object] | None:
+    """(sort, term) if ``condition`` is a positive sort literal `s(T)`, else None."""
+    atom = getattr(condition, "atom", None)
+    if atom is None or condition.negated or atom.name not in sig.sorts or len(atom.args) != 1:
+        return None
+    return atom.name, atom.args[0]
 
 
 def _implied(sort: str, term, known: dict, sig) -> bool:
