@@ -102,8 +102,7 @@ def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: i
     session.grow(max(now, horizon or 0))
     models = session.as_recorded_first(session.models)
     if timing is not None:
-        timing.ground_seconds += session.timing.ground_seconds
-        timing.solve_seconds += session.timing.solve_seconds
+        timing.add(session.timing)
     return (session, models) if models else None
 
 

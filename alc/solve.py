@@ -89,6 +89,10 @@ class Timing:
     ground_seconds: float = 0.0
     solve_seconds: float = 0.0
 
+    def add(self, other: Timing) -> None:
+        self.ground_seconds += other.ground_seconds
+        self.solve_seconds += other.solve_seconds
+
     def to_json(self) -> dict:
         return {"ground_seconds": round(self.ground_seconds, 6),
                 "solve_seconds": round(self.solve_seconds, 6)}
@@ -253,8 +257,7 @@ class Session:
         probe.as_recorded = self.as_recorded
         probe.grow(self.horizon)
         sets = {frozenset(str(a) for a in atoms if a.name == "alc_appl") for atoms in probe.models()}
-        self.timing.ground_seconds += probe.timing.ground_seconds
-        self.timing.solve_seconds += probe.timing.solve_seconds
+        self.timing.add(probe.timing)
         if not sets:
             return False
         union = sorted(set().union(*sets))
