@@ -49,7 +49,7 @@ from alc.lower import lower_domain
 from alc.parse import LARK_OPTIONS, grammar, parse, parser
 from alc.pipeline import compile_files
 
-from bench.common import provenance
+from bench.common import alc_command, provenance
 from bench.gen import domain
 
 TARGET_SECONDS = 2.0
@@ -146,8 +146,7 @@ def manifest_once(path: Path) -> tuple[float, float]:
 
 def command_once(path: Path, out: Path) -> float:
     """`alc compile FILE -o DIR` in a new process (wall); it must succeed."""
-    alc = Path(sys.executable).with_name("alc")
-    command = [str(alc)] if alc.exists() else [sys.executable, "-m", "alc"]
+    command = alc_command()
     started = time.perf_counter()
     done = subprocess.run(command + ["compile", str(path), "-o", str(out)], capture_output=True, text=True)
     seconds = time.perf_counter() - started

@@ -31,7 +31,6 @@ import argparse
 import gc
 import statistics
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -44,7 +43,7 @@ from alc.lint.shape import check_singletons, conflicts
 from alc.lint.states import contexts, probe
 from alc.lint.usage import check_declarations
 
-from bench.bench_compile import provenance
+from bench.common import alc_command, provenance
 from bench.gen import domain
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -62,8 +61,7 @@ def _timed(function, *args, **kwargs):
 
 
 def cli_seconds(*paths) -> float:
-    alc = Path(sys.executable).with_name("alc")
-    command = [str(alc)] if alc.exists() else [sys.executable, "-m", "alc"]
+    command = alc_command()
     started = time.perf_counter()
     subprocess.run(command + ["lint", *map(str, paths)], capture_output=True, check=False)
     return time.perf_counter() - started

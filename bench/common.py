@@ -26,3 +26,10 @@ def provenance(*libraries) -> str:
     versions = "".join(f", {lib.__name__} {lib.__version__}" for lib in libraries)
     return (f"alc {alc.__version__} from {where} ({state}); python {sys.version.split()[0]}{versions},"
             f" nproc {os.cpu_count()}, load average {os.getloadavg()[0]:.2f}")
+
+
+def alc_command() -> list[str]:
+    """The command line that starts alc in a new process: the venv's `alc`
+    script beside this Python, else `python -m alc`."""
+    alc = Path(sys.executable).with_name("alc")
+    return [str(alc)] if alc.exists() else [sys.executable, "-m", "alc"]
