@@ -96,8 +96,7 @@ def _write(compiled: Compiled, folder: Path) -> list[Path]:
         files = [(folder / f"{compiled.name}.lp", compiled.domain.text)]
         if compiled.scenario is not None:
             files.append((folder / f"{compiled.scenario_name}.lp", compiled.scenario.text))
-        files.append((folder / f"{compiled.name}.json",
-                      json.dumps(compiled.manifest(), indent=2, sort_keys=True) + "\n"))
+        files.append((folder / f"{compiled.name}.json", compiled.manifest_text()))
         for path, text in files:
             path.write_text(text, encoding="utf-8")
     except OSError as error:

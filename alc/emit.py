@@ -4,6 +4,7 @@ a source map from output lines back to AL spans, and the JSON manifest."""
 from __future__ import annotations
 
 import hashlib
+import json
 import re
 from dataclasses import dataclass, fields
 
@@ -123,6 +124,35 @@ def source_map(text: str, model: Model) -> list[dict]:
         else:
             entries.append({"lines": [number, number], "span": current})
     return entries
+
+
+_EXPANDED_LEVELS = 2   # the manifest's levels whose entries each get a line of their own
+
+
+def manifest_text(manifest: dict) -> str:
+    """The manifest as JSON text, keys sorted: the top level's entries and theirs
+    each on a line of their own, indented, and each value below that on one line
+    (so a source-map entry, a belief schema or a sort is a line). This layout is
+    built with json's C encoder, which ``indent`` turns off: the text of the
+    manifest of 10,000 laws took 0.45 s with ``indent=2`` (11 MB), about a
+    quarter of `alc compile`."""
+    return _layout(manifest, 0) + "\n"
+
+
+_ONE_LINE = json.JSONEncoder(sort_keys=True, separators=(", ", ": "), ensure_ascii=True)
+
+
+def _layout(value, level: int) -> str:
+    if level == _EXPANDED_LEVELS or not isinstance(value, (dict, list)) or not value:
+        return _ONE_LINE.encode(value)
+    inner = "\n" + "  " * (level + 1)
+    if isinstance(value, dict):
+        entries = [f"{_ONE_LINE.encode(key)}: {_layout(value[key], level + 1)}" for key in sorted(value)]
+        opening, closing = "{", "}"
+    else:
+        entries = [_layout(entry, level + 1) for entry in value]
+        opening, closing = "[", "]"
+    return opening + inner + ("," + inner).join(entries) + "\n" + "  " * level + closing
 
 
 def _span_json(span) -> dict:

@@ -16,7 +16,7 @@ from pathlib import Path
 from alc import ast
 from alc.check import Model, check
 from alc.diagnostics import CompileFailed, Diagnostics
-from alc.emit import Program, manifest, render_domain, render_scenario
+from alc.emit import Program, manifest, manifest_text, render_domain, render_scenario
 from alc.lower import Lowered, lower_domain, lower_scenario
 from alc.parse import parse
 from alc.relevance import lower_relevance
@@ -49,6 +49,10 @@ class Compiled:
         scenario = (self.scenario_name, self.scenario) if self.scenario else None
         return manifest(self.model, self.name, self.domain, scenario, self.lowered_scenario,
                         self.calibration)
+
+    def manifest_text(self) -> str:
+        """The manifest as `alc compile` writes it (alc.emit.manifest_text)."""
+        return manifest_text(self.manifest())
 
 
 def read(path: str | Path, diagnostics: Diagnostics) -> str | None:

@@ -106,7 +106,7 @@ def compile_artifact(n: int, folder: Path) -> tuple[object, Path]:
     (folder / f"restaurant{n}.lp").write_text(compiled.domain.text, encoding="utf-8")
     (folder / f"scene{n}.lp").write_text(compiled.scenario.text, encoding="utf-8")
     manifest = folder / f"restaurant{n}.json"
-    manifest.write_text(json.dumps(compiled.manifest(), indent=2, sort_keys=True), encoding="utf-8")
+    manifest.write_text(compiled.manifest_text(), encoding="utf-8")
     return compiled, manifest
 
 

@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import gc
-import json
 import statistics
 import subprocess
 import sys
@@ -140,7 +139,7 @@ def manifest_once(path: Path) -> tuple[float, float]:
     compiled = compile_files(path)
     gc.collect()
     started, cpu = time.perf_counter(), time.process_time()
-    json.dumps(compiled.manifest(), indent=2, sort_keys=True)
+    compiled.manifest_text()
     return time.perf_counter() - started, time.process_time() - cpu
 
 

@@ -10,6 +10,7 @@ import pytest
 
 from alc import ast
 from alc.diagnostics import CompileFailed, Diagnostics, render_all
+from alc.emit import manifest_text
 from alc.parse import parse
 from alc.pipeline import compile_files
 
@@ -91,8 +92,7 @@ def test_program_and_manifest(request, case, monkeypatch):
     stem = case_id(case)
     check_golden(request, GOLDEN / folder / f"{stem}.lp",
                  "".join(compiled.programs()))
-    manifest = json.dumps(compiled.manifest(), indent=2, sort_keys=True) + "\n"
-    check_golden(request, GOLDEN / folder / f"{stem}.json", manifest)
+    check_golden(request, GOLDEN / folder / f"{stem}.json", compiled.manifest_text())
 
 
 @pytest.mark.parametrize("name", sorted(p.name for p in (GOLDEN / "errors").glob("*.al")))
@@ -102,3 +102,26 @@ def test_diagnostics(request, name, monkeypatch):
         compile_files(name)
     rendered = render_all(failure.value.diagnostics.sorted(), failure.value.sources) + "\n"
     check_golden(request, GOLDEN / "errors" / f"{Path(name).stem}.diagnostics", rendered)
+
+
+def test_manifest_text_reads_back_as_the_manifest():
+    """The layout of alc.emit.manifest_text: the manifest's own entries and theirs on
+    lines of their own, anything deeper on one line, and json reads back what was given."""
+    manifest = {"source_map": [{"lines": [1, 2], "span": {"path": 'a "b",\n{c}.al', "line": 1}},
+                               {"lines": [3, 3], "span": {"path": "é.al", "line": 2}}],
+                "empty": {}, "none": None, "parts": {"names": ["base", "step"]}}
+    text = manifest_text(manifest)
+    assert json.loads(text) == manifest
+    assert text.splitlines() == [
+        "{",
+        '  "empty": {},',
+        '  "none": null,',
+        '  "parts": {',
+        '    "names": ["base", "step"]',
+        "  },",
+        '  "source_map": [',
+        '    {"lines": [1, 2], "span": {"line": 1, "path": "a \\"b\\",\\n{c}.al"}},',
+        '    {"lines": [3, 3], "span": {"line": 2, "path": "\\u00e9.al"}}',
+        "  ]",
+        "}",
+    ]
