@@ -146,6 +146,14 @@ class Session:
         # lets clingo simplify it away.
         self.as_recorded = False
         self._released = False
+        # Whether the agent's actions after the current step are held back (the
+        # external alc_settling, true while ``settle`` solves), until a query
+        # releases the external for good.
+        self._holding = False
+        self._let_go = False
+        # Whether clingo optimises: until ``settle`` bounds the cost and stops it
+        # (reading clingo's configuration at every solve cost more than a small solve).
+        self._optimising = mode.optimises
         self.timing = Timing()
         if only_mode:
             wanted = {"base"} | {name for t in (0, 1) for name, _ in mode.parts(t)}
@@ -183,7 +191,7 @@ class Session:
         """``keep(model)`` of every model found (only proven-optimal ones while
         optimising), copied out inside the callback; timed."""
         found = []
-        optimising = self.mode.optimises and self.control.configuration.solve.opt_mode != "ignore"
+        optimising = self._optimising
 
         def on_model(model: clingo.Model) -> None:
             # With nothing to minimise in the ground program (no CR rule, no step
@@ -200,6 +208,11 @@ class Session:
             else:
                 self.control.release_external(_AS_RECORDED)
                 self._released = True
+        if query is not None and self._holding:
+            self.control.release_external(_SETTLING)
+            self._holding, self._let_go = False, True
+        elif self._holding:
+            self.control.assign_external(_SETTLING, True)
         if query is not None:
             self.control.assign_external(_query(query), True)
         started = time.perf_counter()
@@ -235,7 +248,12 @@ class Session:
     def settle(self) -> bool:
         """Solve the history grown so far on its own and fix its explanations for
         what follows: a plan may not explain the history differently to reach its
-        goal. False if the history has no answer set."""
+        goal. False if the history has no answer set. The steps ground after the
+        current one take no agent action meanwhile (the external alc_settling,
+        released by the first query): they only keep the current state, so they
+        neither make the history inconsistent nor change what explains it, and a
+        planner grounds them in the same call as the history."""
+        self._hold_actions()
         if self.mode.semantics == SUBSET and (self.mode.restoring or self.mode.diagnosis == MINIMAL):
             return self._settle_subset()
         self.control.configuration.solve.models = "1"
@@ -247,6 +265,7 @@ class Session:
             bound = first[0][0] if first[0] else 0
             self._add_and_ground("alc_settled", f":- #sum {{ 1,X : alc_appl(X) }} > {bound}.\n")
             self.control.configuration.solve.opt_mode = "ignore"
+            self._optimising = False
         return True
 
     def _settle_subset(self) -> bool:
@@ -255,6 +274,7 @@ class Session:
                         extra=PROJECT_APPLICATIONS
                         + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n")
         probe.as_recorded = self.as_recorded
+        probe._hold_actions()
         probe.grow(self.horizon)
         sets = {frozenset(str(a) for a in atoms if a.name == "alc_appl") for atoms in probe.models()}
         self.timing.add(probe.timing)
@@ -269,6 +289,11 @@ class Session:
         lines.append(":- " + ", ".join(f"not alc_match({i})" for i in range(len(sets))) + ".")
         self._add_and_ground("alc_settled", "\n".join(lines) + "\n")
         return True
+
+    def _hold_actions(self) -> None:
+        """Hold back the agent's actions after the current step from the next solve
+        on (once a query has let them in, for good, they stay)."""
+        self._holding = not self._let_go
 
     def _add_and_ground(self, part: str, text: str) -> None:
         """Add a part, to be ground with the next ground call or before the next solve."""
@@ -297,6 +322,7 @@ _PROGRAM = re.compile(r"(?m)^(?=#program\b)")
 
 
 _AS_RECORDED = clingo.Function("alc_as_recorded")
+_SETTLING = clingo.Function("alc_settling")
 
 
 def _query(step: int) -> clingo.Symbol:
@@ -371,7 +397,11 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
                       only_mode=True)
     result = PlanResult("no-plan", start, max_steps)
     session.as_recorded = fallback is not None
-    session.grow(start)
+    limit = start + max_steps
+    # The history and the first planned steps in one ground call: each call costs
+    # gringo something for every rule of its parts, which on a small domain is
+    # more than a step's rules derive.
+    session.grow(min(limit, start + 2) if ahead else start)
     now = max((a.symbol.arguments[0].number for a in session.control.symbolic_atoms.by_signature("alc_now", 1)),
               default=start)
     if now > start:
@@ -381,9 +411,6 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         result.status = "inconsistent"
         result.timing = session.timing
         return result
-    limit = start + max_steps
-    if ahead:   # with what settle added, in one call
-        session.grow(min(limit, start + 2))
     for horizon in range(start, limit + 1):
         if horizon > session.horizon:
             session.grow(min(limit, horizon + (horizon - start)) if ahead else horizon)

@@ -106,13 +106,17 @@ alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
-% each step (an idle step leaves the state as it is, so a shortest plan has none)
-1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+% each step (an idle step leaves the state as it is, so a shortest plan has none);
+% none while the external alc_settling is true, so that a planner can settle the
+% history with later steps already ground
+#external alc_settling.
+1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
-% nonempty set of them at each step
-1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } :- alc_now(N), t-1 >= N, not goal(t-1).
+% nonempty set of them at each step (none while alc_settling is true)
+#external alc_settling.
+1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one

@@ -393,25 +393,29 @@ alc_occurs_lock(X1, t-1) :- hpd(lock(X1), t-1), t > 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
-% each step (an idle step leaves the state as it is, so a shortest plan has none)
+% each step (an idle step leaves the state as it is, so a shortest plan has none);
+% none while the external alc_settling is true, so that a planner can settle the
+% history with later steps already ground
+#external alc_settling.
 1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
   alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
   alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3);
   alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2);
-  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
-% nonempty set of them at each step
+% nonempty set of them at each step (none while alc_settling is true)
+#external alc_settling.
 1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
   alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
   alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
   alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3);
   alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2);
-  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } :- alc_now(N), t-1 >= N, not goal(t-1).
+  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one

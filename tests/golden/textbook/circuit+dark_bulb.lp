@@ -139,15 +139,19 @@ alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
-% each step (an idle step leaves the state as it is, so a shortest plan has none)
+% each step (an idle step leaves the state as it is, so a shortest plan has none);
+% none while the external alc_settling is true, so that a planner can settle the
+% history with later steps already ground
+#external alc_settling.
 1 { alc_occurs_close(X1, t-1) : switch(X1);
-  alc_occurs_replace(X1, t-1) : bulb(X1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1).
+  alc_occurs_replace(X1, t-1) : bulb(X1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
-% nonempty set of them at each step
+% nonempty set of them at each step (none while alc_settling is true)
+#external alc_settling.
 1 { alc_occurs_close(X1, t-1) : switch(X1);
-  alc_occurs_replace(X1, t-1) : bulb(X1) } :- alc_now(N), t-1 >= N, not goal(t-1).
+  alc_occurs_replace(X1, t-1) : bulb(X1) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one

@@ -77,13 +77,17 @@ alc_observed(F, t) :- obs(F, V, t), t = 0.
 
 #program sequential(t).
 % planning: agent actions from the current step on, until the goal holds, one at
-% each step (an idle step leaves the state as it is, so a shortest plan has none)
-:- alc_now(N), t-1 >= N, not goal(t-1).
+% each step (an idle step leaves the state as it is, so a shortest plan has none);
+% none while the external alc_settling is true, so that a planner can settle the
+% history with later steps already ground
+#external alc_settling.
+:- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
-% nonempty set of them at each step
-:- alc_now(N), t-1 >= N, not goal(t-1).
+% nonempty set of them at each step (none while alc_settling is true)
+#external alc_settling.
+:- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
