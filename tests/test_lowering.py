@@ -166,6 +166,24 @@ def test_grounding_ahead_of_the_horizon_finds_the_plans_of_one_step_at_a_time(do
     assert [r.status for r in short] == ["no-plan", "no-plan"]
 
 
+def test_a_dead_end_after_the_current_step_is_no_plan_not_an_inconsistent_history(tmp_path):
+    # plan() grounds the first planned steps with the history and settles it with
+    # their actions held back: here no action is ever executable, which would make
+    # a settle that must act at those steps unsatisfiable.
+    domain = tmp_path / "stuck.al"
+    domain.write_text("fluents\n  basic done.\n  basic ready.\nactions\n  agent finish.\n"
+                      "laws\n  finish causes done.\n  impossible finish if -ready.\n", encoding="utf-8")
+    stuck, clash = tmp_path / "stuck_s.al", tmp_path / "clash_s.al"
+    stuck.write_text("initially\n  -done. -ready.\ngoal\n  done.\n", encoding="utf-8")
+    clash.write_text("initially\n  -done. -ready.\nhistory\n  obs(done, true, 0).\ngoal\n  done.\n",
+                     encoding="utf-8")
+    for scenario, status in ((stuck, "no-plan"), (clash, "inconsistent")):
+        compiled = compile_files(domain, scenario)
+        agents = compiled.model.signature.agent_actions()
+        for ahead in (True, False):
+            assert plan(compiled.programs(), 0, agents, 4, ahead=ahead).status == status, (scenario.name, ahead)
+
+
 def test_a_keyed_law_with_sorts_of_its_own_keeps_the_answer_sets(tmp_path):
     # Uniqueness among places only (rooms have their own law): the values'
     # sort literals narrow the values, not the keys.
