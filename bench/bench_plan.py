@@ -19,7 +19,8 @@ in one process, after one untimed warm-up round, repeated --repeat times:
   instance's facts read from the same scenario file, solved by
   ``solve_incrementally``: one control, ``base`` grounded, then ``step(t)`` and
   ``check(t)`` for t = 0, 1, ... with the external ``query(t)`` assigned true,
-  until the first satisfiable horizon;
+  until the first satisfiable horizon; the control is freed inside the timing,
+  as plan()'s is;
 - alc program, same loop: the compiled program solved by that same
   ``solve_incrementally`` (with the parts plan() grounds, satisfiability only),
   which separates the cost of the encoding from the cost of plan()'s driving.
@@ -307,10 +308,15 @@ def solve_incrementally(programs: list[str], parts, max_steps: int = MAX_STEPS,
         if found:
             run.length, run.plan = t, found[0]
             break
-    run.seconds = time.perf_counter() - started
-    run.cpu = time.process_time() - cpu
-    if stats:
+    paused = (time.perf_counter(), time.process_time())
+    if stats:   # read, not timed
         run.stats = _statistics(control)
+    untimed = (time.perf_counter() - paused[0], time.process_time() - paused[1])
+    # Freed inside the timing, as plan()'s control is when plan() returns (about
+    # 0.2 ms for the hand-written restaurant, 0.5 ms for the compiled one).
+    del control
+    run.seconds = time.perf_counter() - started - untimed[0]
+    run.cpu = time.process_time() - cpu - untimed[1]
     return run
 
 
