@@ -17,19 +17,20 @@ from alc.lower import Lowered
 from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
-MANIFEST_VERSION = "1.2"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t)
+MANIFEST_VERSION = "1.3"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t);
+                          # 1.3: the externals alc_settling and alc_as_recorded listed with their parts
 PARTS = [
     {"name": "base", "params": [], "externals": []},
     {"name": "step", "params": ["t"], "externals": []},
     {"name": "initial", "params": ["t"], "externals": []},
     {"name": "history", "params": ["t"], "externals": []},
-    {"name": "sequential", "params": ["t"], "externals": []},
-    {"name": "concurrent", "params": ["t"], "externals": []},
+    {"name": "sequential", "params": ["t"], "externals": ["alc_settling"]},
+    {"name": "concurrent", "params": ["t"], "externals": ["alc_settling"]},
     {"name": "check", "params": ["t"], "externals": ["query(t)"]},
     {"name": "cardinality", "params": ["t"], "externals": []},
     {"name": "subset", "params": ["t"], "externals": []},
-    {"name": "diagnose", "params": ["t"], "externals": []},
-    {"name": "diagnose_all", "params": ["t"], "externals": []},
+    {"name": "diagnose", "params": ["t"], "externals": ["alc_as_recorded"]},
+    {"name": "diagnose_all", "params": ["t"], "externals": ["alc_as_recorded"]},
     {"name": "relevance", "params": ["t"], "externals": []},
     {"name": "state", "params": ["t"], "externals": []},
     {"name": "interface", "params": ["t"], "externals": []},
