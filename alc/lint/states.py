@@ -369,8 +369,12 @@ def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
     if count > 1:
         _PARTS = cut
         pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("fork"))
+        # The heaviest parts first, so that no worker is left with one at the end
+        # while the others wait (results are put back in the parts' order).
+        order = sorted(range(len(cut)), key=lambda k: -_weight(cut[k][0]))
         try:
-            results = list(pool.map(_probe_task, range(len(cut))))
+            by_part = dict(zip(order, pool.map(_probe_task, order)))
+            results = [by_part[k] for k in range(len(cut))]
         except BrokenProcessPool:
             results = None
         finally:
@@ -386,6 +390,21 @@ def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
             raise outcome
         found.append(outcome)
     return found
+
+
+def _weight(model: Model) -> int:
+    """A part's ground size, roughly: the instances of its fluents, actions and
+    statics over their sorts' members, and its laws. At 10,000 laws, a part of 315
+    laws over 557 objects took 0.19 s to probe, and parts of 380 over 100 objects
+    0.05 to 0.09 s."""
+    sig = model.signature
+    atoms = 0
+    for predicate in sig.predicates.values():
+        count = 1
+        for sort in predicate.args:
+            count *= max(1, len(sig.members(sort)))
+        atoms += count
+    return atoms + len(model.constraints) + len(model.causal_laws) + len(model.impossibles) + len(model.statics)
 
 
 def _probe_task(index: int, cut=None) -> tuple[Probe | ProbeError, dict[str, float]]:
