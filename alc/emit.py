@@ -127,32 +127,33 @@ def source_map(text: str, model: Model) -> list[dict]:
     return entries
 
 
-_EXPANDED_LEVELS = 2   # the manifest's levels whose entries each get a line of their own
-
-
 def manifest_text(manifest: dict) -> str:
-    """The manifest as JSON text, keys sorted: the top level's entries and theirs
-    each on a line of their own, indented, and each value below that on one line
-    (so a source-map entry, a belief schema or a sort is a line). This layout is
-    built with json's C encoder, which ``indent`` turns off: the text of the
-    manifest of 10,000 laws took 0.45 s with ``indent=2`` (11 MB), about a
-    quarter of `alc compile`."""
+    """The manifest as JSON text, keys sorted, laid out for reading and diffs: the
+    manifest's own entries and theirs each on a line, and the elements of a list
+    down to the signature's (a source-map entry, a part, a sort, a fluent); each
+    value below that on one line (a belief schema, a span). Built with json's C
+    encoder, which ``indent`` turns off: the text of the manifest of 10,000 laws
+    took 0.45 s with ``indent=2`` (11 MB), about a fifth of `alc compile`."""
     return _layout(manifest, 0) + "\n"
 
 
 _ONE_LINE = json.JSONEncoder(sort_keys=True, separators=(", ", ": "), ensure_ascii=True)
+_OBJECT_LEVELS, _LIST_LEVELS = 2, 3   # the levels whose objects, and lists, are spread over lines
 
 
 def _layout(value, level: int) -> str:
-    if level == _EXPANDED_LEVELS or not isinstance(value, (dict, list)) or not value:
-        return _ONE_LINE.encode(value)
-    inner = "\n" + "  " * (level + 1)
-    if isinstance(value, dict):
-        entries = [f"{_ONE_LINE.encode(key)}: {_layout(value[key], level + 1)}" for key in sorted(value)]
+    if isinstance(value, dict) and value and level < _OBJECT_LEVELS:
+        keys = sorted(value)
+        if not all(isinstance(key, str) for key in keys):
+            raise TypeError(f"a manifest's keys are strings, not {keys!r}")
+        entries = [f"{_ONE_LINE.encode(key)}: {_layout(value[key], level + 1)}" for key in keys]
         opening, closing = "{", "}"
-    else:
+    elif isinstance(value, list) and value and level < _LIST_LEVELS:
         entries = [_layout(entry, level + 1) for entry in value]
         opening, closing = "[", "]"
+    else:
+        return _ONE_LINE.encode(value)
+    inner = "\n" + "  " * (level + 1)
     return opening + inner + ("," + inner).join(entries) + "\n" + "  " * level + closing
 
 

@@ -152,7 +152,7 @@ class Session:
         self._holding = False
         self._let_go = False
         # Whether clingo optimises: until ``settle`` bounds the cost and stops it
-        # (reading clingo's configuration at every solve cost more than a small solve).
+        # (read from clingo's configuration at every solve, about 15 µs a read).
         self._optimising = mode.optimises
         self.timing = Timing()
         if only_mode:
@@ -288,6 +288,11 @@ class Session:
             lines.append(f"alc_match({index})" + (f" :- {', '.join(body)}." if body else "."))
         lines.append(":- " + ", ".join(f"not alc_match({i})" for i in range(len(sets))) + ".")
         self._add_and_ground("alc_settled", "\n".join(lines) + "\n")
+        # The explanations are now fixed, and minimal: enumerating by domRec would
+        # give one model per set of CR rule applications (each model's set rules out
+        # every model with that set or more), so `--all` would list one plan per
+        # explanation.
+        self.control.configuration.solve.enum_mode = "auto"
         return True
 
     def _hold_actions(self) -> None:

@@ -105,19 +105,26 @@ def test_diagnostics(request, name, monkeypatch):
 
 
 def test_manifest_text_reads_back_as_the_manifest():
-    """The layout of alc.emit.manifest_text: the manifest's own entries and theirs on
-    lines of their own, anything deeper on one line, and json reads back what was given."""
+    """The layout of alc.emit.manifest_text: the manifest's entries and theirs on
+    lines of their own, and a list's elements down to the signature's; anything
+    deeper on one line; and json reads back what was given."""
     manifest = {"source_map": [{"lines": [1, 2], "span": {"path": 'a "b",\n{c}.al', "line": 1}},
                                {"lines": [3, 3], "span": {"path": "é.al", "line": 2}}],
-                "empty": {}, "none": None, "parts": {"names": ["base", "step"]}}
+                "empty": {}, "none": None,
+                "signature": {"sorts": [{"name": "b", "objects": []}, {"name": "a", "objects": ["x"]}],
+                              "fluents": []}}
     text = manifest_text(manifest)
     assert json.loads(text) == manifest
     assert text.splitlines() == [
         "{",
         '  "empty": {},',
         '  "none": null,',
-        '  "parts": {',
-        '    "names": ["base", "step"]',
+        '  "signature": {',
+        '    "fluents": [],',
+        '    "sorts": [',
+        '      {"name": "b", "objects": []},',
+        '      {"name": "a", "objects": ["x"]}',
+        "    ]",
         "  },",
         '  "source_map": [',
         '    {"lines": [1, 2], "span": {"line": 1, "path": "a \\"b\\",\\n{c}.al"}},',
@@ -125,3 +132,5 @@ def test_manifest_text_reads_back_as_the_manifest():
         "  ]",
         "}",
     ]
+    with pytest.raises(TypeError):
+        manifest_text({1: "a number is no key of a manifest"})

@@ -182,6 +182,29 @@ def test_a_dead_end_after_the_current_step_is_no_plan_not_an_inconsistent_histor
         agents = compiled.model.signature.agent_actions()
         for ahead in (True, False):
             assert plan(compiled.programs(), 0, agents, 4, ahead=ahead).status == status, (scenario.name, ahead)
+    # With a CR rule the history is settled by optimising (cardinality) or by a
+    # probe of its own (subset), which must hold the actions back too.
+    restoring = tmp_path / "stuck_cr.al"
+    restoring.write_text(domain.read_text(encoding="utf-8").replace("fluents", "statics\n  s.\nfluents")
+                         + "  r1: s :+ .\n", encoding="utf-8")
+    compiled = compile_files(restoring, stuck)
+    assert compiled.model.restoring
+    for semantics in ("cardinality", "subset"):
+        mode = Mode(True, semantics, None, True)
+        found = plan(compiled.programs(), 0, compiled.model.signature.agent_actions(), 4, mode=mode)
+        assert found.status == "no-plan", semantics
+
+
+def test_every_plan_under_subset_minimal_explanations_is_listed():
+    # Once the history's explanation is settled, enumerating by domRec would give
+    # one model per set of CR rule applications: --all would list one plan.
+    programs, start, agents, _ = planning(RESTAURANT, "locked_door", sequential=False)
+    found = {semantics: plan(programs, start, agents, 6, all_plans=True, sequential=False,
+                             mode=Mode(False, semantics, "minimal", True))
+             for semantics in ("cardinality", "subset")}
+    assert len(found["cardinality"].plans) > 1
+    assert (found["subset"].length, found["subset"].plans) == (found["cardinality"].length,
+                                                             found["cardinality"].plans)
 
 
 def test_a_keyed_law_with_sorts_of_its_own_keeps_the_answer_sets(tmp_path):
