@@ -372,7 +372,8 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
          ahead: bool = True, fallback: str | None = None) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
     maps each agent action's name to its number of arguments; ``start`` is the
-    history's current step (ValueError if the history runs further). Returns status
+    history's current step (ValueError if the history runs further or ends
+    earlier). Returns status
     "inconsistent" when the history up to ``start`` has no answer set in ``mode``,
     or, with a ``fallback`` diagnosis (MINIMAL), not even when it is explained by
     it: the history is first solved as recorded, and explained in the same
@@ -412,6 +413,9 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     if now > start:
         # The history would be settled, and its records ground, only up to start.
         raise ValueError(f"a plan from step {start} is asked for, but the history runs to step {now}")
+    if now < start:
+        # The steps between would be planned too, with no record of what happened.
+        raise ValueError(f"a plan from step {start} is asked for, but the history ends at step {now}")
     if not session.as_recorded_first(session.settle):
         result.status = "inconsistent"
         result.timing = session.timing

@@ -406,6 +406,8 @@ def test_planning_from_an_earlier_step_than_the_history_reaches_is_refused():
     assert now == 1 and plan(programs, now, agents, 10, mode=mode).status == "found"
     with pytest.raises(ValueError, match="the history runs to step 1"):
         plan(programs, 0, agents, 10, mode=mode)
+    with pytest.raises(ValueError, match="the history ends at step 1"):
+        plan(programs, 2, agents, 10, mode=mode)
 
 
 @pytest.mark.parametrize("scenario", ["locked_door", "return_dish"])
