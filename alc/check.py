@@ -88,6 +88,18 @@ def check(domain: ast.Document, scenario: ast.Document | None,
     return model
 
 
+def check_laws(model: Model, laws: ast.Document, diagnostics: Diagnostics) -> None:
+    """Check more laws of a domain against a model already checked (its signature),
+    adding them to it: what ``check`` of the declarations and these laws would
+    report of them. For causal laws, state constraints, executability conditions
+    and `false if` constraints only (which declare nothing, and whose checks read
+    the signature alone); the language server checks the laws an edit touched this
+    way without declaring the whole domain again."""
+    checker = _Checker(diagnostics)
+    checker.signature = model.signature
+    checker.laws(laws, DOMAIN, model)
+
+
 def check_query(model: Model, literal: ast.Literal, diagnostics: Diagnostics) -> bool:
     """A queried literal: ground, and naming a declared fluent or static."""
     checker = _Checker(diagnostics)

@@ -13,7 +13,7 @@ from alc import ast
 from alc.check import Checked
 from alc.diagnostics import CODES, CompileFailed, Diagnostics
 from alc.lower import lower_domain
-from alc.check import check
+from alc.check import check, check_laws
 from alc.parse import parse
 from alc.pipeline import compile_files, parse_file
 
@@ -592,3 +592,23 @@ def test_every_code_used_here_is_registered():
     assert used <= set(CODES)
     # every C1xx code of the original registry (C101..C135) has a test here
     assert {code for code in CODES if "C101" <= code <= "C135"} <= used
+
+
+def test_more_laws_checked_against_a_model_report_what_a_whole_check_does():
+    # alc.check.check_laws, which the language server uses after an edit: the laws
+    # checked against the model of the declarations, with no declaring again.
+    text = (Path(__file__).parent.parent / "domains" / "restaurant" / "restaurant.al").read_text(encoding="utf-8")
+    text += "\nlaws\n  move(R, L) causes has_locaton(R, L).\n  impossible pickup(R, O) if in_hand(R, 3).\n"
+    whole = Diagnostics()
+    document = parse(text, "restaurant.al", whole)
+    check(document, None, whole)
+    laws = tuple(item for item in document.items
+                 if isinstance(item, (ast.CausalLaw, ast.StateConstraint, ast.Impossible, ast.Constraint))
+                 and item.span.line > text.count("\n") - 2)
+    rest = tuple(item for item in document.items if item not in laws)
+    found = Diagnostics()
+    model = check(ast.Document("restaurant.al", text, rest), None, found)
+    assert not found.items
+    check_laws(model, ast.Document("restaurant.al", text, laws), found)
+    assert found.sorted() == whole.sorted() and len(found.items) == 2
+    assert len(model.causal_laws) == len(check(document, None, Diagnostics()).causal_laws)

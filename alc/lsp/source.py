@@ -28,7 +28,7 @@ import re
 from dataclasses import dataclass
 
 from alc import ast
-from alc.check import Model, check
+from alc.check import Model, check, check_laws
 from alc.diagnostics import Diagnostic, Diagnostics
 from alc.parse import SECTION_KEYWORDS, parse
 from alc.signature import Signature
@@ -315,7 +315,7 @@ class Source:
                     entry.checked = (now, now.of(entry, bool(entry.checked[2])), entry.checked[2])
                 more = self._invalid(now, {id(entry) for entry, _ in todo})
                 if more:
-                    self._check_laws(core_items, more, now, collect_core=False)
+                    self._check_laws(core_items, more, now, collect_core=False, model=model)
             self._dependencies = now if reads is None or now != reads else reads
         self.signature = model.signature
         for entry, line in self.chunks:
@@ -334,12 +334,18 @@ class Source:
                 todo.append((entry, line))
         return todo
 
-    def _check_laws(self, core_items: list, todo: list, reads, collect_core: bool):
+    def _check_laws(self, core_items: list, todo: list, reads, collect_core: bool,
+                    model: Model | None = None):
         """Check the core and the ``todo`` chunks; keep each chunk's diagnostics at
-        its origin, and give back the core's (if ``collect_core``) and the model."""
+        its origin, and give back the core's (if ``collect_core``) and the model.
+        Given the ``model`` of the core just checked, only the chunks are checked,
+        against its signature."""
         laws = [item for entry, line in todo for item in self.real(entry, line)]
         collector = Diagnostics()
-        model = check(ast.Document(self.path, "", tuple(core_items + laws)), None, collector)
+        if model is None:
+            model = check(ast.Document(self.path, "", tuple(core_items + laws)), None, collector)
+        else:
+            check_laws(model, ast.Document(self.path, "", tuple(laws)), collector)
         starts = [line for _, line in todo]
         by_chunk: list[list[Diagnostic]] = [[] for _ in todo]
         found = []
