@@ -89,14 +89,17 @@ def check(domain: ast.Document, scenario: ast.Document | None,
 
 
 def check_laws(model: Model, laws: ast.Document, diagnostics: Diagnostics) -> None:
-    """Check more laws of a domain against a model already checked (its signature),
-    adding them to it: what ``check`` of the declarations and these laws would
-    report of them. For causal laws, state constraints, executability conditions
-    and `false if` constraints only (which declare nothing, and whose checks read
-    the signature alone); the language server checks the laws an edit touched this
-    way without declaring the whole domain again."""
+    """Check more statements of a domain file against a model already checked (its
+    signature), adding its laws to it: what ``check`` of the declarations and these
+    statements would report of them. For statements that declare nothing and whose
+    checks read the signature alone: causal laws, state constraints, executability
+    conditions, `false if` constraints, and the initial facts, history and goals
+    that a domain file may not hold. The language server checks the statements an
+    edit touched this way, without declaring the whole domain again."""
     checker = _Checker(diagnostics)
     checker.signature = model.signature
+    for item in laws.items:
+        checker.misplaced(item, DOMAIN)
     checker.laws(laws, DOMAIN, model)
 
 

@@ -58,18 +58,24 @@ class Declarations:
             return False
         return True
 
+    def misplaced(self, item, role: str) -> bool:
+        """Whether a statement has no place in a file of this role (reported if so)."""
+        if role == SCENARIO and isinstance(item, (ast.SortDecl, ast.RangeSort, ast.SignatureDecl)):
+            self.diagnostics.report("misplaced-statement", item.span,
+                                    "a scenario may declare objects, but not sorts, statics, fluents or actions",
+                                    help="move the declaration into the domain file")
+            return True
+        if role == DOMAIN and isinstance(item, ast.SCENARIO_ITEMS):
+            self.diagnostics.report("misplaced-statement", item.span,
+                                    "initial facts, history and goals belong in a scenario file",
+                                    help="move this into a scenario file and pass it after the domain")
+            return True
+        return False
+
     def declare(self, document: ast.Document, role: str) -> None:
         sig = self.signature
         for item in document.items:
-            if role == SCENARIO and isinstance(item, (ast.SortDecl, ast.RangeSort, ast.SignatureDecl)):
-                self.diagnostics.report("misplaced-statement", item.span,
-                                        "a scenario may declare objects, but not sorts, statics, fluents or actions",
-                                        help="move the declaration into the domain file")
-                continue
-            if role == DOMAIN and isinstance(item, ast.SCENARIO_ITEMS):
-                self.diagnostics.report("misplaced-statement", item.span,
-                                        "initial facts, history and goals belong in a scenario file",
-                                        help="move this into a scenario file and pass it after the domain")
+            if self.misplaced(item, role):
                 continue
             if isinstance(item, ast.SortDecl):
                 parents = tuple(p.name for p in item.parents)

@@ -143,9 +143,9 @@ _OBJECT_LEVELS, _LIST_LEVELS = 2, 3   # the levels whose objects, and lists, are
 
 def _layout(value, level: int) -> str:
     if isinstance(value, dict) and value and level < _OBJECT_LEVELS:
+        if not all(isinstance(key, str) for key in value):
+            raise TypeError(f"a manifest's keys are strings, not {list(value)!r}")
         keys = sorted(value)
-        if not all(isinstance(key, str) for key in keys):
-            raise TypeError(f"a manifest's keys are strings, not {keys!r}")
         entries = [f"{_ONE_LINE.encode(key)}: {_layout(value[key], level + 1)}" for key in keys]
         opening, closing = "{", "}"
     elif isinstance(value, list) and value and level < _LIST_LEVELS:

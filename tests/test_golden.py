@@ -132,5 +132,6 @@ def test_manifest_text_reads_back_as_the_manifest():
         "  ]",
         "}",
     ]
-    with pytest.raises(TypeError):
-        manifest_text({1: "a number is no key of a manifest"})
+    for keys in ({1: "a number is no key of a manifest"}, {1: "a", "b": "mixed"}):
+        with pytest.raises(TypeError, match="a manifest's keys are strings"):
+            manifest_text(keys)

@@ -377,6 +377,22 @@ EDITS = [
 ]
 
 
+def test_source_keeps_reporting_misplaced_statements_after_signature_edits():
+    # Initial facts, history and goals in a domain file are errors (C134) that the
+    # declarations report; after an edit to the signature, the chunks that hold
+    # them are checked again against the new model, and must still say so.
+    text = RESTAURANT.read_text(encoding="utf-8") + (
+        "\ninitially\n  in_hand(rob1, ds1).\nhistory\n  hpd(move(rob1, a2), 0).\ngoal\n  is_open(d2).\n")
+    source = Source(str(RESTAURANT))
+    source.update(text)
+    assert [d.code for d in source.check()] == ["C134"] * 3
+    for old, new in [("  rob1 : robot.", "  rob1, rob2 : robot."), ("  basic is_open(door).", "  defined is_open(door)."),
+                     ("", "")]:
+        edited = text.replace(old, new) if old else text
+        source.update(edited)
+        assert source.check() == whole(edited, str(RESTAURANT)), (old, new)
+
+
 def test_source_follows_edits_as_the_compiler_does():
     text = RESTAURANT.read_text(encoding="utf-8")
     source = Source(str(RESTAURANT))
