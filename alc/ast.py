@@ -33,6 +33,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Union
 
 
@@ -48,6 +49,15 @@ class Span:
 
     def __str__(self) -> str:
         return f"{self.path}:{self.line}:{self.column}"
+
+
+@lru_cache(maxsize=8)
+def source_lines(text: str) -> tuple[str, ...]:
+    """A source's lines, split once per text: lowering quotes every statement and
+    printing quotes every diagnostic's line, and splitting the file for each made
+    both quadratic in its size (printing 600 diagnostics of a large file took half
+    a second)."""
+    return tuple(text.splitlines())
 
 
 def file_name(path: str) -> str:

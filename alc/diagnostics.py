@@ -16,7 +16,7 @@ import json
 from dataclasses import dataclass, field
 from typing import Iterable
 
-from alc.ast import Span
+from alc.ast import Span, source_lines
 
 ERROR = "error"
 WARNING = "warning"
@@ -145,10 +145,8 @@ def suggest(name: str, candidates: Iterable[str]) -> str | None:
     return f"did you mean `{matches[0]}`?" if matches else None
 
 
-def render(diagnostic: Diagnostic, sources: dict[str, str], lines: dict[str, list[str]] | None = None) -> str:
-    """`path:line:col: CODE name: message`, the source line with carets, then `help:`.
-    ``lines`` keeps each source's lines between calls (``render_all``): splitting a
-    large file once per diagnostic made printing 600 of them take half a second."""
+def render(diagnostic: Diagnostic, sources: dict[str, str]) -> str:
+    """`path:line:col: CODE name: message`, the source line with carets, then `help:`."""
     span = diagnostic.span
     head = f"{diagnostic.code} {diagnostic.name}: {diagnostic.message}"
     if diagnostic.severity != ERROR:
@@ -159,12 +157,9 @@ def render(diagnostic: Diagnostic, sources: dict[str, str], lines: dict[str, lis
         out = [f"{span.path}:{span.line}:{span.column}: {head}"]
         text = sources.get(span.path)
         if text is not None:
-            lines = {} if lines is None else lines
-            if span.path not in lines:
-                lines[span.path] = text.splitlines()
-            source_lines = lines[span.path]
-            if 1 <= span.line <= len(source_lines):
-                source = source_lines[span.line - 1]
+            lines = source_lines(text)
+            if 1 <= span.line <= len(lines):
+                source = lines[span.line - 1]
                 end = span.end_column if span.end_line == span.line else len(source) + 1
                 width = max(1, end - span.column)
                 gutter = str(span.line)
@@ -178,8 +173,7 @@ def render(diagnostic: Diagnostic, sources: dict[str, str], lines: dict[str, lis
 
 
 def render_all(diagnostics: Iterable[Diagnostic], sources: dict[str, str]) -> str:
-    lines: dict[str, list[str]] = {}
-    return "\n\n".join(render(d, sources, lines) for d in diagnostics)
+    return "\n\n".join(render(d, sources) for d in diagnostics)
 
 
 def to_json(diagnostic: Diagnostic) -> dict:

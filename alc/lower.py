@@ -15,7 +15,6 @@ the program's interface, are derived from those predicates.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 from alc import ast
 from alc.check import Checked, Guard, Model
@@ -701,7 +700,7 @@ def _block(checked: Checked, text: str, rule: str) -> Block:
 
 def quote(text: str, span: ast.Span) -> str:
     """The statement's own text on one line, for the comment above its rules."""
-    chunk = list(_lines(text)[span.line - 1:span.end_line])
+    chunk = list(ast.source_lines(text)[span.line - 1:span.end_line])
     if not chunk:
         return ""
     if len(chunk) == 1:
@@ -710,13 +709,6 @@ def quote(text: str, span: ast.Span) -> str:
         chunk[0] = chunk[0][span.column - 1:]
         chunk[-1] = chunk[-1][:span.end_column - 1]
     return " ".join(" ".join(chunk).split())
-
-
-@lru_cache(maxsize=4)
-def _lines(text: str) -> tuple[str, ...]:
-    """A source's lines, split once per source rather than once per statement
-    (which made lowering quadratic in the size of the file)."""
-    return tuple(text.splitlines())
 
 
 def _rule(head: str, body: list[str], guards: tuple[Guard, ...]) -> str:

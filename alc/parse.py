@@ -87,17 +87,18 @@ def _run(text: str, start: str, path: str):
     The callbacks read the path from the one ``_Builder``, so the parses whose AST
     is kept take turns (the language server may lint in a thread while it parses);
     ``_keyword_as_name`` parses only to see where an error is, and sets no path."""
-    with _PARSING, _without_collection():
+    with _PARSING, collector_paused():
         _BUILDER.path = path
         return parser().parse(text, start=start)
 
 
 @contextmanager
-def _without_collection():
-    """The cycle collector off while Lark parses: a parse allocates an object or
-    more per token and frees none of them in cycles, and the collections that
-    the allocations set off (each young one, and the old ones that walk every
-    object kept so far) took about a fifth of the parse of a large file."""
+def collector_paused():
+    """The cycle collector off (then as it was): while Lark parses, which
+    allocates an object or more per token and frees none of them in cycles (the
+    collections the allocations set off, each young one and the old ones that
+    walk every object kept so far, took about a fifth of the parse of a large
+    file), and while a compile builds the model and the programs on the AST."""
     enabled = gc.isenabled()
     gc.disable()
     try:

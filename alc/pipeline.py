@@ -8,8 +8,6 @@
 
 from __future__ import annotations
 
-import gc
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -18,7 +16,7 @@ from alc.check import Model, check
 from alc.diagnostics import CompileFailed, Diagnostics
 from alc.emit import Program, manifest, manifest_text, render_domain, render_scenario
 from alc.lower import Lowered, lower_domain, lower_scenario
-from alc.parse import parse
+from alc.parse import collector_paused, parse
 from alc.relevance import lower_relevance
 from alc.schema import Calibration, find_calibration, read_calibration
 
@@ -80,25 +78,14 @@ def parse_file(path: str | Path, diagnostics: Diagnostics) -> ast.Document | Non
     return None if text is None else parse(text, str(path), diagnostics)
 
 
-@contextmanager
-def _collector_paused():
-    """Parsing builds hundreds of thousands of small objects that all live until the
-    end; Python's cyclic collector would scan them again and again (about a third
-    of the time of a 10,000-law compile) and find nothing to free."""
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was_enabled:
-            gc.enable()
-
-
 def compile_files(domain_path: str | Path, scenario_path: str | Path | None = None,
                   calibration_path: str | Path | None = None) -> Compiled:
     """Compile a domain (and scenario): every stage, or CompileFailed with every
     diagnostic found."""
-    with _collector_paused():
+    # A compile builds hundreds of thousands of small objects that all live until
+    # the end: the cyclic collector would scan them again and again (about a third
+    # of the time of a 10,000-law compile) and find nothing to free.
+    with collector_paused():
         return _compile_files(domain_path, scenario_path, calibration_path)
 
 

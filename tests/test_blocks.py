@@ -117,7 +117,7 @@ def apply(state: State, block: str, dest: str) -> State:
     return state_of(on)
 
 
-def successors(state: State, blocks: list[str]):
+def successors(state: State):
     """The states one legal put away, by the oracle's moves
     (test_successors_agree_with_legal checks them against legal())."""
     return [after for _, after in moves(state)]
@@ -207,11 +207,11 @@ def test_successors_agree_with_legal(name):
     # the initial state and every state one or two moves away
     frontier = {state_of(inst["initial"])}
     for _ in range(2):
-        frontier |= {n for s in frontier for n in successors(s, blocks)}
+        frontier |= {n for s in frontier for n in successors(s)}
     for state in frontier:
         by_legal = {apply(state, b, d) for b, d in product(blocks, [*blocks, TABLE])
                     if legal(state, blocks, b, d) is None}
-        assert set(successors(state, blocks)) == by_legal
+        assert set(successors(state)) == by_legal
 
 
 def test_simulator_on_hand_plan():
