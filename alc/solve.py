@@ -154,6 +154,9 @@ class Session:
         # Whether clingo optimises: until ``settle`` bounds the cost and stops it
         # (read from clingo's configuration at every solve, about 15 µs a read).
         self._optimising = mode.optimises
+        # Program literals every solve assumes (``settle`` with no CR rule applied:
+        # each application false).
+        self._assumptions: list[int] = []
         self.timing = Timing()
         if only_mode:
             wanted = {"base"} | {name for t in (0, 1) for name, _ in mode.parts(t)}
@@ -217,7 +220,7 @@ class Session:
             self.control.assign_external(_query(query), True)
         started = time.perf_counter()
         try:
-            self.control.solve(on_model=on_model)
+            self.control.solve(on_model=on_model, assumptions=self._assumptions)
         finally:
             self.timing.solve_seconds += time.perf_counter() - started
             if query is not None:
@@ -262,9 +265,14 @@ class Session:
         if not first:
             return False
         if self.mode.optimises:
-            bound = first[0][0] if first[0] else 0
-            self._add_and_ground("alc_settled", f":- #sum {{ 1,X : alc_appl(X) }} > {bound}.\n")
-            self.control.configuration.solve.opt_mode = "ignore"
+            # From now on, every model of at most the history's cost, and no more
+            # optimising: clingo bounds the cost of the #minimize statements (CR
+            # rules applied, exogenous actions assumed), which costs no ground call
+            # and none of the work clingo then does on the whole program before the
+            # next solve.
+            cost = first[0]
+            self.control.configuration.solve.opt_mode = \
+                "enum," + ",".join(str(level) for level in cost) if cost else "ignore"
             self._optimising = False
         return True
 
@@ -281,6 +289,14 @@ class Session:
         if not sets:
             return False
         union = sorted(set().union(*sets))
+        # The explanations are now fixed, and minimal: enumerating by domRec would
+        # give one model per set of CR rule applications (each model's set rules out
+        # every model with that set or more), so `--all` would list one plan per
+        # explanation.
+        self.control.configuration.solve.enum_mode = "auto"
+        if not union:
+            self._apply_none()
+            return True
         lines = [f"alc_allowed({atom[len('alc_appl('):-1]})." for atom in union]
         lines.append(":- alc_appl(X), not alc_allowed(X).")
         for index, chosen in enumerate(sorted(sets, key=sorted)):
@@ -288,12 +304,15 @@ class Session:
             lines.append(f"alc_match({index})" + (f" :- {', '.join(body)}." if body else "."))
         lines.append(":- " + ", ".join(f"not alc_match({i})" for i in range(len(sets))) + ".")
         self._add_and_ground("alc_settled", "\n".join(lines) + "\n")
-        # The explanations are now fixed, and minimal: enumerating by domRec would
-        # give one model per set of CR rule applications (each model's set rules out
-        # every model with that set or more), so `--all` would list one plan per
-        # explanation.
-        self.control.configuration.solve.enum_mode = "auto"
         return True
+
+    def _apply_none(self) -> None:
+        """No CR rule, default exception or assumed exogenous action applies from now
+        on: each application ground so far is assumed false at every solve. (The
+        same as a constraint added for it, which covers the atoms ground when it is,
+        and all of them are: the applications are in base, at step 0 and before
+        the current step; but it costs no ground call.)"""
+        self._assumptions = [-atom.literal for atom in self.control.symbolic_atoms.by_signature("alc_appl", 1)]
 
     def _hold_actions(self) -> None:
         """Hold back the agent's actions after the current step from the next solve

@@ -195,6 +195,27 @@ def test_a_dead_end_after_the_current_step_is_no_plan_not_an_inconsistent_histor
         assert found.status == "no-plan", semantics
 
 
+def test_a_plan_keeps_to_the_cr_rules_the_history_needs(tmp_path):
+    # The observation of g needs r1; going needs r2 in one domain (a second
+    # application: no plan) and r1 in the other (the history's own: a plan).
+    laws = ("statics\n  s. u.\nfluents\n  basic done.\n  defined g.\nactions\n  agent go.\n"
+            "laws\n  go causes done.\n  g if s.\n  impossible go if -{}.\n  r1: s :+ .\n  r2: u :+ .\n")
+    observed, unobserved = tmp_path / "observed.al", tmp_path / "unobserved.al"
+    observed.write_text("initially\n  -done.\nhistory\n  obs(g, true, 0).\ngoal\n  done.\n", encoding="utf-8")
+    unobserved.write_text("initially\n  -done.\ngoal\n  done.\n", encoding="utf-8")
+    for needs, scenario, status in (("u", observed, "no-plan"), ("s", observed, "found"),
+                                    ("s", unobserved, "no-plan")):
+        domain = tmp_path / f"needs_{needs}.al"
+        domain.write_text(laws.format(needs), encoding="utf-8")
+        compiled = compile_files(domain, scenario)
+        for semantics in ("cardinality", "subset"):
+            found = plan(compiled.programs(), 0, compiled.model.signature.agent_actions(), 3,
+                         all_plans=True, mode=Mode(True, semantics, None, True))
+            assert found.status == status, (needs, scenario.name, semantics)
+            if status == "found":
+                assert [[s.actions for s in p] for p in found.plans] == [[("go",)]]
+
+
 def test_every_plan_under_subset_minimal_explanations_is_listed():
     # Once the history's explanation is settled, enumerating by domRec would give
     # one model per set of CR rule applications: --all would list one plan.
