@@ -409,7 +409,11 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     is derived in interface(t), which planning does not ground. (A textbook
     program, whose actions are occurs/2 itself, is read the same way.)"""
     mode = replace(mode or Mode(sequential=sequential), interface=False, records=start)
-    if fallback is not None and mode.diagnosis is None:
+    if start == 0:
+        # No step before the start, so no exogenous action to assume: diagnose(t)
+        # would ground nothing, and explaining would only repeat the first solve.
+        mode, fallback = replace(mode, diagnosis=None), None
+    elif fallback is not None and mode.diagnosis is None:
         mode = replace(mode, diagnosis=fallback)
     else:
         fallback = None

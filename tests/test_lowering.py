@@ -6,6 +6,7 @@ import clingo
 import pytest
 
 from alc.emit import render_domain, render_scenario
+from alc.explain import plan_scenario
 from alc.lower import framing, lower_domain, lower_scenario
 from alc.pipeline import compile_files
 from alc.relevance import lower_relevance
@@ -193,6 +194,20 @@ def test_a_dead_end_after_the_current_step_is_no_plan_not_an_inconsistent_histor
         mode = Mode(True, semantics, None, True)
         found = plan(compiled.programs(), 0, compiled.model.signature.agent_actions(), 4, mode=mode)
         assert found.status == "no-plan", semantics
+
+
+def test_a_history_at_its_first_step_is_inconsistent_or_explained_as_before(tmp_path):
+    # plan() assumes no exogenous action where the history has no step before the
+    # start: an observation at step 0 against the initial state is inconsistent;
+    # a history of three steps is still explained by the door locked.
+    text = (RESTAURANT / "return_dish.al").read_text(encoding="utf-8")
+    clash = tmp_path / "clash.al"
+    clash.write_text(text.replace("goal", "history\n  obs(has_location(rob1, a1), false, 0).\ngoal"),
+                     encoding="utf-8")
+    compiled = compile_files(RESTAURANT / "restaurant.al", clash)
+    assert plan_scenario(compiled, 6).status == "inconsistent"
+    locked = plan_scenario(compile_files(RESTAURANT / "restaurant.al", RESTAURANT / "locked_door.al"), 8)
+    assert locked.status == "found" and locked.assumed
 
 
 def test_a_plan_keeps_to_the_cr_rules_the_history_needs(tmp_path):
