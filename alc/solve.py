@@ -13,6 +13,7 @@ import re
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import clingo
 
@@ -63,7 +64,8 @@ class Mode:
             parts.append(("diagnose", number))
         elif self.diagnosis == EVERY:
             parts.append(("diagnose_all", number))
-        parts.append((self.semantics, number))
+        if self.restoring or self.diagnosis is not None:
+            parts.append((self.semantics, number))
         parts.append(("check", number))
         if self.interface:
             parts.append(("interface", number))
@@ -159,7 +161,7 @@ class Session:
         self._assumptions: list[int] = []
         self.timing = Timing()
         if only_mode:
-            wanted = {"base"} | {name for t in (0, 1) for name, _ in mode.parts(t)}
+            wanted = frozenset({"base"} | {name for t in (0, 1) for name, _ in mode.parts(t)})
             programs = [_sections(text, wanted) for text in programs]
         try:
             for text in programs + ([extra] if extra else []):
@@ -216,15 +218,17 @@ class Session:
             self._holding, self._let_go = False, True
         elif self._holding:
             self.control.assign_external(_SETTLING, True)
-        if query is not None:
-            self.control.assign_external(_query(query), True)
+        # query(h)'s literal, looked up once for assigning and releasing it.
+        atom = self.control.symbolic_atoms[_query(query)] if query is not None else None
+        if atom is not None:
+            self.control.assign_external(atom.literal, True)
         started = time.perf_counter()
         try:
             self.control.solve(on_model=on_model, assumptions=self._assumptions)
         finally:
             self.timing.solve_seconds += time.perf_counter() - started
-            if query is not None:
-                self.control.release_external(_query(query))
+            if atom is not None:
+                self.control.release_external(atom.literal)
         return found
 
     def as_recorded_first(self, attempt):
@@ -328,10 +332,12 @@ class Session:
         self._pending.append((part, []))
 
 
-def _sections(text: str, wanted: set[str]) -> str:
+@lru_cache(maxsize=16)
+def _sections(text: str, wanted: frozenset[str]) -> str:
     """The program's text without the parts not in ``wanted``: a part runs from
     its `#program name(..).` line, at the start of a line as alc writes it, to
-    the next one."""
+    the next one. (Cached: a planner, or a robot replanning, solves the same
+    programs again and again.)"""
     kept, keep = [], True
     for section in _PROGRAM.split(text):
         if section.startswith("#program"):
@@ -471,15 +477,26 @@ def _projection(agent_actions: Mapping[str, int]) -> str:
 def _plan_of(symbols, start: int, agent_actions: Mapping[str, int]) -> tuple[Step, ...]:
     by_step: dict[int, set[str]] = {}
     for symbol in symbols:
-        if not symbol.positive or not symbol.arguments:
+        if symbol.type != clingo.SymbolType.Function:
             continue
-        if symbol.name.startswith(OCCURS):
-            action = clingo.Function(symbol.name[len(OCCURS):], symbol.arguments[:-1])
-        elif symbol.name == "occurs" and len(symbol.arguments) == 2:
-            action = symbol.arguments[0]
+        text = str(symbol)
+        if text.startswith(OCCURS):
+            # `alc_occurs_a(X.., I)`, as alc writes it, read off its text (one call
+            # into clingo): the step is the last argument, a number, so the action
+            # is what comes before its comma.
+            head, comma, step = text[len(OCCURS):-1].rpartition(",")
+            if comma:
+                action, name = head + ")", head.partition("(")[0]
+            else:
+                action, _, step = step.partition("(")
+                name = action
+        elif symbol.name == "occurs" and symbol.positive and len(symbol.arguments) == 2:
+            argument, number = symbol.arguments
+            if argument.type != clingo.SymbolType.Function:
+                continue
+            action, name, step = str(argument), argument.name, str(number)
         else:
             continue
-        step = symbol.arguments[-1]
-        if step.type == clingo.SymbolType.Number and step.number >= start and action.name in agent_actions:
-            by_step.setdefault(step.number, set()).add(str(action))
+        if step.isdigit() and int(step) >= start and name in agent_actions:
+            by_step.setdefault(int(step), set()).add(action)
     return tuple(Step(step, tuple(sorted(actions))) for step, actions in sorted(by_step.items()))

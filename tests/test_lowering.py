@@ -10,7 +10,7 @@ from alc.explain import plan_scenario
 from alc.lower import framing, lower_domain, lower_scenario
 from alc.pipeline import compile_files
 from alc.relevance import lower_relevance
-from alc.solve import Mode, plan
+from alc.solve import Mode, _plan_of, plan
 
 from bench.gen import domain as generated_domain
 from helpers import SHIPPED, literals_naming_a_fluent
@@ -461,3 +461,15 @@ def test_the_history_is_explained_in_the_session_that_tried_it_as_recorded(scena
     assert (found.length, found.plans, len(found.assumed)) == \
         (expected.length, expected.plans, len(expected.assumed))
     assert bool(found.assumed) == (scenario == "locked_door")
+
+
+def test_a_plan_is_read_off_the_actions_predicates_or_occurs():
+    # alc's own predicates, with and without arguments, and a textbook program's
+    # occurs/2; what is not an agent action, is negated or before the start is not
+    # part of the plan.
+    atoms = ["alc_occurs_put(b1,tab,2)", "alc_occurs_wait(3)", "occurs(move(r,\"a,b\"),1)",
+             "-alc_occurs_put(b2,tab,2)", "alc_occurs_lock(d,2)", "alc_occurs_put(b3,b1,0)",
+             "occurs(1,2)", "expl(lock(d),1)"]
+    found = _plan_of([clingo.parse_term(a) for a in atoms], 1, {"put": 2, "wait": 0, "move": 2})
+    assert [(s.step, s.actions) for s in found] == [
+        (1, ('move(r,"a,b")',)), (2, ("put(b1,tab)",)), (3, ("wait",))]
