@@ -263,9 +263,11 @@ class Session:
         self._hold_actions()
         if self.mode.semantics == SUBSET and (self.mode.restoring or self.mode.diagnosis == MINIMAL):
             return self._settle_subset()
-        self.control.configuration.solve.models = "1"
+        if self._models != "1":
+            self.control.configuration.solve.models = "1"
         first = self._solve(lambda model: list(model.cost))
-        self.control.configuration.solve.models = self._models
+        if self._models != "1":
+            self.control.configuration.solve.models = self._models
         if not first:
             return False
         if self.mode.optimises:
