@@ -92,6 +92,101 @@ def _run(text: str, start: str, path: str):
         return parser().parse(text, start=start)
 
 
+def _run_fast(text: str, path: str) -> list | None:
+    """The file's statements, parsed with tokens from ``_tokens`` instead of Lark's
+    lexer, or None where that fails (a syntax error, or a Lark whose lexer
+    ``_tokens`` does not know): ``parse`` then parses with Lark's own lexer, which
+    reports the errors."""
+    tokens = _tokens()
+    if tokens is None:
+        return None
+    with _PARSING, collector_paused():
+        _BUILDER.path = path
+        try:
+            return tokens(text)
+        except UnexpectedInput:
+            return None
+
+
+@lru_cache(maxsize=1)
+def _tokens():
+    """A function that parses a text from ``start`` as Lark's contextual lexer and
+    LALR parser do, with the lexing done here: Lark matched each token, and made
+    it, in Python, and that was half the parse of a large file. The lexer of the
+    parser's state (Lark's own, one for each set of terminals a state accepts)
+    matches at the current position with its one regular expression, and a name
+    that spells a keyword of that lexer becomes the keyword, as in Lark; the
+    positions are counted as Lark counts them.
+
+    None where this Lark is not built as this expects (its lexers are Lark's
+    internals): ``parse`` then always uses Lark's lexer."""
+    try:
+        from lark.lexer import UnlessCallback
+        lexers = parser().parser.lexer.lexers
+    except (ImportError, AttributeError):
+        return None
+    if set(Token.__slots__) != {"type", "start_pos", "value", "line", "column",
+                                "end_line", "end_column", "end_pos"}:
+        return None
+    by_state: dict[int, tuple] = {}
+
+    def lexer(state: int) -> tuple | None:
+        """The state's expression, its keywords by the terminal they are spelled
+        in, and the terminals it ignores and that may hold a newline."""
+        try:
+            basic = lexers[state]
+            (expression,) = basic.scanner._mres
+            callbacks = basic.callback
+            keywords = {kind: {t.pattern.value: t.name for t in callback.scanner.terminals}
+                        for kind, callback in callbacks.items() if type(callback) is UnlessCallback}
+            if len(keywords) != len(callbacks) or set(callbacks) & basic.ignore_types:
+                return None
+            found = (expression.match, keywords, basic.ignore_types, basic.newline_types)
+        except (AttributeError, KeyError, TypeError, ValueError):
+            return None
+        by_state[state] = found
+        return found
+
+    new = str.__new__
+
+    def run(text: str):
+        interactive = parser().parse_interactive(text, start="start")
+        feed, states = interactive.parser_state.feed_token, interactive.parser_state.state_stack
+        line, line_start, position, end, token = 1, 0, 0, len(text), None
+        while position < end:
+            found = by_state.get(states[-1]) or lexer(states[-1])
+            if found is None:
+                return None
+            match, keywords, ignored, newlines = found
+            matched = match(text, position)
+            if matched is None:
+                return None   # Lark's lexer raises here
+            start, value, kind = position, matched.group(), matched.lastgroup
+            position = matched.end()
+            column = start - line_start + 1
+            if kind in newlines and "\n" in value:
+                first_line = line
+                line += value.count("\n")
+                line_start = start + value.rindex("\n") + 1
+                if kind in ignored:
+                    continue
+                end_line, end_column = line, position - line_start + 1
+                line = first_line   # the token starts on its first line
+            elif kind in ignored:
+                continue
+            else:
+                end_line, end_column = line, column + len(value)
+            token = new(Token, value)
+            token.type = keywords[kind].get(value, kind) if kind in keywords else kind
+            token.start_pos, token.value, token.end_pos = start, value, position
+            token.line, token.column, token.end_line, token.end_column = line, column, end_line, end_column
+            line = end_line
+            feed(token)
+        return interactive.feed_eof(token)
+
+    return run
+
+
 @contextmanager
 def collector_paused():
     """The cycle collector off (then as it was): while Lark parses, which
@@ -111,6 +206,9 @@ def collector_paused():
 def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
     """Parse one file. Syntax errors go to ``diagnostics``; the returned document
     holds every statement that did parse."""
+    items = _run_fast(text, path)
+    if items is not None:
+        return ast.Document(path, text, tuple(items))
     masked = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)
     attempt = text
     for _ in range(MAX_SYNTAX_ERRORS):

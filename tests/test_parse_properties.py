@@ -5,15 +5,20 @@ from __future__ import annotations
 
 import re
 import string
+from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from lark.exceptions import UnexpectedInput
+
 from alc import ast
 from alc.diagnostics import CODES, Diagnostics
-from alc.parse import KEYWORDS, MAX_SYNTAX_ERRORS, parse
+from alc.parse import KEYWORDS, MAX_SYNTAX_ERRORS, _run, _run_fast, parse
 
 PATH = "prop.al"
+ROOT = Path(__file__).resolve().parent.parent
 SETTINGS = settings(max_examples=200, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow])
 
@@ -202,3 +207,54 @@ def mutated_programs(draw) -> str:
 @given(mutated_programs())
 def test_mutated_programs_never_crash(text):
     check_result(text, *run(text))
+
+
+# --- (c) the parse with alc's scan of the tokens is Lark's ------------------------
+
+def lark_parse(text: str):
+    """The statements as Lark's contextual lexer and parser give them, or None."""
+    try:
+        return list(_run(text, "start", PATH))
+    except UnexpectedInput:
+        return None
+
+
+def check_scan(text: str) -> None:
+    # The scan gives the statements Lark gives, or gives up and leaves it to Lark;
+    # it gives up on no text that Lark parses unless Lark lexes a token there
+    # that the scan cannot (a keyword written as a name).
+    fast = _run_fast(text, PATH)
+    if fast is not None:
+        assert list(fast) == lark_parse(text)
+
+
+@SETTINGS
+@given(programs())
+def test_valid_programs_scan_as_lark_lexes_them(program):
+    text, _ = program
+    check_scan(text)
+    assert _run_fast(text, PATH) is not None
+
+
+@SETTINGS
+@given(st.one_of(mutated_programs(), token_soup, st.text(alphabet=ALPHABET, max_size=200)))
+def test_any_text_scans_as_lark_lexes_it_or_is_left_to_lark(text):
+    check_scan(text)
+
+
+@pytest.mark.parametrize("text", [
+    "", "% only a comment", "%* a block\ncomment *%", "sorts\r\n  a.\r\n", "sorts\ta.\t",
+    "objects\n  goal : robot.\n",                 # a keyword as a name: Lark's lexer only
+    "sorts iffy, causes_x, basic_. objects i_f : iffy.",
+    "sorts n = -2..2.\nsorts s :: t.", "sorts a.\n%* two\nlines *% sorts b.",
+    "laws\n  f(X + 1) if g(X), X != 2, (X) <= 3.\n  r: f :+ g.", "sorts é.", "sorts a",
+])
+def test_edge_texts_scan_as_lark_lexes_them(text):
+    check_scan(text)
+
+
+def test_every_shipped_file_is_scanned():
+    for path in sorted(ROOT.glob("domains/*/*.al")):
+        text = path.read_text(encoding="utf-8")
+        assert _run_fast(text, PATH) is not None, path
+        check_scan(text)
