@@ -18,6 +18,7 @@ from typing import Optional
 import typer
 
 from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
+from alc.parse import collector_paused
 from alc.pipeline import Compiled, compile_files
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -60,8 +61,15 @@ def _clingo_errors(compiled: Compiled, format: Format):
 
 def _compile(domain: Path, scenario: Optional[Path], format: Format,
              calibration: Optional[Path] = None) -> Compiled:
+    """The compiled files, whose objects the cycle collector leaves alone from now
+    on (``gc.freeze``): they live until the command ends. compile_files keeps the
+    collector off while it runs, so its first collection after would walk every
+    object the compile made (0.08 to 0.16 s after 10,000 laws), to free none."""
     try:
-        return compile_files(domain, scenario, calibration)
+        with collector_paused():
+            compiled = compile_files(domain, scenario, calibration)
+            gc.freeze()
+        return compiled
     except CompileFailed as failure:
         _fail(failure.diagnostics, failure.sources, format)
 
