@@ -7,10 +7,13 @@ For each size, bench/gen.py writes a domain of that many laws to a temporary
 folder, and the benchmark times, in the same process, after building the Lark
 parser and one untimed compile:
 
-- the floor: reading the file and parsing it with alc's Lark parser (the LALR
-  parser of grammar/al.lark, built once beforehand, whose callbacks build the AST
-  as it parses), nothing else; and, below it, Lark's parse of the same grammar
-  into Lark's own tree (no callbacks) and Lark's lexer alone;
+- the floor: reading the file and parsing it as ``alc.parse.parse`` does when it
+  finds no error (alc's scan of the tokens, fed to Lark's LALR parser of
+  grammar/al.lark, built once beforehand, whose callbacks build the AST as it
+  parses), nothing else; and, for comparison, the same parse with Lark's own
+  lexer (what alc did before, and does again where a file has a syntax error),
+  Lark's parse of the grammar into Lark's own tree (no callbacks) and Lark's
+  lexer alone;
 - each stage alone: read, ``alc.parse.parse`` (the floor's parse, plus the masking
   of comments for error recovery and the Document), ``alc.check.check``,
   ``alc.lower.lower_domain``, ``alc.emit.render_domain``;
@@ -45,7 +48,7 @@ from alc.check import check
 from alc.diagnostics import Diagnostics
 from alc.emit import render_domain
 from alc.lower import lower_domain
-from alc.parse import LARK_OPTIONS, grammar, parse, parser
+from alc.parse import LARK_OPTIONS, _run_fast, collector_paused, grammar, parse, parser
 from alc.pipeline import compile_files
 
 from bench.common import alc_command, provenance
@@ -69,11 +72,12 @@ def _read(path: Path) -> str:
 
 
 def floor_once(path: Path) -> tuple[float, float]:
-    """Read the file and parse it with alc's Lark parser, into the AST: the least
-    any compile must do (wall, cpu)."""
+    """Read the file and parse it into the AST as alc does where there is no
+    error: the least any compile must do (wall, cpu)."""
     gc.collect()
     started, cpu = time.perf_counter(), time.process_time()
-    parser().parse(_read(path), start="start")
+    if _run_fast(_read(path), str(path)) is None:
+        raise SystemExit(f"{path}: alc's scan of the tokens gave up on the generated domain")
     return time.perf_counter() - started, time.process_time() - cpu
 
 
@@ -83,8 +87,17 @@ def _tree_parser() -> Lark:
     return Lark(grammar(), **LARK_OPTIONS)
 
 
+def lark_lexed_once(path: Path) -> float:
+    """The floor's parse with Lark's contextual lexer instead of alc's scan (wall)."""
+    gc.collect()
+    started = time.perf_counter()
+    with collector_paused():
+        parser().parse(_read(path), start="start")
+    return time.perf_counter() - started
+
+
 def below_floor_once(path: Path) -> tuple[float, float]:
-    """Two figures under the floor: Lark's lexer alone (the token stream), and
+    """Two figures beside the floor: Lark's lexer alone (the token stream), and
     Lark's parse into its own tree, which tells what alc's callbacks cost."""
     gc.collect()
     started = time.perf_counter()
@@ -179,7 +192,7 @@ def run(sizes: list[int], repeat: int) -> list[dict]:
                 commands.append(command_once(path, Path(folder) / "out"))
                 manifests.append(manifest_once(path))
                 floors.append(floor_once(path))
-                below.append(below_floor_once(path))
+                below.append(below_floor_once(path) + (lark_lexed_once(path),))
                 stage_runs.append(stages_once(path, n_laws))
                 totals.append(total_once(path))
                 no_gc.append(total_without_gc_once(path))
@@ -195,6 +208,7 @@ def run(sizes: list[int], repeat: int) -> list[dict]:
                 "total_no_gc_cpu": statistics.median(n[1] for n in no_gc),
                 "lex": statistics.median(b[0] for b in below),
                 "lark_tree": statistics.median(b[1] for b in below),
+                "lark_lexed": statistics.median(b[2] for b in below),
                 "manifest": statistics.median(m[0] for m in manifests),
                 "manifest_cpu": statistics.median(m[1] for m in manifests),
                 "command": statistics.median(commands),
@@ -218,10 +232,12 @@ def report(row: dict) -> None:
         print(f"  {stage:<8} {row[stage]:9.3f} s   (cpu {row[stage + '_cpu']:.3f} s)")
     print(f"  {'sum':<8} {row['stages_sum']:9.3f} s   (cpu {row['stages_sum_cpu']:.3f} s; the stages timed one by one)")
     print(f"  total    {row['total']:9.3f} s   (compile_files, end to end; cpu {row['total_cpu']:.3f} s)")
-    print(f"  floor    {row['floor']:9.3f} s   (read + alc's Lark parse into the AST only; cpu {row['floor_cpu']:.3f} s)")
+    print(f"  floor    {row['floor']:9.3f} s   (read + alc's scan and Lark's parser into the AST only;"
+          f" cpu {row['floor_cpu']:.3f} s)")
     print(f"  total/floor = {row['total'] / row['floor']:.2f}x wall, {row['total_cpu'] / row['floor_cpu']:.2f}x cpu")
     print(f"  for comparison: total with the garbage collector off {row['total_no_gc']:.3f} s"
           f" (cpu {row['total_no_gc_cpu']:.3f} s);"
+          f" the floor's parse with Lark's lexer {row['lark_lexed']:.3f} s;"
           f" Lark parse into Lark's tree, no callbacks {row['lark_tree']:.3f} s;"
           f" Lark lexer alone {row['lex']:.3f} s")
     print(f"  manifest {row['manifest']:9.3f} s   (Compiled.manifest() and its JSON; cpu {row['manifest_cpu']:.3f} s)")
