@@ -10,12 +10,14 @@ never kept.
 from __future__ import annotations
 
 import re
+import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import clingo
+import clingo.ast
 
 from alc.lower import OCCURS
 
@@ -165,7 +167,7 @@ class Session:
             programs = [_sections(text, wanted) for text in programs]
         try:
             for text in programs + ([extra] if extra else []):
-                self.control.add("base", [], text)
+                _load(self.control, text, self.messages)
         except RuntimeError:
             raise SolveError(self.messages.errors) from None
         self._pending: list = [("base", [])]
@@ -351,6 +353,56 @@ def _sections(text: str, wanted: frozenset[str]) -> str:
 
 
 _PROGRAM = re.compile(r"(?m)^(?=#program\b)")
+
+
+def _load(control: clingo.Control, text: str, logger) -> None:
+    """Add a program's text to ``control``. A text given again in this process (a
+    planner that plans again, as a robot replans after each action, with the same
+    domain program) is added as the statements clingo parsed it into the time
+    before, which is about a quarter of the time of parsing it again (0.6 against
+    2.2 ms for the restaurant's parts a plan grounds). A text seen once is only
+    remembered, so that a process that plans once pays nothing more."""
+    with _PARSED_LOCK:
+        statements = _PARSED.get(text)
+        seen = text in _SEEN
+        if statements is None and not seen:
+            _remember(_SEEN, text, None)
+    if statements is None:
+        if not seen or len(text) > _PARSED_LIMIT:
+            control.add("base", [], text)
+            return
+        statements = []
+        clingo.ast.parse_string(text, statements.append, logger=logger, message_limit=MESSAGE_LIMIT)
+        with _PARSED_LOCK:
+            _remember(_PARSED, text, statements)
+    with clingo.ast.ProgramBuilder(control) as builder:
+        for statement in statements:
+            builder.add(statement)
+
+
+# The texts seen, and the statements of those seen twice, oldest first: a few
+# programs (a domain's parts, a scenario's), each of at most _PARSED_LIMIT
+# characters (the statements of a program take several times its text's memory).
+_SEEN: dict[str, None] = {}
+_PARSED: dict[str, list] = {}
+_PARSED_TEXTS = 8
+_PARSED_LIMIT = 1_000_000
+_PARSED_LOCK = threading.Lock()   # the language server lints in a thread
+
+
+def forget_programs() -> None:
+    """Forget every program text seen, and its parts a mode leaves out, as in a new
+    process (bench_plan --cold)."""
+    with _PARSED_LOCK:
+        _SEEN.clear()
+        _PARSED.clear()
+    _sections.cache_clear()
+
+
+def _remember(texts: dict, text: str, value) -> None:
+    texts[text] = value
+    while len(texts) > _PARSED_TEXTS:
+        del texts[next(iter(texts))]
 
 
 _AS_RECORDED = clingo.Function("alc_as_recorded")

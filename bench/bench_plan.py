@@ -14,7 +14,10 @@ in one process, after one untimed warm-up round, repeated --repeat times:
   domain has CR rules or defaults, with a diagnosis to fall back on when it has
   exogenous actions); its planning time is the time of that call: the clingo
   control, grounding, the consistency check of the history, and solving one
-  horizon after another (grounded ahead) until the first satisfiable one;
+  horizon after another (grounded ahead) until the first satisfiable one. After
+  the warm-up, plan() has seen the programs' texts and adds them as the
+  statements clingo parsed them into (as when a robot replans); "cold" is the
+  same call with that forgotten, as the first plan of a process (``alc plan``);
 - hand-written: the encoding of the same domain below (HAND_ENCODINGS), with the
   instance's facts read from the same scenario file, solved by
   ``solve_incrementally``: one control, ``base`` grounded, then ``step(t)`` and
@@ -50,7 +53,7 @@ import clingo
 from alc.explain import plan_scenario
 from alc.lower import OCCURS
 from alc.pipeline import compile_files
-from alc.solve import Mode
+from alc.solve import Mode, forget_programs
 
 from bench.common import provenance
 from bench.gen import blocks_scenario
@@ -330,10 +333,13 @@ def alc_parts(compiled, records: bool = True):
     return lambda t: tuple(name for name, _ in mode.parts(t))
 
 
-def run_alc(domain: Path, scenario: Path) -> tuple[float, Run]:
+def run_alc(domain: Path, scenario: Path, cold: bool = False) -> tuple[float, Run]:
     """Compile (timed apart), then plan as `alc plan` does (alc.explain.plan_scenario:
     alc.solve.plan, with a diagnosis to fall back on where the domain has
-    exogenous actions)."""
+    exogenous actions); ``cold``: as the first plan of a process, with no program
+    text seen before (alc.solve.forget_programs)."""
+    if cold:
+        forget_programs()
     gc.collect()
     started = time.perf_counter()
     compiled = compile_files(domain, scenario)
@@ -425,11 +431,13 @@ def warm_up(instance: Instance) -> None:
 
 
 def measure(instance: Instance, repeat: int) -> dict:
-    compiles, alc_runs, program_runs, hand_runs = [], [], [], []
+    compiles, alc_runs, cold_runs, program_runs, hand_runs = [], [], [], [], []
     for _ in range(repeat):
         compile_seconds, alc_run = run_alc(instance.domain, instance.scenario)
         compiles.append(compile_seconds)
         alc_runs.append(alc_run)
+        cold_runs.append(run_alc(instance.domain, instance.scenario, cold=True)[1])
+        run_alc(instance.domain, instance.scenario)   # untimed: the programs seen twice again
         program_runs.append(run_alc_program(instance.domain, instance.scenario))
         hand_runs.append(run_hand(instance.family, instance.scenario))
     lengths = {("alc", r.length) for r in alc_runs} | {("alc-program", r.length) for r in program_runs} \
@@ -450,6 +458,10 @@ def measure(instance: Instance, repeat: int) -> dict:
         "compile": median(compiles),
         "alc": median(r.seconds for r in alc_runs),
         "alc_cpu": median(r.cpu for r in alc_runs),
+        "cold": median(r.seconds for r in cold_runs),
+        "cold_cpu": median(r.cpu for r in cold_runs),
+        "cold_ground": median(r.ground for r in cold_runs),
+        "cold_solve": median(r.solve for r in cold_runs),
         "program_cpu": median(r.cpu for r in program_runs),
         "hand_cpu": median(r.cpu for r in hand_runs),
         "alc_ground": median(r.ground for r in alc_runs),
@@ -476,7 +488,8 @@ def report(row: dict) -> None:
     print(f"{row['name']}: plan length {row['length']} on every side (median of {row['runs']})")
     print(f"  {'':<26}{'wall s':>9}{'cpu s':>9}{'ground s':>10}{'solve s':>9}")
     print(f"  {'compile (alc, apart)':<26}{row['compile']:>9.4f}")
-    for label, key in (("alc plan()", "alc"), ("alc program, same loop", "program"), ("hand-written", "hand")):
+    for label, key in (("alc plan()", "alc"), ("alc plan(), cold", "cold"), ("alc program, same loop", "program"),
+                       ("hand-written", "hand")):
         print(f"  {label:<26}{row[key]:>9.4f}{row[key + '_cpu']:>9.4f}{row[key + '_ground']:>10.4f}"
               f"{row[key + '_solve']:>9.4f}")
     print(f"  of the wall time, loading (Control and add) / grounding base: alc program"
@@ -485,6 +498,8 @@ def report(row: dict) -> None:
     print(f"  ratio alc/hand = {row['ratio']:.2f}x wall, {row['ratio_cpu']:.2f}x cpu"
           f"  (alc program in the same loop / hand = {row['program'] / row['hand']:.2f}x wall,"
           f" {row['program_cpu'] / row['hand_cpu']:.2f}x cpu); target within {TARGET_RATIO}x: {verdict}")
+    print(f"  cold (the first plan of a process: alc's programs not seen before) / hand ="
+          f" {row['cold'] / row['hand']:.2f}x wall, {row['cold_cpu'] / row['hand_cpu']:.2f}x cpu")
     sys.stdout.flush()
 
 

@@ -10,7 +10,7 @@ from alc.explain import plan_scenario
 from alc.lower import framing, lower_domain, lower_scenario
 from alc.pipeline import compile_files
 from alc.relevance import lower_relevance
-from alc.solve import Mode, _plan_of, plan
+from alc.solve import _PARSED, ClingoMessages, Mode, Session, SolveError, _load, _plan_of, plan
 
 from bench.gen import domain as generated_domain
 from helpers import SHIPPED, literals_naming_a_fluent
@@ -473,3 +473,25 @@ def test_a_plan_is_read_off_the_actions_predicates_or_occurs():
     found = _plan_of([clingo.parse_term(a) for a in atoms], 1, {"put": 2, "wait": 0, "move": 2})
     assert [(s.step, s.actions) for s in found] == [
         (1, ('move(r,"a,b")',)), (2, ("put(b1,tab)",)), (3, ("wait",))]
+
+
+def test_a_program_given_again_is_added_as_the_statements_clingo_parsed():
+    # The first time as text, the second time parsed and kept, then as kept: the
+    # same answer sets each time, with parts and externals; an error stays one.
+    text = ("#program base.\n{ a; b }.\n#external e.\nc :- a, e.\n"
+            "#program step(t).\nd(t) :- b.\n#show a/0. #show c/0. #show d/1.\n")
+    found = []
+    for _ in range(3):
+        control = clingo.Control(["0"])
+        _load(control, text, ClingoMessages())
+        control.ground([("base", []), ("step", [clingo.Number(1)])])
+        control.assign_external(clingo.Function("e"), True)
+        models = []
+        control.solve(on_model=lambda m: models.append(sorted(map(str, m.symbols(shown=True)))))
+        found.append(sorted(models))
+    assert text in _PARSED
+    assert found[0] == found[1] == found[2] == [[], ["a", "c"], ["a", "c", "d(1)"], ["d(1)"]]
+    for _ in range(3):
+        with pytest.raises(SolveError) as failure:
+            Session(["a :- b(."])
+        assert failure.value.messages
