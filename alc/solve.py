@@ -13,8 +13,8 @@ import re
 import threading
 import time
 from collections.abc import Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
 
 import clingo
 import clingo.ast
@@ -336,12 +336,21 @@ class Session:
         self._pending.append((part, []))
 
 
-@lru_cache(maxsize=16)
 def _sections(text: str, wanted: frozenset[str]) -> str:
     """The program's text without the parts not in ``wanted``: a part runs from
     its `#program name(..).` line, at the start of a line as alc writes it, to
-    the next one. (Cached: a planner, or a robot replanning, solves the same
+    the next one. (Kept: a planner, or a robot replanning, solves the same
     programs again and again.)"""
+    with _PARSED_LOCK:
+        found = _SECTIONS.get((text, wanted))
+    if found is None:
+        found = _cut(text, wanted)
+        with _PARSED_LOCK:
+            _remember(_SECTIONS, (text, wanted), found)
+    return found
+
+
+def _cut(text: str, wanted: frozenset[str]) -> str:
     kept, keep = [], True
     for section in _PROGRAM.split(text):
         if section.startswith("#program"):
@@ -390,13 +399,24 @@ _PARSED_LIMIT = 1_000_000
 _PARSED_LOCK = threading.Lock()   # the language server lints in a thread
 
 
-def forget_programs() -> None:
-    """Forget every program text seen, and its parts a mode leaves out, as in a new
-    process (bench_plan --cold)."""
+_SECTIONS: dict[tuple[str, frozenset[str]], str] = {}
+
+
+@contextmanager
+def programs_forgotten():
+    """Inside, no program text has been seen, as in a new process; after, what was
+    remembered before is remembered again (bench_plan's cold plans)."""
     with _PARSED_LOCK:
-        _SEEN.clear()
-        _PARSED.clear()
-    _sections.cache_clear()
+        saved = [dict(found) for found in (_SEEN, _PARSED, _SECTIONS)]
+        for found in (_SEEN, _PARSED, _SECTIONS):
+            found.clear()
+    try:
+        yield
+    finally:
+        with _PARSED_LOCK:
+            for found, before in zip((_SEEN, _PARSED, _SECTIONS), saved):
+                found.clear()
+                found.update(before)
 
 
 def _remember(texts: dict, text: str, value) -> None:

@@ -53,7 +53,7 @@ import clingo
 from alc.explain import plan_scenario
 from alc.lower import OCCURS
 from alc.pipeline import compile_files
-from alc.solve import Mode, forget_programs
+from alc.solve import Mode, programs_forgotten
 
 from bench.common import provenance
 from bench.gen import blocks_scenario
@@ -337,9 +337,10 @@ def run_alc(domain: Path, scenario: Path, cold: bool = False) -> tuple[float, Ru
     """Compile (timed apart), then plan as `alc plan` does (alc.explain.plan_scenario:
     alc.solve.plan, with a diagnosis to fall back on where the domain has
     exogenous actions); ``cold``: as the first plan of a process, with no program
-    text seen before (alc.solve.forget_programs)."""
+    text seen before (alc.solve.programs_forgotten)."""
     if cold:
-        forget_programs()
+        with programs_forgotten():
+            return run_alc(domain, scenario)
     gc.collect()
     started = time.perf_counter()
     compiled = compile_files(domain, scenario)
@@ -437,7 +438,6 @@ def measure(instance: Instance, repeat: int) -> dict:
         compiles.append(compile_seconds)
         alc_runs.append(alc_run)
         cold_runs.append(run_alc(instance.domain, instance.scenario, cold=True)[1])
-        run_alc(instance.domain, instance.scenario)   # untimed: the programs seen twice again
         program_runs.append(run_alc_program(instance.domain, instance.scenario))
         hand_runs.append(run_hand(instance.family, instance.scenario))
     lengths = {("alc", r.length) for r in alc_runs} | {("alc-program", r.length) for r in program_runs} \
