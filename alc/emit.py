@@ -146,7 +146,8 @@ def _layout(value, level: int) -> str:
         if not all(isinstance(key, str) for key in value):
             raise TypeError(f"a manifest's keys are strings, not {list(value)!r}")
         keys = sorted(value)
-        entries = [f"{_ONE_LINE.encode(key)}: {_layout(value[key], level + 1)}" for key in keys]
+        entries = [f"{_ONE_LINE.encode(key)}: {_LAYOUTS.get(key, _layout)(value[key], level + 1)}"
+                   for key in keys]
         opening, closing = "{", "}"
     elif isinstance(value, list) and value and level < _LIST_LEVELS:
         entries = [_layout(entry, level + 1) for entry in value]
@@ -155,6 +156,38 @@ def _layout(value, level: int) -> str:
         return _ONE_LINE.encode(value)
     inner = "\n" + "  " * (level + 1)
     return opening + inner + ("," + inner).join(entries) + "\n" + "  " * level + closing
+
+
+def _source_map_layout(value, level: int) -> str:
+    """A source map laid out as ``_layout`` lays it out, its entries written here
+    rather than each by json's encoder, which builds its C encoder anew at every
+    call: 0.02 against 0.12 s for the 29,226 entries of 10,000 laws. An entry of
+    another shape than ``source_map`` makes is left to ``_layout``."""
+    if not isinstance(value, list) or not value or level >= _LIST_LEVELS:
+        return _layout(value, level)
+    paths: dict = {}
+    entries = []
+    for entry in value:
+        try:
+            (first, last), span = entry["lines"], entry["span"]
+            numbers = (first, last, span["column"], span["end_column"], span["end_line"], span["line"])
+            path = span["path"]
+            if len(entry) != 2 or len(span) != 5 or type(path) is not str or \
+                    any(type(number) is not int for number in numbers):
+                raise TypeError
+        except (KeyError, TypeError, ValueError):
+            entries.append(_layout(entry, level + 1))
+            continue
+        text = paths.get(path)
+        if text is None:
+            text = paths[path] = _ONE_LINE.encode(path)
+        entries.append('{"lines": [%d, %d], "span": {"column": %d, "end_column": %d, "end_line": %d, '
+                       '"line": %d, "path": %s}}' % (*numbers, text))
+    inner = "\n" + "  " * (level + 1)
+    return "[" + inner + ("," + inner).join(entries) + "\n" + "  " * level + "]"
+
+
+_LAYOUTS = {"source_map": _source_map_layout}
 
 
 def _span_json(span) -> dict:

@@ -109,7 +109,11 @@ def test_manifest_text_reads_back_as_the_manifest():
     lines of their own, and a list's elements down to the signature's; anything
     deeper on one line; and json reads back what was given."""
     manifest = {"source_map": [{"lines": [1, 2], "span": {"path": 'a "b",\n{c}.al', "line": 1}},
-                               {"lines": [3, 3], "span": {"path": "é.al", "line": 2}}],
+                               {"lines": [3, 3], "span": {"path": "é.al", "line": 2}},
+                               {"lines": [4, 5], "span": {"path": 'd "é".al', "line": 3, "column": 1,
+                                                          "end_line": 4, "end_column": 2}},
+                               {"lines": [True, 6], "span": {"path": "f.al", "line": 5, "column": 1,
+                                                             "end_line": 5, "end_column": 2}}],
                 "empty": {}, "none": None,
                 "signature": {"sorts": [{"name": "b", "objects": []}, {"name": "a", "objects": ["x"]}],
                               "fluents": []}}
@@ -128,7 +132,11 @@ def test_manifest_text_reads_back_as_the_manifest():
         "  },",
         '  "source_map": [',
         '    {"lines": [1, 2], "span": {"line": 1, "path": "a \\"b\\",\\n{c}.al"}},',
-        '    {"lines": [3, 3], "span": {"line": 2, "path": "\\u00e9.al"}}',
+        '    {"lines": [3, 3], "span": {"line": 2, "path": "\\u00e9.al"}},',
+        '    {"lines": [4, 5], "span": {"column": 1, "end_column": 2, "end_line": 4, "line": 3,'
+        ' "path": "d \\"\\u00e9\\".al"}},',
+        '    {"lines": [true, 6], "span": {"column": 1, "end_column": 2, "end_line": 5, "line": 5,'
+        ' "path": "f.al"}}',
         "  ]",
         "}",
     ]
