@@ -61,14 +61,16 @@ def _clingo_errors(compiled: Compiled, format: Format):
 
 def _compile(domain: Path, scenario: Optional[Path], format: Format,
              calibration: Optional[Path] = None) -> Compiled:
-    """The compiled files, whose objects the cycle collector leaves alone from now
-    on (``gc.freeze``): they live until the command ends. compile_files keeps the
-    collector off while it runs, so its first collection after would walk every
-    object the compile made (0.08 to 0.16 s after 10,000 laws), to free none."""
+    """The compiled files. In a process that runs one command (``main``), the cycle
+    collector leaves their objects alone from now on (``gc.freeze``): they live
+    until the command ends. compile_files keeps the collector off while it runs,
+    so its first collection after would walk every object the compile made (0.08
+    to 0.16 s after 10,000 laws), to free none."""
     try:
         with collector_paused():
             compiled = compile_files(domain, scenario, calibration)
-            gc.freeze()
+            if _ONE_SHOT:
+                gc.freeze()
         return compiled
     except CompileFailed as failure:
         _fail(failure.diagnostics, failure.sources, format)
@@ -357,8 +359,15 @@ def _tune_collector() -> None:
     gc.set_threshold(100_000, 50, 10)
 
 
+# Whether this process runs one command and ends (``main``; not a test's
+# CliRunner, whose process goes on).
+_ONE_SHOT = False
+
+
 def main() -> None:
     """Entry point: run the app; an unexpected exception is an internal error (exit 2)."""
+    global _ONE_SHOT
+    _ONE_SHOT = True
     _tune_collector()
     try:
         app(standalone_mode=True)

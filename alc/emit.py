@@ -169,8 +169,10 @@ def _source_map_layout(value, level: int) -> str:
     entries = []
     for entry in value:
         try:
-            (first, last), span = entry["lines"], entry["span"]
-            numbers = (first, last, span["column"], span["end_column"], span["end_line"], span["line"])
+            lines, span = entry["lines"], entry["span"]
+            if type(lines) is not list or len(lines) != 2 or type(span) is not dict:
+                raise TypeError
+            numbers = (*lines, span["column"], span["end_column"], span["end_line"], span["line"])
             path = span["path"]
             if len(entry) != 2 or len(span) != 5 or type(path) is not str or \
                     any(type(number) is not int for number in numbers):

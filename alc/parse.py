@@ -97,7 +97,7 @@ def _run_fast(text: str, path: str) -> list | None:
     lexer, or None where that fails (a syntax error, or a Lark whose lexer
     ``_tokens`` does not know): ``parse`` then parses with Lark's own lexer, which
     reports the errors."""
-    tokens = _tokens()
+    tokens = _tokens(parser())
     if tokens is None:
         return None
     with _PARSING, collector_paused():
@@ -109,20 +109,25 @@ def _run_fast(text: str, path: str) -> list | None:
 
 
 @lru_cache(maxsize=1)
-def _tokens():
-    """A function that parses a text from ``start`` as Lark's contextual lexer and
-    LALR parser do, with the lexing done here: Lark matched each token, and made
+def _tokens(lark: Lark):
+    """A function that parses a text from ``start`` as ``lark``'s contextual lexer
+    and LALR parser do, with the lexing done here: Lark matched each token, and made
     it, in Python, and that was half the parse of a large file. The lexer of the
     parser's state (Lark's own, one for each set of terminals a state accepts)
     matches at the current position with its one regular expression, and a name
     that spells a keyword of that lexer becomes the keyword, as in Lark; the
     positions are counted as Lark counts them.
 
+    The lexers are those of ``lark``, whose parse table numbers the states they
+    are kept by, and the tokens go to the same ``lark``: two builds of the parser
+    (a new process, or one loaded from Lark's cache file) may number the states
+    differently.
+
     None where this Lark is not built as this expects (its lexers are Lark's
     internals): ``parse`` then always uses Lark's lexer."""
     try:
         from lark.lexer import UnlessCallback
-        lexers = parser().parser.lexer.lexers
+        lexers = lark.parser.lexer.lexers
     except (ImportError, AttributeError):
         return None
     if set(Token.__slots__) != {"type", "start_pos", "value", "line", "column",
@@ -150,7 +155,7 @@ def _tokens():
     new = str.__new__
 
     def run(text: str):
-        interactive = parser().parse_interactive(text, start="start")
+        interactive = lark.parse_interactive(text, start="start")
         feed, states = interactive.parser_state.feed_token, interactive.parser_state.state_stack
         line, line_start, position, end, token = 1, 0, 0, len(text), None
         while position < end:

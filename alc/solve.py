@@ -111,10 +111,14 @@ class ClingoMessages:
     def __call__(self, code: clingo.MessageCode, message: str) -> None:
         if code in (clingo.MessageCode.RuntimeError, clingo.MessageCode.OperationUndefined,
                     clingo.MessageCode.VariableUnbounded, clingo.MessageCode.GlobalVariable,
-                    clingo.MessageCode.FileIncluded):
-            self.errors.append(message.strip())
-        elif code == clingo.MessageCode.Other and "error" in message:
-            self.errors.append(message.strip())
+                    clingo.MessageCode.FileIncluded) or \
+                (code == clingo.MessageCode.Other and "error" in message):
+            # A program parsed by clingo.ast is `<string>` where the text added
+            # as such is `<block>` (alc.solve._load): the same name for both.
+            self.errors.append(_PARSED_NAME.sub("<block>:", message.strip()))
+
+
+_PARSED_NAME = re.compile(r"<string>:(?=\d)")
 
 
 class SolveError(Exception):
@@ -341,12 +345,14 @@ def _sections(text: str, wanted: frozenset[str]) -> str:
     its `#program name(..).` line, at the start of a line as alc writes it, to
     the next one. (Kept: a planner, or a robot replanning, solves the same
     programs again and again.)"""
-    with _PARSED_LOCK:
-        found = _SECTIONS.get((text, wanted))
+    if len(text) > _KEPT_LIMIT:
+        return _cut(text, wanted)
+    with _KEPT_LOCK:
+        found = _recall(_SECTIONS, (text, wanted))
     if found is None:
         found = _cut(text, wanted)
-        with _PARSED_LOCK:
-            _remember(_SECTIONS, (text, wanted), found)
+        with _KEPT_LOCK:
+            _keep(_SECTIONS, (text, wanted), found)
     return found
 
 
@@ -370,59 +376,72 @@ def _load(control: clingo.Control, text: str, logger) -> None:
     domain program) is added as the statements clingo parsed it into the time
     before, which is about a quarter of the time of parsing it again (0.6 against
     2.2 ms for the restaurant's parts a plan grounds). A text seen once is only
-    remembered, so that a process that plans once pays nothing more."""
-    with _PARSED_LOCK:
-        statements = _PARSED.get(text)
-        seen = text in _SEEN
-        if statements is None and not seen:
-            _remember(_SEEN, text, None)
+    remembered (by its hash), so that a process that plans once pays nothing more.
+    clingo names a text it parses `<block>` and one that clingo.ast parses
+    `<string>`: ClingoMessages names both `<block>`."""
+    if len(text) > _KEPT_LIMIT:
+        control.add("base", [], text)
+        return
+    with _KEPT_LOCK:
+        statements = _recall(_PARSED, text)
+        seen = statements is not None or _recall(_SEEN, hash(text)) is not None
+        if not seen:
+            _keep(_SEEN, hash(text), True)
+    if not seen:
+        control.add("base", [], text)
+        return
     if statements is None:
-        if not seen or len(text) > _PARSED_LIMIT:
-            control.add("base", [], text)
-            return
         statements = []
         clingo.ast.parse_string(text, statements.append, logger=logger, message_limit=MESSAGE_LIMIT)
-        with _PARSED_LOCK:
-            _remember(_PARSED, text, statements)
+        with _KEPT_LOCK:
+            _keep(_PARSED, text, statements)
     with clingo.ast.ProgramBuilder(control) as builder:
         for statement in statements:
             builder.add(statement)
 
 
-# The texts seen, and the statements of those seen twice, oldest first: a few
-# programs (a domain's parts, a scenario's), each of at most _PARSED_LIMIT
-# characters (the statements of a program take several times its text's memory).
-_SEEN: dict[str, None] = {}
+# What is kept of the programs given, the last used last: the hashes of the texts
+# seen, the statements of those seen twice, and the parts of a text a mode
+# grounds; a few of each (a domain's parts, a scenario's), of texts of at most
+# _KEPT_LIMIT characters (the statements of a program take several times its
+# text's memory).
+_SEEN: dict[int, bool] = {}
 _PARSED: dict[str, list] = {}
-_PARSED_TEXTS = 8
-_PARSED_LIMIT = 1_000_000
-_PARSED_LOCK = threading.Lock()   # the language server lints in a thread
-
-
 _SECTIONS: dict[tuple[str, frozenset[str]], str] = {}
+_KEPT = 8
+_KEPT_LIMIT = 1_000_000
+_KEPT_LOCK = threading.Lock()   # the language server lints in a thread
 
 
 @contextmanager
 def programs_forgotten():
     """Inside, no program text has been seen, as in a new process; after, what was
     remembered before is remembered again (bench_plan's cold plans)."""
-    with _PARSED_LOCK:
-        saved = [dict(found) for found in (_SEEN, _PARSED, _SECTIONS)]
-        for found in (_SEEN, _PARSED, _SECTIONS):
-            found.clear()
+    with _KEPT_LOCK:
+        saved = [dict(kept) for kept in (_SEEN, _PARSED, _SECTIONS)]
+        for kept in (_SEEN, _PARSED, _SECTIONS):
+            kept.clear()
     try:
         yield
     finally:
-        with _PARSED_LOCK:
-            for found, before in zip((_SEEN, _PARSED, _SECTIONS), saved):
-                found.clear()
-                found.update(before)
+        with _KEPT_LOCK:
+            for kept, before in zip((_SEEN, _PARSED, _SECTIONS), saved):
+                kept.clear()
+                kept.update(before)
 
 
-def _remember(texts: dict, text: str, value) -> None:
-    texts[text] = value
-    while len(texts) > _PARSED_TEXTS:
-        del texts[next(iter(texts))]
+def _recall(kept: dict, key):
+    """The value kept for ``key`` (now the last used), or None."""
+    value = kept.pop(key, None)
+    if value is not None:
+        kept[key] = value
+    return value
+
+
+def _keep(kept: dict, key, value) -> None:
+    kept[key] = value
+    while len(kept) > _KEPT:
+        del kept[next(iter(kept))]
 
 
 _AS_RECORDED = clingo.Function("alc_as_recorded")

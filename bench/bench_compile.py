@@ -14,8 +14,8 @@ parser and one untimed compile:
   lexer (what alc did before, and does again where a file has a syntax error),
   Lark's parse of the grammar into Lark's own tree (no callbacks) and Lark's
   lexer alone;
-- each stage alone: read, ``alc.parse.parse`` (the floor's parse, plus the masking
-  of comments for error recovery and the Document), ``alc.check.check``,
+- each stage alone: read, ``alc.parse.parse`` (the floor's parse and the Document;
+  on a file with errors it would parse again with Lark's lexer), ``alc.check.check``,
   ``alc.lower.lower_domain``, ``alc.emit.render_domain``;
 - the total: ``alc.pipeline.compile_files`` on the file, end to end, and the same
   with Python's garbage collector off;

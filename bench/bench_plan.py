@@ -425,7 +425,9 @@ def replay_hand_plan(instance: Instance, plan: list[str], length: int) -> None:
 
 
 def warm_up(instance: Instance) -> None:
-    """One untimed round: the Lark parser, the templates and clingo loaded."""
+    """One untimed round: the Lark parser, the templates and clingo loaded; alc
+    plans twice, so that it has parsed the programs' texts and keeps them."""
+    run_alc(instance.domain, instance.scenario)
     run_alc(instance.domain, instance.scenario)
     run_alc_program(instance.domain, instance.scenario)
     run_hand(instance.family, instance.scenario)
@@ -440,8 +442,8 @@ def measure(instance: Instance, repeat: int) -> dict:
         cold_runs.append(run_alc(instance.domain, instance.scenario, cold=True)[1])
         program_runs.append(run_alc_program(instance.domain, instance.scenario))
         hand_runs.append(run_hand(instance.family, instance.scenario))
-    lengths = {("alc", r.length) for r in alc_runs} | {("alc-program", r.length) for r in program_runs} \
-        | {("hand", r.length) for r in hand_runs}
+    lengths = {("alc", r.length) for r in alc_runs + cold_runs} \
+        | {("alc-program", r.length) for r in program_runs} | {("hand", r.length) for r in hand_runs}
     by_side = {side: {length for s, length in lengths if s == side} for side in ("alc", "alc-program", "hand")}
     if any(len(v) != 1 for v in by_side.values()) or len({next(iter(v)) for v in by_side.values()}) != 1 \
             or None in by_side["alc"]:

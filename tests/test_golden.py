@@ -140,6 +140,9 @@ def test_manifest_text_reads_back_as_the_manifest():
         "  ]",
         "}",
     ]
+    # A source map entry of another shape than alc's is laid out by json, as it is.
+    odd = manifest_text({"source_map": [{"lines": {1: "a", 2: "b"}, "span": {}}]})
+    assert odd.splitlines()[2] == '    {"lines": {"1": "a", "2": "b"}, "span": {}}'
     for keys in ({1: "a number is no key of a manifest"}, {1: "a", "b": "mixed"}):
         with pytest.raises(TypeError, match="a manifest's keys are strings"):
             manifest_text(keys)

@@ -491,7 +491,9 @@ def test_a_program_given_again_is_added_as_the_statements_clingo_parsed():
         found.append(sorted(models))
     assert text in _PARSED
     assert found[0] == found[1] == found[2] == [[], ["a", "c"], ["a", "c", "d(1)"], ["d(1)"]]
+    messages = []
     for _ in range(3):
         with pytest.raises(SolveError) as failure:
             Session(["a :- b(."])
-        assert failure.value.messages
+        messages.append(failure.value.messages)
+    assert messages[0] == messages[1] == messages[2] and messages[0][0].startswith("<block>:1:")

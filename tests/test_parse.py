@@ -535,3 +535,20 @@ def test_the_parser_is_kept_in_the_users_cache_and_rebuilt_from_a_bad_file(tmp_p
         assert module._cache_file() == str(tmp_path / "home" / ".cache" / "alc" / "parser.lark")
     finally:
         module.parser.cache_clear()
+
+
+def test_the_scan_uses_the_lexers_of_the_parser_it_feeds():
+    # Two builds of the parser may number their states differently: the scan of
+    # each build looks its lexers up in that build, and feeds that build.
+    from lark import Lark
+
+    from alc import parse as module
+
+    text = "laws\n  false if f, X = 1.\n  impossible a if -g.\nobjects\n  i_f : s.\n"
+    fresh = Lark(module.grammar(), transformer=module._BUILDER, **module.LARK_OPTIONS)
+    scans = [module._tokens(fresh), module._tokens(module.parser())]
+    assert scans[0] is not scans[1] and None not in scans
+    with module._PARSING:
+        module._BUILDER.path = PATH
+        assert list(scans[0](text)) == list(fresh.parse(text, start="start"))
+    assert list(module._run_fast(text, PATH)) == list(module._run(text, "start", PATH))

@@ -220,9 +220,8 @@ def lark_parse(text: str):
 
 
 def check_scan(text: str) -> None:
-    # The scan gives the statements Lark gives, or gives up and leaves it to Lark;
-    # it gives up on no text that Lark parses unless Lark lexes a token there
-    # that the scan cannot (a keyword written as a name).
+    # The scan gives the statements Lark gives, or gives up and leaves the text to
+    # Lark (which then reports its errors).
     fast = _run_fast(text, PATH)
     if fast is not None:
         assert list(fast) == lark_parse(text)
@@ -244,7 +243,7 @@ def test_any_text_scans_as_lark_lexes_it_or_is_left_to_lark(text):
 
 @pytest.mark.parametrize("text", [
     "", "% only a comment", "%* a block\ncomment *%", "sorts\r\n  a.\r\n", "sorts\ta.\t",
-    "objects\n  goal : robot.\n",                 # a keyword as a name: Lark's lexer only
+    "objects\n  goal : robot.\n",                 # a keyword as a name: an error either way
     "sorts iffy, causes_x, basic_. objects i_f : iffy.",
     "sorts n = -2..2.\nsorts s :: t.", "sorts a.\n%* two\nlines *% sorts b.",
     "laws\n  f(X + 1) if g(X), X != 2, (X) <= 3.\n  r: f :+ g.", "sorts é.", "sorts a",
