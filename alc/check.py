@@ -11,7 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from alc import ast
-from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
+from alc.declare import (BEYOND_INTEGERS, DOMAIN, INTEGERS, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO,
+                         Declarations)
 from alc.diagnostics import Diagnostics, suggest
 from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, STATIC, Predicate, Signature
 
@@ -266,12 +267,14 @@ class _Checker(Declarations):
 
     def _observation(self, item: ast.Observation, model: Model) -> None:
         scope = _Scope()
+        self._integer(item.step, item.span, "the step")
         if self._ground(item.atom, "an observation"):
             self._atom(item.atom, "fluent", scope, binding=True)
             model.observations.append(self._finish(item, "observation", scope))
 
     def _happening(self, item: ast.Happening, model: Model) -> None:
         scope = _Scope()
+        self._integer(item.step, item.span, "the step")
         if self._ground(item.atom, "a happening"):
             self._atom(item.atom, "action", scope, binding=True)
             model.happenings.append(self._finish(item, "happening", scope))
@@ -391,7 +394,7 @@ class _Checker(Declarations):
                                         f"`{term.name}` is a `{constant.sort}`, but this argument is a `{sort}`",
                                         help=suggest(term.name, [c for c in sig.members(sort) if isinstance(c, str)]))
         elif isinstance(term, ast.Integer):
-            if sort is not None and term.value not in sig.members(sort):
+            if self._integer(term.value, term.span) and sort is not None and term.value not in sig.members(sort):
                 self.diagnostics.report("wrong-sort", term.span,
                                         f"{term.value} is not a `{sort}`")
         elif isinstance(term, ast.BinaryOp):
@@ -413,6 +416,15 @@ class _Checker(Declarations):
         elif isinstance(term, ast.Variable):
             scope.seen(term)  # a variable only inside arithmetic has no sort: C112, not an unsafe rule
             scope.arithmetic.append(term)
+        elif isinstance(term, ast.Integer):
+            self._integer(term.value, term.span)
+
+    def _integer(self, value: int, span: ast.Span, what: str = "this integer") -> bool:
+        """Whether clingo can hold ``value``; C136 where it cannot."""
+        if value in INTEGERS:
+            return True
+        self.diagnostics.report("integer-out-of-range", span, f"{what} is {BEYOND_INTEGERS}")
+        return False
 
     def _finish(self, item, role: str, scope: "_Scope") -> Checked:
         sig = self.signature

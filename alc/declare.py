@@ -12,6 +12,10 @@ from alc.diagnostics import Diagnostics, suggest
 from alc.parse import KEYWORDS
 from alc.signature import Constant, Predicate, Signature, Sort
 
+# The integers clingo can hold (32-bit); gringo wraps any other around silently.
+INTEGERS = range(-2 ** 31, 2 ** 31)
+BEYOND_INTEGERS = f"beyond clingo's integers, which run from {INTEGERS.start} to {INTEGERS.stop - 1}"
+
 RESERVED_PREFIX = "alc_"
 # Names of the standard translation (the textbook's and the paper's) and of clingo.
 RESERVED_NAMES = frozenset({
@@ -92,13 +96,17 @@ class Declarations:
                     elif self._claim(ident):
                         sig.sorts[ident.name] = Sort(ident.name, parents, ident.span)
             elif isinstance(item, ast.RangeSort):
-                if item.low > item.high:
+                bounds = (item.low, item.high)
+                if item.low not in INTEGERS or item.high not in INTEGERS:
+                    self.diagnostics.report("integer-out-of-range", item.span,
+                                            f"a bound of the range is {BEYOND_INTEGERS}")
+                    bounds = (1, 0)   # declared, with no values rather than billions
+                elif item.low > item.high:
                     self.diagnostics.report("empty-range", item.span,
                                             f"the range {item.low}..{item.high} has no values",
                                             help=f"write {item.high}..{item.low}")
                 if self._claim(item.name):
-                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
-                                                     (item.low, item.high))
+                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span, bounds)
         for item in document.items:
             if isinstance(item, ast.ObjectDecl):
                 for ident in item.names:

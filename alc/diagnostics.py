@@ -60,6 +60,7 @@ _RULES = [
     Rule("C133", "empty-range", ERROR, "an integer range sort with no values"),
     Rule("C134", "misplaced-statement", ERROR, "a scenario statement in a domain, or a declaration in a scenario"),
     Rule("C135", "non-ground", ERROR, "a variable where only constants may stand"),
+    Rule("C136", "integer-out-of-range", ERROR, "an integer beyond clingo's, which are 32-bit"),
     Rule("C140", "invalid-default-head", ERROR, "a default whose head is not a static or an initial basic fluent"),
     Rule("C141", "invalid-cr-head", ERROR, "a CR rule whose head is not a static or an initial basic fluent"),
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),

@@ -420,6 +420,13 @@ def _blank_statement(attempt: str, masked: str, offset: int, anchor: int,
     return attempt[:start] + blank + attempt[end:]
 
 
+def _number(digits: str) -> int:
+    """The integer the digits write; beyond any that clingo's 32 bits hold, one
+    beyond them (2**40), which the checks report (C136): Python refuses to read
+    more than 4,300 digits."""
+    return int(digits) if len(digits) <= 12 else 2 ** 40
+
+
 @dataclass(frozen=True, slots=True)
 class _Parenthesized:
     """A term in parentheses, as the rule around it gets it: the term's own span
@@ -492,10 +499,10 @@ class _Builder:
         return tuple(children)
 
     def natural(self, children):
-        return int(children[0])
+        return _number(children[0])
 
     def negative_int(self, children):
-        return -int(children[0])
+        return -_number(children[0])
 
     def root_sorts(self, children):
         names, dot = children
@@ -606,14 +613,14 @@ class _Builder:
 
     def integer(self, children):
         token = children[0]
-        return ast.Integer(self._tok(token), int(token))
+        return ast.Integer(self._tok(token), _number(token))
 
     def initial_fact(self, children):
         literal, dot = children
         return ast.InitialFact(self._span(literal, dot), literal)
 
     def step(self, children):
-        return int(children[0])
+        return _number(children[0])
 
     def observation(self, children):
         keyword, atom, truth, step, dot = children

@@ -612,3 +612,22 @@ def test_more_laws_checked_against_a_model_report_what_a_whole_check_does():
     check_laws(model, ast.Document("restaurant.al", text, laws), found)
     assert found.sorted() == whole.sorted() and len(found.items) == 2
     assert len(model.causal_laws) == len(check(document, None, Diagnostics()).causal_laws)
+
+
+def test_integers_beyond_clingos_32_bits():
+    # gringo would wrap them around without a word; the range's bounds, a term
+    # (in an argument, a comparison and arithmetic) and a step are reported.
+    huge = "9" * 5000   # more digits than Python reads as an int
+    text = dedent(BASE).replace("num = 0..3.", f"num = 0..{huge}.\n  low = -2147483648..-2147483647.") \
+        + "  inc causes count(X) if count(Y), X = Y + 2147483648.\n  false if count(X), X > 4294967296.\n" \
+        + "  -count(2147483648) if count(0).\n"
+    scenario = dedent("""
+        history
+          hpd(inc, 2147483648).
+          obs(count(0), true, 2147483647).
+        """)
+    found = [error for error in errors(text, scenario) if error[0] == "C136"]
+    assert sorted(found) == sorted([
+        d("C136", at(text, f"num = 0..{huge}.")), d("C136", at(text, "2147483648.\n  false")),
+        d("C136", at(text, "4294967296")), d("C136", at(text, "2147483648) if")),
+        s("C136", at(scenario, "hpd(inc, 2147483648)."))])
