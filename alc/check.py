@@ -11,10 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from alc import ast
-from alc.declare import (BEYOND_INTEGERS, DOMAIN, INTEGERS, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO,
-                         Declarations)
+from alc.declare import BEYOND_INTEGERS, DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
 from alc.diagnostics import Diagnostics, suggest
-from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, STATIC, Predicate, Signature
+from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, INTEGERS, STATIC, Predicate, Signature
 
 __all__ = ["Checked", "Guard", "Model", "check", "check_query", "RESERVED_NAMES", "RESERVED_PREFIX"]
 
@@ -394,7 +393,11 @@ class _Checker(Declarations):
                                         f"`{term.name}` is a `{constant.sort}`, but this argument is a `{sort}`",
                                         help=suggest(term.name, [c for c in sig.members(sort) if isinstance(c, str)]))
         elif isinstance(term, ast.Integer):
-            if self._integer(term.value, term.span) and sort is not None and term.value not in sig.members(sort):
+            # An integer sort with no members is reported where it is declared
+            # (C133, C136), not at each use.
+            if self._integer(term.value, term.span) and sort is not None and \
+                    term.value not in sig.members(sort) and \
+                    (sig.members(sort) or not sig.is_integer_sort(sort)):
                 self.diagnostics.report("wrong-sort", term.span,
                                         f"{term.value} is not a `{sort}`")
         elif isinstance(term, ast.BinaryOp):

@@ -10,10 +10,8 @@ from __future__ import annotations
 from alc import ast
 from alc.diagnostics import Diagnostics, suggest
 from alc.parse import KEYWORDS
-from alc.signature import Constant, Predicate, Signature, Sort
+from alc.signature import INTEGERS, RANGE_BOUNDS, Constant, Predicate, Signature, Sort
 
-# The integers clingo can hold (32-bit); gringo wraps any other around silently.
-INTEGERS = range(-2 ** 31, 2 ** 31)
 BEYOND_INTEGERS = f"beyond clingo's integers, which run from {INTEGERS.start} to {INTEGERS.stop - 1}"
 
 RESERVED_PREFIX = "alc_"
@@ -96,17 +94,19 @@ class Declarations:
                     elif self._claim(ident):
                         sig.sorts[ident.name] = Sort(ident.name, parents, ident.span)
             elif isinstance(item, ast.RangeSort):
-                bounds = (item.low, item.high)
-                if item.low not in INTEGERS or item.high not in INTEGERS:
-                    self.diagnostics.report("integer-out-of-range", item.span,
-                                            f"a bound of the range is {BEYOND_INTEGERS}")
-                    bounds = (1, 0)   # declared, with no values rather than billions
+                if item.low not in RANGE_BOUNDS or item.high not in RANGE_BOUNDS:
+                    self.diagnostics.report(
+                        "integer-out-of-range", item.span,
+                        f"a bound of the range is beyond what clingo counts through, from"
+                        f" {RANGE_BOUNDS.start} to {RANGE_BOUNDS.stop - 1} (its integers end at"
+                        f" {INTEGERS.stop - 1}, where an interval never ends)")
                 elif item.low > item.high:
                     self.diagnostics.report("empty-range", item.span,
                                             f"the range {item.low}..{item.high} has no values",
                                             help=f"write {item.high}..{item.low}")
                 if self._claim(item.name):
-                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span, bounds)
+                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
+                                                     (item.low, item.high))
         for item in document.items:
             if isinstance(item, ast.ObjectDecl):
                 for ident in item.names:

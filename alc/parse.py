@@ -424,7 +424,7 @@ def _number(digits: str) -> int:
     """The integer the digits write; beyond any that clingo's 32 bits hold, one
     beyond them (2**40), which the checks report (C136): Python refuses to read
     more than 4,300 digits."""
-    return int(digits) if len(digits) <= 12 else 2 ** 40
+    return int(digits) if len(digits.lstrip("0")) <= 12 else 2 ** 40
 
 
 @dataclass(frozen=True, slots=True)

@@ -11,6 +11,12 @@ from functools import cached_property
 
 from alc.ast import Span
 
+# The integers clingo holds (32-bit; gringo wraps any other around silently), and
+# the bounds of a range it can count through: an interval that ends at the
+# largest integer never ends in gringo.
+INTEGERS = range(-2 ** 31, 2 ** 31)
+RANGE_BOUNDS = range(-2 ** 31, 2 ** 31 - 1)
+
 STATIC, BASIC, DEFINED, AGENT, EXOGENOUS = "static", "basic", "defined", "agent", "exogenous"
 FLUENT_KINDS = (BASIC, DEFINED)
 ACTION_KINDS = (AGENT, EXOGENOUS)
@@ -105,7 +111,8 @@ class Signature:
         for constant in self.constants.values():
             direct.setdefault(constant.sort, []).append(constant.name)
         for sort in self.sorts.values():
-            if sort.range is not None:
+            if sort.range is not None and all(bound in RANGE_BOUNDS for bound in sort.range):
+                # (a range beyond them, C136, has no members)
                 direct[sort.name].extend(range(sort.range[0], sort.range[1] + 1))
         members = {}
         for name in self.sorts:

@@ -15,8 +15,8 @@ in one process, after one untimed warm-up round, repeated --repeat times:
   exogenous actions); its planning time is the time of that call: the clingo
   control, grounding, the consistency check of the history, and solving one
   horizon after another (grounded ahead) until the first satisfiable one. After
-  the warm-up, plan() has seen the programs' texts and adds them as the
-  statements clingo parsed them into (as when a robot replans); "cold" is the
+  two untimed plans of the instance, plan() has seen the programs' texts and adds
+  them as the statements clingo parsed them into (as when a robot replans); "cold" is the
   same call with that forgotten, as the first plan of a process (``alc plan``);
 - hand-written: the encoding of the same domain below (HAND_ENCODINGS), with the
   instance's facts read from the same scenario file, solved by
@@ -425,9 +425,7 @@ def replay_hand_plan(instance: Instance, plan: list[str], length: int) -> None:
 
 
 def warm_up(instance: Instance) -> None:
-    """One untimed round: the Lark parser, the templates and clingo loaded; alc
-    plans twice, so that it has parsed the programs' texts and keeps them."""
-    run_alc(instance.domain, instance.scenario)
+    """One untimed round: the Lark parser, the templates and clingo loaded."""
     run_alc(instance.domain, instance.scenario)
     run_alc_program(instance.domain, instance.scenario)
     run_hand(instance.family, instance.scenario)
@@ -435,6 +433,8 @@ def warm_up(instance: Instance) -> None:
 
 def measure(instance: Instance, repeat: int) -> dict:
     compiles, alc_runs, cold_runs, program_runs, hand_runs = [], [], [], [], []
+    for _ in range(2):   # untimed: alc has seen the instance's texts twice, and keeps them parsed
+        run_alc(instance.domain, instance.scenario)
     for _ in range(repeat):
         compile_seconds, alc_run = run_alc(instance.domain, instance.scenario)
         compiles.append(compile_seconds)

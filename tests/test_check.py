@@ -615,19 +615,22 @@ def test_more_laws_checked_against_a_model_report_what_a_whole_check_does():
 
 
 def test_integers_beyond_clingos_32_bits():
-    # gringo would wrap them around without a word; the range's bounds, a term
-    # (in an argument, a comparison and arithmetic) and a step are reported.
+    # gringo would wrap them around without a word; the range's bounds (and one of
+    # 2147483647, where gringo's interval never ends), a term (in an argument, a
+    # comparison and arithmetic) and a step are reported, each once, and the uses
+    # of a range with a bad bound are not reported again. Zeros in front are no
+    # digits of the value.
     huge = "9" * 5000   # more digits than Python reads as an int
-    text = dedent(BASE).replace("num = 0..3.", f"num = 0..{huge}.\n  low = -2147483648..-2147483647.") \
+    text = dedent(BASE).replace("num = 0..3.", f"num = 0..{huge}.\n  top = 0..2147483647.\n"
+                                               "  low = -2147483648..-0000000000002147483647.") \
         + "  inc causes count(X) if count(Y), X = Y + 2147483648.\n  false if count(X), X > 4294967296.\n" \
-        + "  -count(2147483648) if count(0).\n"
+        + "  -count(2147483648) if count(0).\n  false if count(000000000000003).\n"
     scenario = dedent("""
         history
           hpd(inc, 2147483648).
-          obs(count(0), true, 2147483647).
+          obs(count(0), true, 000000000000002).
         """)
-    found = [error for error in errors(text, scenario) if error[0] == "C136"]
-    assert sorted(found) == sorted([
-        d("C136", at(text, f"num = 0..{huge}.")), d("C136", at(text, "2147483648.\n  false")),
-        d("C136", at(text, "4294967296")), d("C136", at(text, "2147483648) if")),
-        s("C136", at(scenario, "hpd(inc, 2147483648)."))])
+    assert sorted(errors(text, scenario)) == sorted([
+        d("C136", at(text, f"num = 0..{huge}.")), d("C136", at(text, "top = 0..2147483647.")),
+        d("C136", at(text, "2147483648.\n  false")), d("C136", at(text, "4294967296")),
+        d("C136", at(text, "2147483648) if")), s("C136", at(scenario, "hpd(inc, 2147483648)."))])
