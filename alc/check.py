@@ -394,7 +394,7 @@ class _Checker(Declarations):
                                         help=suggest(term.name, [c for c in sig.members(sort) if isinstance(c, str)]))
         elif isinstance(term, ast.Integer):
             # An integer sort with no members is reported where it is declared
-            # (C133, C136), not at each use.
+            # (C133, C136, C137), not at each use.
             if self._integer(term.value, term.span) and sort is not None and \
                     term.value not in sig.members(sort) and \
                     (sig.members(sort) or not sig.is_integer_sort(sort)):

@@ -10,7 +10,7 @@ from __future__ import annotations
 from alc import ast
 from alc.diagnostics import Diagnostics, suggest
 from alc.parse import KEYWORDS
-from alc.signature import INTEGERS, RANGE_BOUNDS, Constant, Predicate, Signature, Sort
+from alc.signature import INTEGERS, RANGE_BOUNDS, RANGE_LIMIT, Constant, Predicate, Signature, Sort
 
 BEYOND_INTEGERS = f"beyond clingo's integers, which run from {INTEGERS.start} to {INTEGERS.stop - 1}"
 
@@ -104,6 +104,10 @@ class Declarations:
                     self.diagnostics.report("empty-range", item.span,
                                             f"the range {item.low}..{item.high} has no values",
                                             help=f"write {item.high}..{item.low}")
+                elif item.high - item.low >= RANGE_LIMIT:
+                    self.diagnostics.report("large-range", item.span,
+                                            f"the range has {item.high - item.low + 1:,} values; at most"
+                                            f" {RANGE_LIMIT:,} can be ground")
                 if self._claim(item.name):
                     sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
                                                      (item.low, item.high))

@@ -61,6 +61,7 @@ _RULES = [
     Rule("C134", "misplaced-statement", ERROR, "a scenario statement in a domain, or a declaration in a scenario"),
     Rule("C135", "non-ground", ERROR, "a variable where only constants may stand"),
     Rule("C136", "integer-out-of-range", ERROR, "an integer beyond clingo's, which are 32-bit"),
+    Rule("C137", "large-range", ERROR, "an integer range sort of more than 1,000,000 values"),
     Rule("C140", "invalid-default-head", ERROR, "a default whose head is not a static or an initial basic fluent"),
     Rule("C141", "invalid-cr-head", ERROR, "a CR rule whose head is not a static or an initial basic fluent"),
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),

@@ -16,6 +16,16 @@ from alc.ast import Span
 # largest integer never ends in gringo.
 INTEGERS = range(-2 ** 31, 2 ** 31)
 RANGE_BOUNDS = range(-2 ** 31, 2 ** 31 - 1)
+# The most values a range sort may have (C137): its members are listed, and each
+# fluent or action over it is ground for every one of them at every step.
+RANGE_LIMIT = 1_000_000
+
+
+def countable(bounds: tuple[int, int]) -> bool:
+    """Whether a range's members can be listed: within clingo's integers (C136)
+    and at most RANGE_LIMIT of them (C137)."""
+    low, high = bounds
+    return low in RANGE_BOUNDS and high in RANGE_BOUNDS and high - low < RANGE_LIMIT
 
 STATIC, BASIC, DEFINED, AGENT, EXOGENOUS = "static", "basic", "defined", "agent", "exogenous"
 FLUENT_KINDS = (BASIC, DEFINED)
@@ -111,8 +121,8 @@ class Signature:
         for constant in self.constants.values():
             direct.setdefault(constant.sort, []).append(constant.name)
         for sort in self.sorts.values():
-            if sort.range is not None and all(bound in RANGE_BOUNDS for bound in sort.range):
-                # (a range beyond them, C136, has no members)
+            if sort.range is not None and countable(sort.range):
+                # (a range beyond clingo's integers, or too large, has no members)
                 direct[sort.name].extend(range(sort.range[0], sort.range[1] + 1))
         members = {}
         for name in self.sorts:

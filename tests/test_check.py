@@ -634,3 +634,9 @@ def test_integers_beyond_clingos_32_bits():
         d("C136", at(text, f"num = 0..{huge}.")), d("C136", at(text, "top = 0..2147483647.")),
         d("C136", at(text, "2147483648.\n  false")), d("C136", at(text, "4294967296")),
         d("C136", at(text, "2147483648) if")), s("C136", at(scenario, "hpd(inc, 2147483648)."))])
+
+def test_a_range_too_large_to_ground():
+    # Its members would be listed, and ground for every fluent over it: reported
+    # once, at the range, not at its uses; a million values are allowed.
+    text = dedent(BASE).replace("num = 0..3.", "num = 0..2147483646.\n  mid = 1..1000000.")
+    assert errors(text + "  count(3) if count(2).\n") == [d("C137", at(text, "num = 0..2147483646."))]
