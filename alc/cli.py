@@ -375,6 +375,10 @@ def main() -> None:
         _leave(done.code)
     except KeyboardInterrupt:
         _leave(130)
+    except MemoryError:   # clingo's bad_alloc too: a problem too large, not a bug to report
+        typer.echo("alc: out of memory: the problem is too large for this machine (a history of"
+                   " many steps, a large range, many objects)", err=True)
+        _leave(1)
     except Exception as error:  # an alc bug, not bad input: say so without a traceback
         typer.echo(f"alc: internal error: {type(error).__name__}: {error}", err=True)
         typer.echo("alc: please report this with the files that caused it", err=True)

@@ -377,3 +377,18 @@ def test_a_command_with_its_output_closed_still_works(tmp_path):
         assert done.returncode == 0, done
         assert "Traceback" not in ((done.stdout or "") + (done.stderr or ""))
         assert (out / "blocks.lp").exists() and (out / "blocks.json").exists()
+
+
+def test_running_out_of_memory_is_said_so_not_reported_as_a_bug():
+    # clingo's bad_alloc reaches Python as MemoryError: exit 1 with a plain message.
+    import subprocess
+    import sys
+    script = ("import sys, alc.cli as cli\n"
+              "def exhausted(*args, **kwargs):\n    raise MemoryError('bad_alloc')\n"
+              "cli.compile_files = exhausted\n"
+              f"sys.argv = ['alc', 'compile', {str(RESTAURANT)!r}, '-o', 'unused']\n"
+              "cli.main()\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 1
+    assert done.stderr.startswith("alc: out of memory") and "internal error" not in done.stderr
+    assert "Traceback" not in done.stderr
