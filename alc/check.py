@@ -11,11 +11,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from alc import ast
-from alc.declare import BEYOND_INTEGERS, DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
+from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
 from alc.diagnostics import Diagnostics, suggest
 from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, INTEGERS, STATIC, Predicate, Signature
 
 __all__ = ["Checked", "Guard", "Model", "check", "check_query", "RESERVED_NAMES", "RESERVED_PREFIX"]
+
+BEYOND_INTEGERS = f"beyond clingo's integers, which run from {INTEGERS.start} to {INTEGERS.stop - 1}"
 
 
 @dataclass(frozen=True, slots=True)

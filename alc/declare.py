@@ -10,9 +10,7 @@ from __future__ import annotations
 from alc import ast
 from alc.diagnostics import Diagnostics, suggest
 from alc.parse import KEYWORDS
-from alc.signature import INTEGERS, RANGE_BOUNDS, RANGE_LIMIT, Constant, Predicate, Signature, Sort
-
-BEYOND_INTEGERS = f"beyond clingo's integers, which run from {INTEGERS.start} to {INTEGERS.stop - 1}"
+from alc.signature import INTEGERS, RANGE_BOUNDS, RANGE_LIMIT, Constant, Predicate, Signature, Sort, countable
 
 RESERVED_PREFIX = "alc_"
 # Names of the standard translation (the textbook's and the paper's) and of clingo.
@@ -104,7 +102,7 @@ class Declarations:
                     self.diagnostics.report("empty-range", item.span,
                                             f"the range {item.low}..{item.high} has no values",
                                             help=f"write {item.high}..{item.low}")
-                elif item.high - item.low >= RANGE_LIMIT:
+                elif not countable((item.low, item.high)):
                     self.diagnostics.report("large-range", item.span,
                                             f"the range has {item.high - item.low + 1:,} values; at most"
                                             f" {RANGE_LIMIT:,} can be ground")

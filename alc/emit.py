@@ -146,14 +146,15 @@ def _layout(value, level: int) -> str:
         if not all(isinstance(key, str) for key in value):
             raise TypeError(f"a manifest's keys are strings, not {list(value)!r}")
         keys = sorted(value)
-        entries = [f"{_ONE_LINE.encode(key)}: {_LAYOUTS.get(key, _layout)(value[key], level + 1)}"
-                   for key in keys]
-        opening, closing = "{", "}"
-    elif isinstance(value, list) and value and level < _LIST_LEVELS:
-        entries = [_layout(entry, level + 1) for entry in value]
-        opening, closing = "[", "]"
-    else:
-        return _ONE_LINE.encode(value)
+        return _spread("{", [f"{_ONE_LINE.encode(key)}: {_LAYOUTS.get(key, _layout)(value[key], level + 1)}"
+                             for key in keys], "}", level)
+    if isinstance(value, list) and value and level < _LIST_LEVELS:
+        return _spread("[", [_layout(entry, level + 1) for entry in value], "]", level)
+    return _ONE_LINE.encode(value)
+
+
+def _spread(opening: str, entries: list[str], closing: str, level: int) -> str:
+    """An object's or list's entries, each on a line of its own at ``level``."""
     inner = "\n" + "  " * (level + 1)
     return opening + inner + ("," + inner).join(entries) + "\n" + "  " * level + closing
 
@@ -185,8 +186,7 @@ def _source_map_layout(value, level: int) -> str:
             text = paths[path] = _ONE_LINE.encode(path)
         entries.append('{"lines": [%d, %d], "span": {"column": %d, "end_column": %d, "end_line": %d, '
                        '"line": %d, "path": %s}}' % (*numbers, text))
-    inner = "\n" + "  " * (level + 1)
-    return "[" + inner + ("," + inner).join(entries) + "\n" + "  " * level + "]"
+    return _spread("[", entries, "]", level)
 
 
 _LAYOUTS = {"source_map": _source_map_layout}

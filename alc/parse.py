@@ -87,9 +87,16 @@ def _run(text: str, start: str, path: str):
     The callbacks read the path from the one ``_Builder``, so the parses whose AST
     is kept take turns (the language server may lint in a thread while it parses);
     ``_keyword_as_name`` parses only to see where an error is, and sets no path."""
+    with _building(path):
+        return parser().parse(text, start=start)
+
+
+@contextmanager
+def _building(path: str):
+    """The one builder's turn, with spans in ``path``, and the collector paused."""
     with _PARSING, collector_paused():
         _BUILDER.path = path
-        return parser().parse(text, start=start)
+        yield
 
 
 def _run_fast(text: str, path: str) -> list | None:
@@ -100,8 +107,7 @@ def _run_fast(text: str, path: str) -> list | None:
     tokens = _tokens(parser())
     if tokens is None:
         return None
-    with _PARSING, collector_paused():
-        _BUILDER.path = path
+    with _building(path):
         try:
             return tokens(text)
         except UnexpectedInput:
@@ -168,24 +174,17 @@ def _tokens(lark: Lark):
                 return None   # Lark's lexer raises here
             start, value, kind = position, matched.group(), matched.lastgroup
             position = matched.end()
-            column = start - line_start + 1
+            first_line, column = line, start - line_start + 1
             if kind in newlines and "\n" in value:
-                first_line = line
                 line += value.count("\n")
                 line_start = start + value.rindex("\n") + 1
-                if kind in ignored:
-                    continue
-                end_line, end_column = line, position - line_start + 1
-                line = first_line   # the token starts on its first line
-            elif kind in ignored:
+            if kind in ignored:
                 continue
-            else:
-                end_line, end_column = line, column + len(value)
             token = new(Token, value)
             token.type = keywords[kind].get(value, kind) if kind in keywords else kind
             token.start_pos, token.value, token.end_pos = start, value, position
-            token.line, token.column, token.end_line, token.end_column = line, column, end_line, end_column
-            line = end_line
+            token.line, token.column = first_line, column
+            token.end_line, token.end_column = line, position - line_start + 1
             feed(token)
         return interactive.feed_eof(token)
 

@@ -154,11 +154,10 @@ class Session:
         # lets clingo simplify it away.
         self.as_recorded = False
         self._released = False
-        # Whether the agent's actions after the current step are held back (the
-        # external alc_settling, true while ``settle`` solves), until a query
-        # releases the external for good.
-        self._holding = False
-        self._let_go = False
+        # The agent's actions after the current step (the external alc_settling):
+        # FREE (never held), HELD (true while ``settle`` solves) or, once a query
+        # has released the external, RELEASED for good.
+        self._actions = _FREE
         # Whether clingo optimises: until ``settle`` bounds the cost and stops it
         # (read from clingo's configuration at every solve, about 15 µs a read).
         self._optimising = mode.optimises
@@ -219,10 +218,10 @@ class Session:
             else:
                 self.control.release_external(_AS_RECORDED)
                 self._released = True
-        if query is not None and self._holding:
+        if self._actions == _HELD and query is not None:
             self.control.release_external(_SETTLING)
-            self._holding, self._let_go = False, True
-        elif self._holding:
+            self._actions = _RELEASED
+        elif self._actions == _HELD:
             self.control.assign_external(_SETTLING, True)
         # query(h)'s literal, looked up once for assigning and releasing it.
         atom = self.control.symbolic_atoms[_query(query)] if query is not None else None
@@ -329,7 +328,8 @@ class Session:
     def _hold_actions(self) -> None:
         """Hold back the agent's actions after the current step from the next solve
         on (once a query has let them in, for good, they stay)."""
-        self._holding = not self._let_go
+        if self._actions == _FREE:
+            self._actions = _HELD
 
     def _add_and_ground(self, part: str, text: str) -> None:
         """Add a part, to be ground with the next ground call or before the next solve."""
@@ -345,14 +345,10 @@ def _sections(text: str, wanted: frozenset[str]) -> str:
     its `#program name(..).` line, at the start of a line as alc writes it, to
     the next one. (Kept: a planner, or a robot replanning, solves the same
     programs again and again.)"""
-    if len(text) > _KEPT_LIMIT:
-        return _cut(text, wanted)
-    with _KEPT_LOCK:
-        found = _recall(_SECTIONS, (text, wanted))
+    found = _SECTIONS.recall((text, wanted), len(text))
     if found is None:
         found = _cut(text, wanted)
-        with _KEPT_LOCK:
-            _keep(_SECTIONS, (text, wanted), found)
+        _SECTIONS.keep((text, wanted), len(text), found)
     return found
 
 
@@ -379,73 +375,78 @@ def _load(control: clingo.Control, text: str, logger) -> None:
     remembered (by its hash), so that a process that plans once pays nothing more.
     clingo names a text it parses `<block>` and one that clingo.ast parses
     `<string>`: ClingoMessages names both `<block>`."""
-    if len(text) > _KEPT_LIMIT:
-        control.add("base", [], text)
-        return
-    with _KEPT_LOCK:
-        statements = _recall(_PARSED, text)
-        seen = statements is not None or _recall(_SEEN, hash(text)) is not None
-        if not seen:
-            _keep(_SEEN, hash(text), True)
-    if not seen:
-        control.add("base", [], text)
-        return
+    statements = _PARSED.recall(text, len(text))
     if statements is None:
+        if _SEEN.recall(hash(text), len(text)) is None:
+            _SEEN.keep(hash(text), len(text), True)
+            control.add("base", [], text)
+            return
         statements = []
         clingo.ast.parse_string(text, statements.append, logger=logger, message_limit=MESSAGE_LIMIT)
-        with _KEPT_LOCK:
-            _keep(_PARSED, text, statements)
+        _PARSED.keep(text, len(text), statements)
     with clingo.ast.ProgramBuilder(control) as builder:
         for statement in statements:
             builder.add(statement)
 
 
-# What is kept of the programs given, the last used last: the hashes of the texts
-# seen, the statements of those seen twice, and the parts of a text a mode
-# grounds; a few of each (a domain's parts, a scenario's), of texts of at most
-# _KEPT_LIMIT characters (the statements of a program take several times its
-# text's memory).
-_SEEN: dict[int, bool] = {}
-_PARSED: dict[str, list] = {}
-_SECTIONS: dict[tuple[str, frozenset[str]], str] = {}
-_KEPT = 8
-_KEPT_LIMIT = 1_000_000
-_KEPT_LOCK = threading.Lock()   # the language server lints in a thread
+class _Kept:
+    """A few values kept by key, the last used last, for texts of at most LIMIT
+    characters (the statements of a program take several times its text's
+    memory); the language server lints in a thread."""
+
+    SIZE, LIMIT = 8, 1_000_000
+    _lock = threading.Lock()   # one for every _Kept: programs_forgotten takes them all
+
+    def __init__(self):
+        self.values: dict = {}
+
+    def __contains__(self, key) -> bool:
+        return key in self.values
+
+    def recall(self, key, length: int):
+        """The value kept for ``key`` (now the last used), or None."""
+        if length > self.LIMIT:
+            return None
+        with self._lock:
+            value = self.values.pop(key, None)
+            if value is not None:
+                self.values[key] = value
+            return value
+
+    def keep(self, key, length: int, value) -> None:
+        if length > self.LIMIT:
+            return
+        with self._lock:
+            self.values[key] = value
+            while len(self.values) > self.SIZE:
+                del self.values[next(iter(self.values))]
+
+
+# What is kept of the programs given: the hashes of the texts seen, the statements
+# of those seen twice, and the parts of a text a mode grounds.
+_SEEN, _PARSED, _SECTIONS = _Kept(), _Kept(), _Kept()
 
 
 @contextmanager
 def programs_forgotten():
     """Inside, no program text has been seen, as in a new process; after, what was
     remembered before is remembered again (bench_plan's cold plans)."""
-    with _KEPT_LOCK:
-        saved = [dict(kept) for kept in (_SEEN, _PARSED, _SECTIONS)]
-        for kept in (_SEEN, _PARSED, _SECTIONS):
-            kept.clear()
+    kept = (_SEEN, _PARSED, _SECTIONS)
+    with _Kept._lock:
+        saved = [k.values for k in kept]
+        for k in kept:
+            k.values = {}
     try:
         yield
     finally:
-        with _KEPT_LOCK:
-            for kept, before in zip((_SEEN, _PARSED, _SECTIONS), saved):
-                kept.clear()
-                kept.update(before)
-
-
-def _recall(kept: dict, key):
-    """The value kept for ``key`` (now the last used), or None."""
-    value = kept.pop(key, None)
-    if value is not None:
-        kept[key] = value
-    return value
-
-
-def _keep(kept: dict, key, value) -> None:
-    kept[key] = value
-    while len(kept) > _KEPT:
-        del kept[next(iter(kept))]
+        with _Kept._lock:
+            for k, values in zip(kept, saved):
+                k.values = values
 
 
 _AS_RECORDED = clingo.Function("alc_as_recorded")
 _SETTLING = clingo.Function("alc_settling")
+_FREE, _HELD, _RELEASED = "free", "held", "released"
 
 
 def _query(step: int) -> clingo.Symbol:

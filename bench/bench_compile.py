@@ -89,11 +89,10 @@ def _tree_parser() -> Lark:
 
 def lark_lexed_once(path: Path) -> float:
     """The floor's parse with Lark's contextual lexer instead of alc's scan (wall)."""
-    gc.collect()
-    started = time.perf_counter()
-    with collector_paused():
-        parser().parse(_read(path), start="start")
-    return time.perf_counter() - started
+    def lark_parse():
+        with collector_paused():
+            parser().parse(_read(path), start="start")
+    return _timed(lark_parse)[1]
 
 
 def below_floor_once(path: Path) -> tuple[float, float]:
