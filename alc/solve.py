@@ -44,9 +44,12 @@ class Mode:
     interface:  holds/2, -holds/2, occurs/2 and -occurs/2 are derived (the part
                 interface(t)), for readers of answer sets; planning reads each
                 action's predicate.
-    records:    history(t) is grounded up to this step (None: at every step);
-                a planner sets it to the current step, after which there are no
-                records.
+    records:    the parts about the past are grounded up to this step (None: at
+                every step): history(t), and the diagnosis and CR-rule parts,
+                whose applications are all in base, at step 0 or before the
+                current step. A planner sets it to the current step, after which
+                there are no records and nothing to explain: each part costs gringo
+                something at every ground call, whatever it derives.
     """
 
     sequential: bool = True
@@ -59,14 +62,15 @@ class Mode:
     def parts(self, t: int) -> list[tuple[str, list]]:
         number = [clingo.Number(t)]
         parts = [("step", number)] + [("initial", number)] * (t == 0)
-        if self.records is None or t <= self.records:
+        past = self.records is None or t <= self.records
+        if past:
             parts.append(("history", number))
         parts.append(("sequential" if self.sequential else "concurrent", number))
-        if self.diagnosis == MINIMAL:
+        if past and self.diagnosis == MINIMAL:
             parts.append(("diagnose", number))
-        elif self.diagnosis == EVERY:
+        elif past and self.diagnosis == EVERY:
             parts.append(("diagnose_all", number))
-        if self.restoring or self.diagnosis is not None:
+        if past and (self.restoring or self.diagnosis is not None):
             parts.append((self.semantics, number))
         parts.append(("check", number))
         if self.interface:
@@ -78,7 +82,11 @@ class Mode:
         return self.semantics == CARDINALITY and (self.restoring or self.diagnosis == MINIMAL)
 
     def arguments(self, every_model: bool, project: bool) -> list[str]:
-        arguments = [f"--models={0 if every_model else 1}"]
+        # Choice rules kept as clingo's own constraints, not translated (dynamic,
+        # by default), and no notes on atoms with no rule (ClingoMessages drops
+        # them, after clingo has formatted them): 2 to 7% off a small plan
+        # (docs/performance.md).
+        arguments = [f"--models={0 if every_model else 1}", "--trans-ext=no", "--warn=no-atom-undefined"]
         if self.optimises:
             arguments.append("--opt-mode=optN")
         if self.semantics == SUBSET:
@@ -383,6 +391,8 @@ def _load(control: clingo.Control, text: str, logger) -> None:
             return
         statements = []
         clingo.ast.parse_string(text, statements.append, logger=logger, message_limit=MESSAGE_LIMIT)
+        # clingo 5.8 parses each comment into a statement too: a call less each.
+        statements = [s for s in statements if s.ast_type != _COMMENT]
         _PARSED.keep(text, len(text), statements)
     with clingo.ast.ProgramBuilder(control) as builder:
         for statement in statements:
@@ -444,6 +454,7 @@ def programs_forgotten():
                 k.values = values
 
 
+_COMMENT = getattr(clingo.ast.ASTType, "Comment", None)
 _AS_RECORDED = clingo.Function("alc_as_recorded")
 _SETTLING = clingo.Function("alc_settling")
 _FREE, _HELD, _RELEASED = "free", "held", "released"

@@ -497,3 +497,54 @@ def test_a_program_given_again_is_added_as_the_statements_clingo_parsed():
             Session(["a :- b(."])
         messages.append(failure.value.messages)
     assert messages[0] == messages[1] == messages[2] and messages[0][0].startswith("<block>:1:")
+
+
+class _Received(clingo.Observer):
+    """Counts the ground statements clingo receives (an external declared
+    again, such as `alc_as_recorded` in each step's diagnosis part, is none)."""
+
+    def __init__(self):
+        self.count = 0
+        self.externals: set[int] = set()
+
+    def rule(self, choice, head, body):
+        self.count += 1
+
+    def weight_rule(self, choice, head, lower_bound, body):
+        self.count += 1
+
+    def minimize(self, priority, literals):
+        self.count += len(literals)
+
+    def heuristic(self, atom, type_, bias, priority, condition):
+        self.count += 1
+
+    def external(self, atom, value):
+        self.count += atom not in self.externals
+        self.externals.add(atom)
+
+
+@pytest.mark.parametrize("domain,scenario", [pair for pair in SHIPPED if pair[1] is not None],
+                         ids=lambda p: p.stem if isinstance(p, Path) else None)
+def test_the_parts_about_the_past_ground_nothing_after_the_current_step(domain, scenario):
+    # A planner grounds history(t), the diagnosis and the CR-rule parts only up
+    # to the current step (Mode.records): every application of a CR rule, default
+    # or assumed exogenous action is in base, at step 0 or before the current step.
+    compiled = compile_files(domain, scenario)
+    now = compiled.lowered_scenario.current_step
+    every = [("diagnose", "cardinality"), ("diagnose_all", "subset")]
+    for parts in every:
+        received = _Received()
+        control = clingo.Control(["--warn=none"])
+        control.register_observer(received)
+        for text in compiled.programs():
+            control.add("base", [], text)
+        steps = [(name, [clingo.Number(t)]) for t in range(now + 1)
+                 for name in ("step", "history", "sequential", "check") + parts + ("initial",) * (t == 0)]
+        control.ground([("base", [])] + steps)
+        before = received.count
+        control.ground([(name, [clingo.Number(t)]) for t in range(now + 1, now + 4) for name in parts])
+        assert received.count == before, parts
+    names = [[name for name, _ in Mode(diagnosis=d, restoring=r, records=now).parts(now + 1)]
+             for d, r in (("minimal", True), ("all", True), (None, False))]
+    assert names[0] == names[1] == names[2] == ["step", "sequential", "check", "interface"]
