@@ -93,6 +93,8 @@ class Lowered:
     closed_world: list[Block] = field(default_factory=list)      # defined fluents
     observed: list[Block] = field(default_factory=list)          # basic fluents observed at 0
     awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
+    # initial(t): the other values of an observed one, by a uniqueness law (linear only)
+    known_false: list[Block] = field(default_factory=list)
     inertia: list[Block] = field(default_factory=list)
     happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
     explained: list[Block] = field(default_factory=list)         # expl(A, I): an exogenous action, unrecorded
@@ -162,6 +164,7 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
             is_keyed = frame is not None and number in frame.keyed
             out.constraints.append(Block(node.span, quote(text, node.span),
                                          _unique_rules(law, number, words, sig, is_keyed)))
+            out.known_false.append(Block(node.span, quote(text, node.span), _observed_elsewhere(law, words)))
             if is_keyed:
                 out.frame.append(Block(node.span, quote(text, node.span),
                                        _moved_rules(law, number, model, words, concluding)))
@@ -626,6 +629,24 @@ def _implied(sort: str, term, known: dict, sig) -> bool:
     """Whether a variable ``term`` is known to lie in ``sort``: ``known`` maps
     variable names to sorts (each of which it lies in)."""
     return isinstance(term, ast.Variable) and any(sig.is_subsort(k, sort) for k in known.get(term.name, ()))
+
+
+def _observed_elsewhere(unique: Uniqueness, words: Vocabulary) -> tuple[str, ...]:
+    """At step 0, the values of a uniqueness law's fluent other than an observed
+    one: false, and known, so that awareness leaves them alone. The law makes
+    them false in every answer set anyway; left to awareness, each would be an atom
+    that may hold, carried on by inertia to every later step, and gringo would
+    ground the rules that read it at each. The law's body has only the fluent,
+    sort literals and the comparison (``uniqueness``), so this is over facts."""
+    node = unique.checked.node
+    y1, y2 = unique.distinct
+    head = node.head.atom
+    seen = next(c for c in node.body if isinstance(c, ast.Literal) and c.atom.name == head.name).atom
+    values = [f"{sort}({y})" for y in (y1, y2) for sort in unique.sorts]
+    body = ", ".join([f"obs({term_text(seen)}, true, {NOW})"] + values
+                     + conditions(_key_narrowing(unique), NOW, words) + [f"{y1} != {y2}", f"{NOW} = 0"])
+    false = words.holds(ast.Literal(head.span, head, False), NOW)
+    return (f"alc_observed({term_text(head)}, {NOW}) :- {body}.", f"-{false} :- {body}.")
 
 
 def _key_narrowing(unique: Uniqueness) -> list[ast.Literal]:
