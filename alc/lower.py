@@ -23,6 +23,7 @@ from alc.signature import AGENT, DEFINED, STATIC, Predicate
 NOW = "t"
 BEFORE = "t-1"
 HOLDS, OCCURS, UNIQUE, MOVED = "alc_holds_", "alc_occurs_", "alc_unique_", "alc_moved_"
+NEVER = "alc_never_"
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,6 +104,7 @@ class Lowered:
     occurs_interface: list[Block] = field(default_factory=list)  # interface(t): occurs/2, -occurs/2 from alc_occurs_a
     exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
     agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
+    never: list[Block] = field(default_factory=list)             # base: agent actions no state makes executable
     exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
     frame: list[Block] = field(default_factory=list)             # step(t): alc_moved of keyed laws
     framed: bool = False                                         # falsity by absence: see ``framing``
@@ -130,6 +132,9 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
     keyed: dict[str, list[tuple[int, Uniqueness]]] = {}
     for number in sorted(frame.keyed if frame else ()):
         keyed.setdefault(unique[number].fluent, []).append((number, unique[number]))
+    never = _never_executable(model, words, text) if indexed else {}
+    for blocks in never.values():
+        out.never.extend(blocks)
     for name in sorted(sig.sorts):
         sort = sig.sorts[name]
         rules = []
@@ -148,7 +153,8 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         rule = f"{family}({predicate.kind}, {term})" + (f" :- {', '.join(guards)}." if guards else ".")
         out.declarations.append(Block(predicate.span, quote(text, predicate.span), (rule,)))
         if indexed:
-            _axioms(predicate, quote(text, predicate.span), out, keyed.get(predicate.name, ()), words, sig)
+            _axioms(predicate, quote(text, predicate.span), out, keyed.get(predicate.name, ()), words, sig,
+                    predicate.name in never)
     out.statics.extend(_statics(model, model.domain, words))
     _restorable(model, model.domain, out, words)
     for name in sorted(_closed_statics(model, model.domain.path)):
@@ -207,16 +213,19 @@ def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Blo
         _safe_guards(checked, node.body, words.absent, sig)))
 
 
-def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocabulary, sig) -> None:
+def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocabulary, sig,
+            never: bool = False) -> None:
     """The template's standard axioms, instantiated for one fluent or action. Its
     arguments range over its declared sorts: the guards of its declaration stand
     for `fluent(basic, F)` or `action(K, A)`, whose atoms a rule would scan.
-    ``keyed``: the fluent's keyed uniqueness laws (number, law), for its inertia."""
+    ``keyed``: the fluent's keyed uniqueness laws (number, law), for its inertia;
+    ``never``: the action has instances no state makes executable (``_never_executable``)."""
     term, guards = _schema(predicate)
     variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
     block = lambda *rules: Block(predicate.span, source, rules)
     if predicate.is_action:
-        _action_axioms(predicate, term, guards, indexed_atom(OCCURS, predicate.name, variables, BEFORE), block, out)
+        _action_axioms(predicate, term, guards, indexed_atom(OCCURS, predicate.name, variables, BEFORE), block, out,
+                       never)
     else:
         now, before = (indexed_atom(HOLDS, predicate.name, variables, step) for step in (NOW, BEFORE))
         _fluent_axioms(predicate, term, guards, now, block, out)
@@ -248,10 +257,12 @@ def _inertia(predicate: Predicate, now: str, before: str, guards: list[str], key
     return (f"{now} :- {'; '.join(body + [f'{NOW} > 0'])}.",)
 
 
-def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered) -> None:
-    """What happened occurred; the action in the choices of planning (agent) or of
-    explanations (exogenous, with `expl` where it was not recorded); occurs/2 and
-    its closed world from the action's predicate, for the readers of an answer set
+def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered,
+                   never: bool = False) -> None:
+    """What happened occurred; the action in the choices of planning (agent, without
+    the instances no state makes executable where ``never``) or of explanations
+    (exogenous, with `expl` where it was not recorded); occurs/2 and its closed
+    world from the action's predicate, for the readers of an answer set
     (interface(t))."""
     out.happened.append(block(f"{before} :- hpd({term}, {BEFORE}), {NOW} > 0."))
     later = ", ".join(guards + [f"not {before}", f"{NOW} > 0"])
@@ -259,7 +270,7 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
                                       f"-occurs({term}, {BEFORE}) :- {later}."))
     element = f"{before} : {', '.join(guards)}" if guards else before
     if predicate.kind == AGENT:
-        out.agent_choices.append(element)
+        out.agent_choices.append(f"{before} : {', '.join(guards + [f'not {NEVER}{term}'])}" if never else element)
         return
     out.exogenous_choices.append(element)
     out.explained.append(block(f"expl({term}, {BEFORE}) :- {before}, not hpd({term}, {BEFORE}), {NOW} > 0."))
@@ -629,6 +640,32 @@ def _implied(sort: str, term, known: dict, sig) -> bool:
     """Whether a variable ``term`` is known to lie in ``sort``: ``known`` maps
     variable names to sorts (each of which it lies in)."""
     return isinstance(term, ast.Variable) and any(sig.is_subsort(k, sort) for k in known.get(term.name, ()))
+
+
+def _never_executable(model: Model, words: Vocabulary, text: str) -> dict[str, list[Block]]:
+    """By agent action, the rules `alc_never_a(..)` of its executability conditions
+    over statics, sorts and comparisons alone (`impossible put(B, B).`): no state
+    makes those instances executable, so the planning choice leaves them out, and
+    with them every rule instance that would read them. The condition's constraint
+    stays, for what the history says happened."""
+    sig = model.signature
+    found: dict[str, list[Block]] = {}
+    for checked in model.impossibles:
+        node = checked.node
+        if len(node.actions) != 1 or sig.predicates[node.actions[0].name].kind != AGENT:
+            continue
+        if any(isinstance(c, ast.Literal) and c.atom.name in words.fluents for c in node.body):
+            continue
+        action = node.actions[0]
+        head = NEVER + (f"{action.name}({', '.join(term_text(a) for a in action.args)})" if action.args
+                        else action.name)
+        # The action's atom bound its variables in the constraint; here its sorts do.
+        sorts = [f"{sort}({term_text(a)})" for sort, a in zip(sig.predicates[action.name].args, action.args)
+                 if isinstance(a, ast.Variable)]
+        body = list(dict.fromkeys(sorts + conditions(node.body, None, words)))
+        found.setdefault(action.name, []).append(_block(checked, text, _rule(
+            head, body, _safe_guards(checked, node.body, words.absent, sig, node.actions))))
+    return found
 
 
 def _observed_elsewhere(unique: Uniqueness, words: Vocabulary) -> tuple[str, ...]:

@@ -1,5 +1,6 @@
 """Lowering choices that must not change the answer sets."""
 
+import re
 from pathlib import Path
 
 import clingo
@@ -548,3 +549,68 @@ def test_the_parts_about_the_past_ground_nothing_after_the_current_step(domain, 
     names = [[name for name, _ in Mode(diagnosis=d, restoring=r, records=now).parts(now + 1)]
              for d, r in (("minimal", True), ("all", True), (None, False))]
     assert names[0] == names[1] == names[2] == ["step", "sequential", "check", "interface"]
+
+
+NEVER_DOMAIN = """\
+sorts
+  robot. place.
+objects
+  r : robot.
+  home, hall, vault, pit : place.
+statics
+  forbidden(place). joined(place, place).
+fluents
+  basic at(robot, place).
+  basic rang.
+actions
+  agent go(robot, place).
+  agent ring.
+  agent jump(place, place).
+laws
+  forbidden(vault).
+  joined(home, hall). joined(hall, vault). joined(hall, pit).
+  joined(X, Y) if joined(Y, X).
+  go(R, P) causes at(R, P).
+  jump(P, Q) causes at(r, Q).
+  ring causes rang.
+  -at(R, P2) if at(R, P1), P1 != P2.
+  impossible go(R, P) if forbidden(P).
+  impossible go(R, P) if at(R, P).
+  impossible jump(P, P).
+  impossible jump(P, Q) if -joined(P, Q).
+  impossible jump(P, Q) if at(r, X), X != P.
+  impossible ring if joined(home, vault).
+  impossible go(R, pit).
+"""
+
+
+@pytest.mark.parametrize("sequential", [True, False], ids=["sequential", "concurrent"])
+def test_actions_no_state_makes_executable_are_left_out_of_the_planning_choice(tmp_path, sequential):
+    # Executability conditions over statics and comparisons alone (alc_never_a)
+    # prune the planning choice: every shortest plan is the one found with the
+    # whole choice; a history that says such an action happened is still
+    # inconsistent (the constraint stays).
+    domain = tmp_path / "never.al"
+    domain.write_text(NEVER_DOMAIN, encoding="utf-8")
+    goals = {"far": "at(r, vault), rang", "hop": "at(r, pit)", "near": "at(r, hall), rang"}
+    program = None
+    for name, goal in goals.items():
+        scenario = tmp_path / f"{name}.al"
+        scenario.write_text(f"initially\n  at(r, home). -rang.\ngoal\n  {goal}.\n", encoding="utf-8")
+        compiled = compile_files(domain, scenario)
+        program = compiled.programs()[0]
+        whole = re.sub(r", not alc_never_\w+(\([^()]*\))?(?= [};])", "", program)
+        assert whole != program and "alc_never_go(R, P) :- " in program
+        agents = compiled.model.signature.agent_actions()
+        mode = Mode(sequential, "cardinality", None, compiled.model.restoring)
+        pruned, full = (plan([text, compiled.programs()[1]], 0, agents, 6, all_plans=True, mode=mode)
+                        for text in (program, whole))
+        assert pruned.status == full.status == "found", name
+        assert (pruned.length, pruned.plans) == (full.length, full.plans), name
+    assert "alc_never_ring :- joined(home, vault)." in program
+    assert "alc_never_jump(P, P) :- place(P)." in program
+    happened = tmp_path / "happened.al"
+    happened.write_text("initially\n  at(r, home). -rang.\nhistory\n  hpd(jump(home, home), 0).\n"
+                        "goal\n  rang.\n", encoding="utf-8")
+    compiled = compile_files(domain, happened)
+    assert plan(compiled.programs(), 1, compiled.model.signature.agent_actions(), 3).status == "inconsistent"

@@ -34,6 +34,11 @@ action(agent, put(X1, X2)) :- block(X1), thing(X2).
 
 % --- defaults, consistency-restoring rules and constraints on statics
 
+% --- agent actions that no state makes executable (executability conditions on
+% statics alone): left out of the planning choice
+% blocks.al:47:3: impossible put(B, B).
+alc_never_put(B, B) :- block(B), thing(B).
+
 #program step(t).
 
 step(t).
@@ -117,13 +122,13 @@ alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 % none while the external alc_settling is true, so that a planner can settle the
 % history with later steps already ground
 #external alc_settling.
-1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2), not alc_never_put(X1, X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
 % nonempty set of them at each step (none while alc_settling is true)
 #external alc_settling.
-1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2), not alc_never_put(X1, X2) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
