@@ -368,16 +368,21 @@ def relax_block(block: Block, key: str) -> Block:
     return Block(block.span, block.source, tuple(rules))
 
 
-LAWS = ("constraints", "causal_laws", "impossibles", "denials")
+# The parts with a law's rules: besides the laws' own, what a uniqueness law adds
+# (the other values of an observed one at step 0, and a keyed law's alc_moved) and
+# what an executability condition on statics adds (alc_never_a), dropped with it.
+LAWS = ("constraints", "causal_laws", "impossibles", "denials", "known_false", "frame", "never")
 
 
 def relax_laws(lowered: Lowered, parts: tuple[str, ...], spans: dict[str, ast.Span]) -> Lowered:
     """The blocks of the given parts of ``lowered`` made droppable, each under a key
     `law(K)` recorded with its span in ``spans`` (shared across calls, so that a
-    domain and its scenario number their laws apart). Generated blocks, with no
-    span, stay as they are."""
+    domain and its scenario number their laws apart): the blocks of one statement,
+    in whichever parts, share its key. Generated blocks, with no span, stay as they
+    are."""
     from dataclasses import replace
 
+    keys = {span: key for key, span in spans.items()}
     changed = {}
     for name in parts:
         blocks = []
@@ -385,8 +390,10 @@ def relax_laws(lowered: Lowered, parts: tuple[str, ...], spans: dict[str, ast.Sp
             if block.span is None:
                 blocks.append(block)
                 continue
-            key = f"law({len(spans)})"
-            spans[key] = block.span
+            key = keys.get(block.span)
+            if key is None:
+                key = keys[block.span] = f"law({len(spans)})"
+                spans[key] = block.span
             blocks.append(relax_block(block, key))
         changed[name] = blocks
     return replace(lowered, **changed)

@@ -202,6 +202,49 @@ def test_no_plan_points_at_the_culprit(tmp_path):
     assert "no plan of at most 12 steps" in plan[0].message
 
 
+BLAMED = {
+    # a uniqueness law, with the rules it adds at step 0 for the other values of an
+    # observed one: without it, awareness may put each robot in the vault too
+    "uniqueness": ("""
+        fluents
+          basic at(robot, place).
+          basic rang.
+        actions
+          agent ring.
+        laws
+          ring causes rang.
+          -at(R, P2) if at(R, P1), P1 != P2.
+    """, "initially\n  at(r1, home). at(r2, home).\ngoal\n  at(r1, vault), at(r2, vault).\n"),
+    # an executability condition on statics, with the actions it leaves out of the
+    # planning choice
+    "static": ("""
+        statics
+          forbidden(place).
+        fluents
+          basic visited(robot, place).
+        actions
+          agent go(robot, place).
+        laws
+          forbidden(vault).
+          go(R, P) causes visited(R, P).
+          impossible go(R, P) if forbidden(P).
+    """, "initially\n  -visited(r1, vault). -visited(r2, vault).\ngoal\n  visited(r1, vault), visited(r2, vault).\n"),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(BLAMED))
+def test_no_plan_blames_the_one_law_whose_rules_all_go_with_it(tmp_path, kind):
+    # Dropping a law drops every rule lowered from it, in whichever part: else the
+    # law alone would not let a plan exist, and two records or goal literals would
+    # be blamed instead.
+    laws, scenario = BLAMED[kind]
+    domain = "sorts\n  robot. place.\nobjects\n  r1, r2 : robot.\n  home, vault : place.\n" + dedent(laws)
+    law = next(number for number, line in enumerate(domain.splitlines(), start=1)
+               if line.strip().startswith(("-at(", "impossible")))
+    found = [d for d in lint_folder(tmp_path, domain, scenario) if d.code == "W501"]
+    assert [(Path(d.span.path).name, d.span.line) for d in found] == [("domain.al", law)], found
+
+
 def test_max_steps_bounds_the_plan(tmp_path):
     domain = """
         sorts

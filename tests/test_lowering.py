@@ -599,8 +599,9 @@ def test_actions_no_state_makes_executable_are_left_out_of_the_planning_choice(t
         scenario.write_text(f"initially\n  at(r, home). -rang.\ngoal\n  {goal}.\n", encoding="utf-8")
         compiled = compile_files(domain, scenario)
         program = compiled.programs()[0]
-        whole = re.sub(r", not alc_never_\w+(\([^()]*\))?(?= [};])", "", program)
-        assert whole != program and "alc_never_go(R, P) :- " in program
+        # every element's condition gone: `..., not alc_never_a(X..);` or `... }`
+        whole = re.sub(r", not alc_never_\w+(\([^()]*\))?(?=;| \})", "", program)
+        assert "alc_never_go(R, P) :- " in program and ", not alc_never_" not in whole
         agents = compiled.model.signature.agent_actions()
         mode = Mode(sequential, "cardinality", None, compiled.model.restoring)
         pruned, full = (plan([text, compiled.programs()[1]], 0, agents, 6, all_plans=True, mode=mode)
