@@ -170,7 +170,14 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
             is_keyed = frame is not None and number in frame.keyed
             out.constraints.append(Block(node.span, quote(text, node.span),
                                          _unique_rules(law, number, words, sig, is_keyed)))
-            out.known_false.append(Block(node.span, quote(text, node.span), _observed_elsewhere(law, words)))
+            known = _observed_elsewhere(law, words)
+            if is_keyed:
+                # At step 0 falsity is an atom: a keyed law derives it there as an
+                # unkeyed one does, for a value that awareness leaves alone (a
+                # default or CR rule's) beside the one that holds, which the
+                # defaults and CR rules on the initial state may read.
+                known += tuple(f"{rule[:-1]}, {NOW} = 0." for rule in _unique_rules(law, number, words, sig)[:2])
+            out.known_false.append(Block(node.span, quote(text, node.span), known))
             if is_keyed:
                 out.frame.append(Block(node.span, quote(text, node.span),
                                        _moved_rules(law, number, model, words, concluding)))

@@ -266,6 +266,29 @@ def test_a_keyed_law_with_sorts_of_its_own_keeps_the_answer_sets(tmp_path):
     assert len(found) > 1
 
 
+@pytest.mark.parametrize("initially", ["at(r, home).", ""])
+def test_a_default_on_a_keyed_fluent_still_makes_its_other_values_false_at_step_0(tmp_path, initially):
+    # The value at(r, hall) is left to a CR rule, so awareness gives it nothing;
+    # at(r, home) holds (observed, or by default), so the uniqueness law makes
+    # at(r, hall) false, and the default d, which reads -at(r, hall), holds: one
+    # answer set, as in the textbook lowering. The framed program, whose keyed law
+    # is a count, derived no falsity there, and left happy open.
+    domain = tmp_path / "keyed.al"
+    domain.write_text(
+        "sorts\n  robot. place.\nobjects\n  r : robot.\n  home, hall : place.\n"
+        "fluents\n  basic at(robot, place).\n  basic happy.\nactions\n  agent go(robot, place).\n"
+        "laws\n  go(R, P) causes at(R, P).\n  -at(R, P2) if at(R, P1), P1 != P2.\n"
+        "  r1: initially at(R, hall) :+ robot(R).\n"
+        "defaults\n  d: initially happy if -at(r, hall).\n  h: initially at(R, home) if robot(R).\n",
+        encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text(f"initially\n  {initially}\n", encoding="utf-8")
+    programs, compiled = encodings(domain, scenario)
+    assert framing(compiled.model).keyed == {0}
+    found = assert_same_answer_sets(programs, 1, parts=("step", "cardinality"))
+    assert len(found) == 1 and all("holds(happy,0)" in answer for answer in found)
+
+
 def test_a_falsity_that_could_support_itself_keeps_the_textbook_lowering(tmp_path):
     # Read as absence, -f and -g would support each other: a new answer set in
     # which both turn false at step 1 with nothing to cause it.

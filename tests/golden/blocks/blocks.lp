@@ -92,13 +92,18 @@ alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0
 
 % --- awareness
 alc_observed(F, t) :- obs(F, V, t), t = 0.
-% what a uniqueness law makes false beside an observed value is known too
+% what a uniqueness law makes false at step 0: the other values of an observed one
+% (known, so that awareness leaves them alone) and, for a keyed law, of the one that holds
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
 alc_observed(on(B, L2), t) :- obs(on(B, L1), true, t), thing(L1), thing(L2), L1 != L2, t = 0.
 -alc_holds_on(B, L2, t) :- obs(on(B, L1), true, t), thing(L1), thing(L2), L1 != L2, t = 0.
+alc_unique_0(B, t) :- alc_holds_on(B, L1, t), t = 0.
+-alc_holds_on(B, L2, t) :- alc_unique_0(B, t), thing(L2), not alc_holds_on(B, L2, t), t = 0.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
 alc_observed(on(B2, X), t) :- obs(on(B1, X), true, t), block(B1), block(B2), block(X), B1 != B2, t = 0.
 -alc_holds_on(B2, X, t) :- obs(on(B1, X), true, t), block(B1), block(B2), block(X), B1 != B2, t = 0.
+alc_unique_1(X, t) :- alc_holds_on(B1, X, t), block(X), t = 0.
+-alc_holds_on(B2, X, t) :- alc_unique_1(X, t), block(B2), not alc_holds_on(B2, X, t), t = 0.
 % blocks.al:26:9: on
 alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
 

@@ -331,7 +331,8 @@ alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_tab
 
 % --- awareness
 alc_observed(F, t) :- obs(F, V, t), t = 0.
-% what a uniqueness law makes false beside an observed value is known too
+% what a uniqueness law makes false at step 0: the other values of an observed one
+% (known, so that awareness leaves them alone) and, for a keyed law, of the one that holds
 % restaurant.al:116:3: -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.
 alc_observed(has_location(Th, L2), t) :- obs(has_location(Th, L1), true, t), place(L1), place(L2), L1 != L2, t = 0.
 -alc_holds_has_location(Th, L2, t) :- obs(has_location(Th, L1), true, t), place(L1), place(L2), L1 != L2, t = 0.
@@ -344,6 +345,8 @@ alc_observed(has_location(Th, F2), t) :- obs(has_location(Th, F1), true, t), flo
 % restaurant.al:120:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
 alc_observed(in_hand(R, O2), t) :- obs(in_hand(R, O1), true, t), object(O1), object(O2), O1 != O2, t = 0.
 -alc_holds_in_hand(R, O2, t) :- obs(in_hand(R, O1), true, t), object(O1), object(O2), O1 != O2, t = 0.
+alc_unique_6(R, t) :- alc_holds_in_hand(R, O1, t), t = 0.
+-alc_holds_in_hand(R, O2, t) :- alc_unique_6(R, t), object(O2), not alc_holds_in_hand(R, O2, t), t = 0.
 % restaurant.al:67:9: has_location
 alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- thing(X1), location(X2), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
 % restaurant.al:68:9: in_hand
