@@ -20,7 +20,7 @@ from alc import ast
 from alc.lower import instance_variables, term_text
 from alc.pipeline import Compiled
 from alc.signature import EXOGENOUS
-from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, Mode, PlanResult, Session,
+from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, SUBSET, Mode, PlanResult, Session,
                        Timing, plan)
 
 PROJECTION = PROJECT_APPLICATIONS + "#program step(t).\n#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
@@ -100,7 +100,14 @@ def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: i
                       only_mode=True)
     session.as_recorded = explainable
     session.grow(max(now, horizon or 0))
-    models = session.as_recorded_first(session.models)
+    attempt = session.models
+    if extra and semantics == SUBSET:
+        # clingo's domRec enumeration gives one answer set per subset-minimal set of
+        # CR rule applications: others with the same set (another explanation,
+        # another value of the literal asked about) would be lost. The minimal sets
+        # are found first (Session.settle), and every answer set of one is listed.
+        attempt = lambda: session.models() if session.settle() else []
+    models = session.as_recorded_first(attempt)
     if timing is not None:
         timing.add(session.timing)
     return (session, models) if models else None

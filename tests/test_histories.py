@@ -165,6 +165,21 @@ def test_cardinality_and_subset_minimal_cr_semantics_differ():
     assert text.exit_code == 0 and "b (by r2); c (by r3)" in text.stdout
 
 
+def test_subset_semantics_lists_every_answer_set_of_a_minimal_set_of_applications():
+    # In locked_door both defaults on the dish fail in every explanation: one set
+    # of CR rule applications for all six sets of locks, which clingo's domRec
+    # enumeration alone would list once. A query sees both values of a fluent
+    # that the scene leaves open, under either semantics.
+    compiled = restaurant("locked_door")
+    every = {e.exogenous for e in explain(compiled, every=True).explanations}
+    assert len(every) == 6
+    assert {e.exogenous for e in explain(compiled, every=True, semantics=SUBSET).explanations} == every
+    for semantics in ("cardinality", "subset"):
+        result = run("query", RESTAURANT / "restaurant.al", RESTAURANT / "scene_far.al", "in_hand(rob1, ds1)",
+                     "--at", 0, "--cr-semantics", semantics, "--format", "json")
+        assert result.exit_code == 0 and json.loads(result.stdout)["answer"] == "unknown", semantics
+
+
 def test_answer_sets_differing_only_in_applicability_are_shown_once():
     # scene_far has many answer sets (the awareness axiom picks ob1's unknown
     # location) but two interpretations.
