@@ -147,7 +147,7 @@ def plan_command(
     with _clingo_errors(compiled, format):
         result = plan_scenario(compiled, max_steps, all_plans, not concurrent, semantics.value)
     if result.status == "inconsistent":
-        _unexplainable(compiled, scenario, semantics, format)
+        _unexplainable(compiled, scenario, format)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
     elif result.status == "found":
@@ -167,11 +167,11 @@ def _expl_text(atom: str) -> str:
     return f"{action} at step {step}"
 
 
-def _unexplainable(compiled: Compiled, scenario: Path, semantics, format: Format) -> None:
+def _unexplainable(compiled: Compiled, scenario: Path, format: Format) -> None:
     from alc.explain import conflicts
 
     diagnostics = Diagnostics()
-    spans = conflicts(compiled, semantics.value)
+    spans = conflicts(compiled)
     start = compiled.lowered_scenario.current_step
     if not spans:
         diagnostics.report("inconsistent-history", None,
@@ -200,7 +200,7 @@ def explain_command(
     with _clingo_errors(compiled, format):
         result = explain(compiled, every, semantics.value)
     if result.status == "unexplainable":
-        _unexplainable(compiled, scenario, semantics, format)
+        _unexplainable(compiled, scenario, format)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
         return
@@ -261,7 +261,7 @@ def query_command(
     with _clingo_errors(compiled, format):
         result = query(compiled, parsed, at, semantics.value)
     if result is None:
-        _unexplainable(compiled, scenario, semantics, format)
+        _unexplainable(compiled, scenario, format)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
         return

@@ -84,14 +84,17 @@ def _has_exogenous(compiled: Compiled) -> bool:
 
 def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
                     extra: str = "", fallback: str = MINIMAL, timing: Timing | None = None,
-                    interface: bool = True) -> tuple[Session, list] | None:
+                    interface: bool = True, beyond_applications: bool = False) -> tuple[Session, list] | None:
     """The history's answer sets, as recorded if it is consistent, else explained
     by exogenous actions (``fallback``: a minimal set, or every set; in the same
     session, ``Session.explaining`` then true): the session grown to ``horizon``
     (the current step by default) and its (projected, with ``extra``) models.
     None if neither has one. The time is added to ``timing``. ``interface``: whether
     holds/2 and occurs/2 are derived (readers of the fluents need them; explain
-    reads ``expl`` and ``alc_appl`` only)."""
+    reads ``expl`` and ``alc_appl`` only). ``beyond_applications``: the models
+    projected onto ``extra`` may differ where their CR rule applications do not
+    (a literal's value, exogenous actions chosen freely), which under the subset
+    semantics needs the minimal sets fixed first."""
     now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
     explainable = _has_exogenous(compiled)
     mode = Mode(True, semantics, fallback if explainable else None, compiled.model.restoring,
@@ -101,11 +104,12 @@ def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: i
     session.as_recorded = explainable
     session.grow(max(now, horizon or 0))
     attempt = session.models
-    if extra and semantics == SUBSET:
+    if extra and semantics == SUBSET and beyond_applications:
         # clingo's domRec enumeration gives one answer set per subset-minimal set of
         # CR rule applications: others with the same set (another explanation,
         # another value of the literal asked about) would be lost. The minimal sets
         # are found first (Session.settle), and every answer set of one is listed.
+        # (Minimal explanations are CR rule applications themselves: nothing to lose.)
         attempt = lambda: session.models() if session.settle() else []
     models = session.as_recorded_first(attempt)
     if timing is not None:
@@ -117,10 +121,10 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
     now = compiled.lowered_scenario.current_step
     result = ExplainResult("consistent", EVERY if every else MINIMAL, now)
     found = history_session(compiled, semantics, extra=PROJECTION, fallback=result.mode,
-                            timing=result.timing, interface=False)
+                            timing=result.timing, interface=False, beyond_applications=every)
     if found is None:
         result.status = "unexplainable"
-        result.conflicts = conflicts(compiled, semantics)
+        result.conflicts = conflicts(compiled)
         return result
     session, models = found
     explanations = {_explanation(compiled, atoms): None for atoms in models}
@@ -131,12 +135,13 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
     return result
 
 
-def conflicts(compiled: Compiled, semantics: str = CARDINALITY) -> list[ast.Span]:
+def conflicts(compiled: Compiled) -> list[ast.Span]:
     """The fewest observations and happenings whose removal lets the history be
-    explained: each by its span in the scenario."""
+    explained (under either CR semantics: ``smallest_relaxation``): each by its
+    span in the scenario."""
     from alc.relax import smallest_relaxation
 
-    culprits = smallest_relaxation(compiled, laws=False, semantics=semantics) or []
+    culprits = smallest_relaxation(compiled, laws=False) or []
     return [c.span for c in culprits]
 
 
@@ -211,7 +216,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         at = None
         positive = atom
         extra = f"#project {positive}.\n#project -{atom}.\n"
-    found = history_session(compiled, semantics, at, extra)
+    found = history_session(compiled, semantics, at, extra, beyond_applications=True)
     if found is None:
         return None
     session, models = found

@@ -64,11 +64,15 @@ def indexed_atom(prefix: str, name: str, args: list[str], step: str) -> str:
 
 @dataclass(frozen=True, slots=True)
 class Block:
-    """The rules lowered from one AL statement (``span`` is None for generated ones)."""
+    """The rules lowered from one AL statement (``span`` is None for generated ones);
+    ``also``: the spans of other statements the rules come from as well, which a
+    relaxation drops them with (a keyed uniqueness law's alc_moved rule from a
+    causal law)."""
 
     span: ast.Span | None
     source: str
     rules: tuple[str, ...]
+    also: tuple[ast.Span, ...] = ()
 
 
 @dataclass
@@ -94,7 +98,9 @@ class Lowered:
     closed_world: list[Block] = field(default_factory=list)      # defined fluents
     observed: list[Block] = field(default_factory=list)          # basic fluents observed at 0
     awareness: list[Block] = field(default_factory=list)         # basic fluents otherwise, at 0
-    # initial(t): the other values of an observed one, by a uniqueness law (linear only)
+    # initial(t), by uniqueness law (linear only): the other values of an observed
+    # one, known false; for a keyed law, the falsity of the other values of the one
+    # that holds
     known_false: list[Block] = field(default_factory=list)
     inertia: list[Block] = field(default_factory=list)
     happened: list[Block] = field(default_factory=list)          # hpd(A, I): A occurred at I
@@ -179,8 +185,8 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
                 known += tuple(f"{rule[:-1]}, {NOW} = 0." for rule in _unique_rules(law, number, words, sig)[:2])
             out.known_false.append(Block(node.span, quote(text, node.span), known))
             if is_keyed:
-                out.frame.append(Block(node.span, quote(text, node.span),
-                                       _moved_rules(law, number, model, words, concluding)))
+                out.frame.extend(Block(node.span, quote(text, node.span), (rule,), (source.node.span,))
+                                 for source, rule in _moved_rules(law, number, model, words, concluding))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
     for checked in model.causal_laws:
@@ -359,20 +365,24 @@ def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) ->
     return out
 
 
-def relax_block(block: Block, key: str) -> Block:
-    """Every rule of the block holds only while `alc_off(key)` is false; switching it
-    on costs one at priority 3, above CR rules (priority 1)."""
+def relax_block(block: Block, key: str, *others: str) -> Block:
+    """Every rule of the block holds only while `alc_off(key)` is false (and that of
+    each of ``others``); switching one on costs one at priority 3, above CR rules
+    (priority 1)."""
+    keys = (key, *others)
+    off = ", ".join(f"not alc_off({k})" for k in keys)
     rules = []
     for rule in block.rules:
         if rule.startswith("#"):
             rules.append(rule)
         elif rule.startswith(":- ") or " :- " in rule:
-            rules.append(f"{rule[:-1]}, not alc_off({key}).")
+            rules.append(f"{rule[:-1]}, {off}.")
         else:
-            rules.append(f"{rule[:-1]} :- not alc_off({key}).")
-    rules.append(f"{{ alc_off({key}) }}.")
-    rules.append(f"#minimize {{ 1@3, {key} : alc_off({key}) }}.")
-    return Block(block.span, block.source, tuple(rules))
+            rules.append(f"{rule[:-1]} :- {off}.")
+    for k in keys:
+        rules.append(f"{{ alc_off({k}) }}.")
+        rules.append(f"#minimize {{ 1@3, {k} : alc_off({k}) }}.")
+    return Block(block.span, block.source, tuple(rules), block.also)
 
 
 # The parts with a law's rules: besides the laws' own, what a uniqueness law adds
@@ -385,11 +395,19 @@ def relax_laws(lowered: Lowered, parts: tuple[str, ...], spans: dict[str, ast.Sp
     """The blocks of the given parts of ``lowered`` made droppable, each under a key
     `law(K)` recorded with its span in ``spans`` (shared across calls, so that a
     domain and its scenario number their laws apart): the blocks of one statement,
-    in whichever parts, share its key. Generated blocks, with no span, stay as they
-    are."""
+    in whichever parts, share its key, and a block that comes from others as well
+    (``Block.also``) goes with any of them. Generated blocks, with no span, stay as
+    they are."""
     from dataclasses import replace
 
     keys = {span: key for key, span in spans.items()}
+
+    def key(span: ast.Span) -> str:
+        if span not in keys:
+            keys[span] = f"law({len(spans)})"
+            spans[keys[span]] = span
+        return keys[span]
+
     changed = {}
     for name in parts:
         blocks = []
@@ -397,19 +415,16 @@ def relax_laws(lowered: Lowered, parts: tuple[str, ...], spans: dict[str, ast.Sp
             if block.span is None:
                 blocks.append(block)
                 continue
-            key = keys.get(block.span)
-            if key is None:
-                key = keys[block.span] = f"law({len(spans)})"
-                spans[key] = block.span
-            blocks.append(relax_block(block, key))
+            blocks.append(relax_block(block, key(block.span), *map(key, block.also)))
         changed[name] = blocks
     return replace(lowered, **changed)
 
 
 def relax_domain(lowered: Lowered) -> tuple[Lowered, dict[str, ast.Span]]:
     """The laws made droppable: state constraints, causal laws, executability
-    conditions and `false if` constraints. Returns the new rules and the span of
-    each key."""
+    conditions and `false if` constraints on fluents (one on statics alone is
+    among the statics' rules, which are not). Returns the new rules and the span
+    of each key."""
     spans: dict[str, ast.Span] = {}
     return relax_laws(lowered, LAWS, spans), spans
 
@@ -598,10 +613,10 @@ def _reachable(depends: dict[str, set[str]]) -> dict[str, set[str]]:
 
 
 def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabulary,
-                 concluding: dict) -> tuple[str, ...]:
+                 concluding: dict) -> list[tuple[Checked, str]]:
     """For a keyed uniqueness law: `alc_moved_N(K.., t)` when a value of the fluent
     within the law's sorts is caused at t for the keys K, by a causal law or a
-    state constraint that concludes it."""
+    state constraint that concludes it; with the law each rule comes from."""
     sig = model.signature
 
     def moved(checked: Checked, body: list[str], actions=()) -> str:
@@ -611,10 +626,10 @@ def _moved_rules(unique: Uniqueness, number: int, model: Model, words: Vocabular
                      _safe_guards(checked, law.body, words.absent, sig, actions))
 
     causal, constraints = concluding.get(unique.fluent, ((), ()))
-    rules = [moved(c, [words.occurs(c.node.action, BEFORE)] + conditions(c.node.body, BEFORE, words, words.absent),
-                   (c.node.action,)) for c in causal]
-    rules += [moved(c, conditions(c.node.body, NOW, words, words.absent)) for c in constraints]
-    return tuple(rules)
+    rules = [(c, moved(c, [words.occurs(c.node.action, BEFORE)]
+                       + conditions(c.node.body, BEFORE, words, words.absent), (c.node.action,))) for c in causal]
+    rules += [(c, moved(c, conditions(c.node.body, NOW, words, words.absent))) for c in constraints]
+    return rules
 
 
 def _moved(unique: Uniqueness, number: int, args) -> str:

@@ -299,7 +299,7 @@ class Session:
         """Subset-minimal explanations: the plan keeps to one of them."""
         probe = Session(self.programs, self.mode, every_model=True, project=True,
                         extra=PROJECT_APPLICATIONS
-                        + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n")
+                        + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n", only_mode=True)
         probe.as_recorded = self.as_recorded
         probe._hold_actions()
         probe.grow(self.horizon)

@@ -180,6 +180,21 @@ def test_subset_semantics_lists_every_answer_set_of_a_minimal_set_of_application
         assert result.exit_code == 0 and json.loads(result.stdout)["answer"] == "unknown", semantics
 
 
+def test_the_fewest_records_in_conflict_under_either_cr_semantics(tmp_path):
+    # -a alone conflicts with the constraints (a CR rule would restore a, b or c,
+    # but the records say otherwise): dropping it lets r1 apply. Under the subset
+    # semantics the relaxation is optimised too.
+    domain = tmp_path / "cr.al"
+    domain.write_text("fluents\n  basic a.\n  basic b.\n  basic c.\nactions\n  agent look.\n"
+                      "laws\n  look causes a.\n  r1: initially a :+ .\n  r2: initially b :+ .\n"
+                      "  r3: initially c :+ .\n  false if -a, -b.\n  false if -a, -c.\n", encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text("initially\n  -a. -b. -c.\n", encoding="utf-8")
+    for semantics in ("cardinality", "subset"):
+        result = run("explain", domain, scenario, "--cr-semantics", semantics)
+        assert result.exit_code == 1 and result.stderr.count("P102") == 1, (semantics, result.stderr)
+
+
 def test_answer_sets_differing_only_in_applicability_are_shown_once():
     # scene_far has many answer sets (the awareness axiom picks ob1's unknown
     # location) but two interpretations.

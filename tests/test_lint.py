@@ -245,6 +245,59 @@ def test_no_plan_blames_the_one_law_whose_rules_all_go_with_it(tmp_path, kind):
     assert [(Path(d.span.path).name, d.span.line) for d in found] == [("domain.al", law)], found
 
 
+def test_no_plan_does_not_blame_a_causal_law_whose_removal_leaves_no_plan(tmp_path):
+    # The keyed uniqueness law's alc_moved rule comes from the causal law too: with
+    # the causal law dropped, go no longer stops the old location's inertia, and
+    # no plan exists (so the causal law is not the culprit). Before, the rule stayed
+    # behind, go made the robot be nowhere, and the causal law was blamed.
+    domain = """
+        sorts
+          robot. place.
+        objects
+          r, s : robot.
+          home, hall : place.
+        fluents
+          basic at(robot, place).
+          defined nowhere(robot).
+        actions
+          agent go(robot, place).
+        laws
+          go(R, P) causes at(R, P).
+          -at(R, P2) if at(R, P1), P1 != P2.
+          nowhere(R) if -at(R, home), -at(R, hall).
+    """
+    scenario = "initially\n  at(r, home). at(s, home).\ngoal\n  nowhere(r), nowhere(s).\n"
+    found = [d for d in lint_folder(tmp_path, domain, scenario) if d.code == "W501"]
+    assert found and all(Path(d.span.path).name == "scenario.al" for d in found), found
+
+
+def test_a_default_that_reads_the_falsity_a_keyed_law_gives_at_step_0_can_apply(tmp_path):
+    # at(r, hall) is left to a CR rule, and at(r, home) holds by default: the
+    # uniqueness law (keyed) makes at(r, hall) false at step 0, so d applies
+    # (`alc query ... happy --at 0` says true). Lint's probe must keep that rule.
+    domain = """
+        sorts
+          robot. place.
+        objects
+          r : robot.
+          home, hall : place.
+        fluents
+          basic at(robot, place).
+          basic happy.
+        actions
+          agent go(robot, place).
+        laws
+          go(R, P) causes at(R, P).
+          go(R, P) causes happy.
+          -at(R, P2) if at(R, P1), P1 != P2.
+          r1: initially at(R, hall) :+ robot(R).
+        defaults
+          d: initially happy if -at(r, hall).
+          h: initially at(R, home) if robot(R).
+    """
+    assert "W401" not in codes(lint_folder(tmp_path, domain))
+
+
 def test_max_steps_bounds_the_plan(tmp_path):
     domain = """
         sorts

@@ -127,15 +127,17 @@ def _initial_state(model: Model, framed: bool = True) -> Lowered:
     the declarations `fluent(K, F)` and `action(K, A)`, an atom for every ground
     fluent and action, which no rule of the probe reads (each fluent and action
     has a predicate of its own). Nor the rules that read observations, of which a
-    context has none (``known_false`` among them), nor the agent actions that the
-    planning choice leaves out (``never``). ``framed``: whether the lowering may represent falsity by
+    context has none, nor the agent actions that the planning choice leaves out
+    (``never``). (``known_false`` stays: beside its rules over observations, it
+    has the falsity a keyed uniqueness law derives at step 0, which the defaults
+    and CR rules on the initial state read.) ``framed``: whether the lowering may represent falsity by
     absence, as it would for the whole domain (a part is lowered as its domain is,
     see ``parts``)."""
     return replace(lower_domain(model, framed=framed), causal_laws=[], impossibles=[], inertia=[], happened=[],
                    observed=[],
                    occurs_interface=[], frame=[], holds_interface=[], reality=[], explained=[],
                    exogenous=[], agent_choices=[], exogenous_choices=[], minimize=[], heuristics=[],
-                   declarations=[], known_false=[], never=[])
+                   declarations=[], never=[])
 
 
 def _program(model: Model, lowered, extra: str, scenario: Lowered | None = None) -> str:
