@@ -182,11 +182,10 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
                 # unkeyed one does, for a value that awareness leaves alone (a
                 # default or CR rule's) beside the one that holds, which the
                 # defaults and CR rules on the initial state may read.
-                known += tuple(f"{rule[:-1]}, {NOW} = 0." for rule in _unique_rules(law, number, words, sig)[:2])
-            out.known_false.append(Block(node.span, quote(text, node.span), known))
-            if is_keyed:
+                known += _unique_rules(law, number, words, sig, falsity_at=f"{NOW} = 0")
                 out.frame.extend(Block(node.span, quote(text, node.span), (rule,), (source.node.span,))
                                  for source, rule in _moved_rules(law, number, model, words, concluding))
+            out.known_false.append(Block(node.span, quote(text, node.span), known))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
     for checked in model.causal_laws:
@@ -441,6 +440,12 @@ class Uniqueness:
     sorts: tuple[str, ...]
     distinct: tuple[str, str]           # Y1, Y2
 
+    @property
+    def held(self) -> ast.Literal:
+        """The law's body literal of the fluent: `f(.., Y1, ..)`."""
+        node = self.checked.node
+        return next(c for c in node.body if isinstance(c, ast.Literal) and c.atom.name == self.fluent)
+
 
 def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
     """Recognise a uniqueness constraint; None for any other law. Sort literals may
@@ -474,18 +479,20 @@ def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
     return Uniqueness(checked, head.name, position, inferred[y1], (y1, y2))
 
 
-def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed: bool = False) -> tuple[str, ...]:
+def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed: bool = False,
+                  falsity_at: str | None = None) -> tuple[str, ...]:
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other. A
     ``keyed`` law leaves the last to absence: the fluent's inertia stops the old
     value instead (``_inertia``), and needs no atom for "some value": its keys
     range over their declared sorts, with a count of the values for each. The
     value a held atom binds ranges over the fluent's declared sort, so a value
-    sort that this implies is left out there."""
+    sort that this implies is left out there. ``falsity_at``: only the rules for
+    "some value" and "false at every other", under that condition (a keyed law's
+    at step 0)."""
     node = unique.checked.node
     y1, y2 = unique.distinct
-    head, body = node.head.atom, next(c for c in node.body if isinstance(c, ast.Literal)
-                                      and c.atom.name == node.head.atom.name)
+    head, body = node.head.atom, unique.held
     keys = [a.name for i, a in enumerate(head.args) if i != unique.position]
     if words.indexed:   # a predicate per law, for the reason of Vocabulary
         some = indexed_atom(UNIQUE, str(number), keys, NOW)
@@ -499,6 +506,9 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     narrowing = conditions(key_narrowing, NOW, words)
     false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     count = f"#count {{ {y1} : {', '.join([held] + bound)} }} > 1"
+    if falsity_at is not None:
+        return (f"{some} :- {', '.join([held] + bound + narrowing + [falsity_at])}.",
+                f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}', falsity_at])}.")
     if keyed:
         sorts = sig.predicates[unique.fluent].args
         narrowed: dict[str, list[str]] = {}   # the sorts the law's narrowing puts each key in
@@ -704,10 +714,8 @@ def _observed_elsewhere(unique: Uniqueness, words: Vocabulary) -> tuple[str, ...
     that may hold, carried on by inertia to every later step, and gringo would
     ground the rules that read it at each. The law's body has only the fluent,
     sort literals and the comparison (``uniqueness``), so this is over facts."""
-    node = unique.checked.node
     y1, y2 = unique.distinct
-    head = node.head.atom
-    seen = next(c for c in node.body if isinstance(c, ast.Literal) and c.atom.name == head.name).atom
+    head, seen = unique.checked.node.head.atom, unique.held.atom
     values = [f"{sort}({y})" for y in (y1, y2) for sort in unique.sorts]
     body = ", ".join([f"obs({term_text(seen)}, true, {NOW})"] + values
                      + conditions(_key_narrowing(unique), NOW, words) + [f"{y1} != {y2}", f"{NOW} = 0"])

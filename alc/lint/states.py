@@ -130,9 +130,9 @@ def _initial_state(model: Model, framed: bool = True) -> Lowered:
     context has none, nor the agent actions that the planning choice leaves out
     (``never``). (``known_false`` stays: beside its rules over observations, it
     has the falsity a keyed uniqueness law derives at step 0, which the defaults
-    and CR rules on the initial state read.) ``framed``: whether the lowering may represent falsity by
-    absence, as it would for the whole domain (a part is lowered as its domain is,
-    see ``parts``)."""
+    and CR rules on the initial state read.) ``framed``: whether the lowering may
+    represent falsity by absence, as it would for the whole domain (a part is
+    lowered as its domain is, see ``parts``)."""
     return replace(lower_domain(model, framed=framed), causal_laws=[], impossibles=[], inertia=[], happened=[],
                    observed=[],
                    occurs_interface=[], frame=[], holds_interface=[], reality=[], explained=[],
