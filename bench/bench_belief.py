@@ -139,7 +139,7 @@ def full_sizes(compiled) -> tuple[int, int]:
 
 
 def measure_size(n: int, folder: Path, check_history: bool) -> dict:
-    import runtime
+    from alc import runtime
 
     compiled, path = compile_artifact(n, folder)
     manifest = runtime.load(path)
@@ -305,7 +305,7 @@ def synthetic_belief(bernoulli: int, categorical: int, categories: int):
     """A belief of the given shape (for the sweep over a whole-domain state)."""
     from types import MappingProxyType
 
-    from runtime.belief import BERN, CAT, Belief
+    from alc.runtime.belief import BERN, CAT, Belief
 
     atoms = tuple(f"b({i})" for i in range(bernoulli))
     keys = tuple(f"c({j})@v" for j in range(categorical))
@@ -327,7 +327,7 @@ def main(argv=None) -> None:
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     args = parser.parse_args(argv)
-    import runtime
+    from alc import runtime
 
     scales = (10, 100) if args.quick else (10, 100, 1000)
     updates = 10_000 if args.quick else 100_000

@@ -12,10 +12,10 @@ ASP program beside it, and never imports the compiler:
 See docs/runtime.md.
 """
 
-from runtime.belief import Belief, Observations, instantiate
-from runtime.commit import accepts, commit
-from runtime.manifest import Manifest, ManifestError, Schema, load
-from runtime.transition import SolveError, Transition, from_history, from_states
+from alc.runtime.belief import Belief, Observations, instantiate
+from alc.runtime.commit import accepts, commit
+from alc.runtime.manifest import Manifest, ManifestError, Schema, load
+from alc.runtime.transition import SolveError, Transition, from_history, from_states
 
 __all__ = ["Belief", "Manifest", "ManifestError", "Observations", "Schema", "SolveError",
            "Transition", "accepts", "commit", "from_history", "from_states", "instantiate", "load"]

@@ -34,8 +34,8 @@ from typing import Iterable, Mapping
 import clingo
 import numpy as np
 
-from runtime.manifest import CATEGORICAL, Family, Schema
-from runtime.transition import Transition
+from alc.runtime.manifest import CATEGORICAL, Family, Schema
+from alc.runtime.transition import Transition
 
 BERN, CAT = "bernoulli", "categorical"
 

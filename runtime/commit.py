@@ -20,9 +20,9 @@ from typing import Iterable
 
 import numpy as np
 
-from runtime.belief import Belief
-from runtime.manifest import Manifest
-from runtime.transition import answer_sets
+from alc.runtime.belief import Belief
+from alc.runtime.manifest import Manifest
+from alc.runtime.transition import answer_sets
 
 DEFAULT_THRESHOLD = 0.85
 

@@ -23,7 +23,7 @@ from typing import Iterable, Mapping
 
 import clingo
 
-from runtime.manifest import Manifest
+from alc.runtime.manifest import Manifest
 
 VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
 MESSAGE_LIMIT = 20

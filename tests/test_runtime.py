@@ -19,9 +19,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import runtime
-from runtime.manifest import Family, ManifestError, Schema
-from runtime.transition import Transition
+from alc import runtime
+from alc.runtime.manifest import Family, ManifestError, Schema
+from alc.runtime.transition import Transition
 
 ROOT = Path(__file__).resolve().parent.parent
 RESTAURANT = ROOT / "domains" / "restaurant" / "restaurant.al"
@@ -91,12 +91,15 @@ def test_a_manifest_without_schemas_or_not_a_manifest_is_refused(artifact, tmp_p
 
 def test_the_runtime_does_not_import_the_compiler(artifact):
     script = f"""
-import sys, runtime
+import sys
+from alc import runtime
 m = runtime.load({str(artifact)!r})
 [t] = runtime.from_history(m, [("move(rob1,a2)", 0)])
 b = runtime.instantiate(m.schema("move"), t).predict().observe("has_location(rob1,a2)", True)
 assert runtime.accepts(m, [("move(rob1,a2)", 0)], runtime.commit(b))
-leaked = sorted(name for name in sys.modules if name == "alc" or name.startswith("alc."))
+front = {"lark", "jinja2", "alc.parse", "alc.check", "alc.declare", "alc.lower", "alc.emit", "alc.pipeline",
+         "alc.relevance", "alc.schema", "alc.explain", "alc.cli"}
+leaked = sorted(name for name in sys.modules if name in front or name.split(".")[0] in front)
 assert not leaked, leaked
 """
     result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT)
