@@ -13,12 +13,13 @@ import jinja2
 from alc import __version__
 from alc.ast import file_name
 from alc.check import Model
-from alc.lower import Lowered
+from alc.lower import Lowered, instance_variables, literal_text
 from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
-MANIFEST_VERSION = "1.3"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t);
-                          # 1.3: the externals alc_settling and alc_as_recorded listed with their parts
+MANIFEST_VERSION = "1.4"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t);
+                          # 1.3: the externals alc_settling and alc_as_recorded listed with their parts;
+                          # 1.4: reasoning (optimised or not, the CR rules and defaults an explanation names)
 PARTS = [
     {"name": "base", "params": [], "externals": []},
     {"name": "step", "params": ["t"], "externals": []},
@@ -197,6 +198,21 @@ def _span_json(span) -> dict:
             "end_line": span.end_line, "end_column": span.end_column}
 
 
+def reasoning(model: Model) -> dict:
+    """What a reader of a history's answer sets needs beyond the signature: whether
+    the program is optimised (it has CR rules or defaults) and, for each CR rule and
+    default, how an applied instance `alc_appl(name(x..))` reads in an explanation:
+    the literal it concludes (a CR rule) or assumes false (a default) in terms of
+    the instance's variables, in order."""
+    rules = []
+    for kind, items in (("cr_rule", model.cr_rules), ("default", model.defaults)):
+        for checked in items:
+            node = checked.node
+            rules.append({"name": node.name.name, "kind": kind, "variables": instance_variables(node),
+                          "explains": literal_text(node.head, flip=kind == "default")})
+    return {"restoring": model.restoring, "rules": sorted(rules, key=lambda r: r["name"])}
+
+
 def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[str, Program] | None,
              lowered_scenario: Lowered | None, calibration=None) -> dict:
     """The JSON manifest: format version, source hash, signature, parts, source map,
@@ -233,6 +249,7 @@ def manifest(model: Model, program_name: str, domain: Program, scenario: tuple[s
         },
         "source_map": domain.source_map,
         "scenario": None,
+        "reasoning": reasoning(model),
     }
     result.update(manifest_fields(model, calibration))
     if scenario is not None:

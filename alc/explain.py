@@ -16,14 +16,12 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from alc import ast
-from alc.lower import instance_variables, term_text
+from alc import ast, history
+from alc.lower import instance_variables, literal_text, term_text
 from alc.pipeline import Compiled
 from alc.signature import EXOGENOUS
-from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, SUBSET, Mode, PlanResult, Session,
-                       Timing, plan)
-
-PROJECTION = PROJECT_APPLICATIONS + "#program step(t).\n#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
+from alc.history import PROJECTION, Problem, plan_problem
+from alc.solve import CARDINALITY, EVERY, MINIMAL, PlanResult, Session, Timing
 
 
 @dataclass(frozen=True)
@@ -65,17 +63,18 @@ class ExplainResult:
         }
 
 
+def problem(compiled: Compiled) -> Problem:
+    """What planning and diagnosis read of a compiled domain and its scenario."""
+    now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
+    return Problem(tuple(compiled.programs()), now, compiled.model.signature.agent_actions(),
+                   _has_exogenous(compiled), compiled.model.restoring)
+
+
 def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
                   sequential: bool = True, semantics: str = CARDINALITY) -> PlanResult:
-    """Shortest plans from the scenario's current step, as `alc plan` finds them:
-    with the history as recorded, or, if it is inconsistent, explained by a minimal
-    set of exogenous actions (in the same session). Status "inconsistent" if even
-    that fails, or if the domain has no exogenous action to explain it with."""
-    agents = compiled.model.signature.agent_actions()
-    start = compiled.lowered_scenario.current_step
-    mode = Mode(sequential, semantics, None, compiled.model.restoring)
-    return plan(compiled.programs(), start, agents, max_steps, all_plans, mode=mode,
-                fallback=MINIMAL if _has_exogenous(compiled) else None)
+    """Shortest plans from the scenario's current step, as `alc plan` finds them
+    (alc.history.plan_problem)."""
+    return plan_problem(problem(compiled), max_steps, all_plans, sequential, semantics)
 
 
 def _has_exogenous(compiled: Compiled) -> bool:
@@ -85,36 +84,9 @@ def _has_exogenous(compiled: Compiled) -> bool:
 def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
                     extra: str = "", fallback: str = MINIMAL, timing: Timing | None = None,
                     interface: bool = True, beyond_applications: bool = False) -> tuple[Session, list] | None:
-    """The history's answer sets, as recorded if it is consistent, else explained
-    by exogenous actions (``fallback``: a minimal set, or every set; in the same
-    session, ``Session.explaining`` then true): the session grown to ``horizon``
-    (the current step by default) and its (projected, with ``extra``) models.
-    None if neither has one. The time is added to ``timing``. ``interface``: whether
-    holds/2 and occurs/2 are derived (readers of the fluents need them; explain
-    reads ``expl`` and ``alc_appl`` only). ``beyond_applications``: the models
-    projected onto ``extra`` may differ where their CR rule applications do not
-    (a literal's value, exogenous actions chosen freely), which under the subset
-    semantics needs the minimal sets fixed first."""
-    now = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
-    explainable = _has_exogenous(compiled)
-    mode = Mode(True, semantics, fallback if explainable else None, compiled.model.restoring,
-                interface=interface)
-    session = Session(compiled.programs(), mode, every_model=bool(extra), extra=extra, project=bool(extra),
-                      only_mode=True)
-    session.as_recorded = explainable
-    session.grow(max(now, horizon or 0))
-    attempt = session.models
-    if extra and semantics == SUBSET and beyond_applications:
-        # clingo's domRec enumeration gives one answer set per subset-minimal set of
-        # CR rule applications: others with the same set (another explanation,
-        # another value of the literal asked about) would be lost. The minimal sets
-        # are found first (Session.settle), and every answer set of one is listed.
-        # (Minimal explanations are CR rule applications themselves: nothing to lose.)
-        attempt = lambda: session.models() if session.settle() else []
-    models = session.as_recorded_first(attempt)
-    if timing is not None:
-        timing.add(session.timing)
-    return (session, models) if models else None
+    """The history's answer sets, as recorded or explained (alc.history.history_session)."""
+    return history.history_session(problem(compiled), semantics, horizon, extra, fallback, timing, interface,
+                                   beyond_applications)
 
 
 def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY) -> ExplainResult:
@@ -158,27 +130,11 @@ def _explanation(compiled: Compiled, atoms: list[clingo.Symbol]) -> Explanation:
                 continue
             binding = dict(zip(instance_variables(node), (str(a) for a in instance.arguments)))
             if isinstance(node, ast.CrRule):
-                assumptions.append((node.name.name, _instantiate(node.head, binding)))
+                assumptions.append((node.name.name, literal_text(node.head, binding)))
             else:
-                defaults.append((node.name.name, _instantiate(_flip(node.head), binding)))
+                defaults.append((node.name.name, literal_text(node.head, binding, flip=True)))
     return Explanation(tuple(sorted(exogenous, key=lambda e: (e[1], e[0]))), tuple(sorted(assumptions)),
                        tuple(sorted(defaults)))
-
-
-def _flip(literal: ast.Literal) -> ast.Literal:
-    return ast.Literal(literal.span, literal.atom, not literal.negated)
-
-
-def _instantiate(literal: ast.Literal, binding: dict[str, str]) -> str:
-    def term(t) -> str:
-        if isinstance(t, ast.Variable):
-            return binding.get(t.name, t.name)
-        if isinstance(t, ast.BinaryOp):
-            return f"({term(t.left)}{t.op}{term(t.right)})"
-        return term_text(t)
-    atom = literal.atom
-    text = f"{atom.name}({','.join(term(a) for a in atom.args)})" if atom.args else atom.name
-    return ("-" if literal.negated else "") + text
 
 
 @dataclass

@@ -18,12 +18,11 @@ from dataclasses import dataclass, field
 
 from alc import ast
 from alc.check import Checked, Guard, Model
+from alc.names import HOLDS, MOVED, NEVER, OCCURS, UNIQUE  # noqa: F401 (read from here by lint)
 from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
 NOW = "t"
 BEFORE = "t-1"
-HOLDS, OCCURS, UNIQUE, MOVED = "alc_holds_", "alc_occurs_", "alc_unique_", "alc_moved_"
-NEVER = "alc_never_"
 
 
 @dataclass(frozen=True, slots=True)
@@ -765,6 +764,22 @@ def history_facts(model: Model) -> list[tuple[Checked, str]]:
 def instance_variables(node) -> list[str]:
     """The variables that name one ground instance of a default or CR rule."""
     return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in ast.variables(part)))
+
+
+def literal_text(literal: ast.Literal, binding: dict[str, str] | None = None, flip: bool = False) -> str:
+    """A literal as an explanation shows it, its variables replaced by ``binding``'s
+    values (those not bound stay as they are); ``flip``: its complement."""
+    binding = binding or {}
+
+    def term(t) -> str:
+        if isinstance(t, ast.Variable):
+            return binding.get(t.name, t.name)
+        if isinstance(t, ast.BinaryOp):
+            return f"({term(t.left)}{t.op}{term(t.right)})"
+        return term_text(t)
+    atom = literal.atom
+    text = f"{atom.name}({','.join(term(a) for a in atom.args)})" if atom.args else atom.name
+    return ("-" if literal.negated != flip else "") + text
 
 
 def _objects(document: ast.Document, model: Model) -> list[Block]:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 import clingo
 import clingo.ast
 
-from alc.lower import OCCURS
+from alc.names import OCCURS
 
 MESSAGE_LIMIT = 20
 # Projection onto the applications of CR rules (in base, and in initial(t) for

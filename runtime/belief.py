@@ -163,10 +163,11 @@ class Belief:
             q = weight / np.add.reduceat(weight, self.starts)[self.segment]
         return self._evolve(p=p, q=q)
 
-    def predict(self) -> Belief:
+    def predict(self, rebase: bool = True) -> Belief:
         """The belief after the action, before any observation: the outcome model
         applied to the variables it is expected to change. The commit threshold is
-        crossed from this belief."""
+        crossed from this belief; with ``rebase`` False (the action attempted again)
+        from the one it was crossed from before."""
         s = self.p_success
         changed = ~np.isnan(self.expected_p)
         p = np.where(changed, s * np.nan_to_num(self.expected_p) + (1 - s) * self.p, self.p)
@@ -175,6 +176,8 @@ class Belief:
             start, end = self.starts[j], self._end(j)
             q[start:end] *= 1 - s
             q[self.expected_q[j]] += s
+        if not rebase:
+            return self._evolve(p=p, q=q)
         return self._evolve(p=p, q=q, baseline_p=p, baseline_q=q)
 
     def _evolve(self, **changes) -> Belief:

@@ -7,8 +7,11 @@ which versions this runtime reads.
 
 from __future__ import annotations
 
+import hashlib
 import json
-from dataclasses import dataclass
+import math
+import re
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
@@ -66,28 +69,118 @@ class Relevance:
 
 
 @dataclass(frozen=True, slots=True)
+class Predicate:
+    """A declared fluent, static or action: name, kind and argument sorts."""
+
+    name: str
+    kind: str
+    args: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Sort:
+    name: str
+    parents: tuple[str, ...]
+    objects: tuple[str, ...]
+    range: tuple[int, int] | None
+
+
+@dataclass(frozen=True, slots=True)
+class Signature:
+    """The domain's names, as the manifest lists them."""
+
+    sorts: Mapping[str, Sort]
+    fluents: Mapping[str, Predicate]
+    statics: Mapping[str, Predicate]
+    actions: Mapping[str, Predicate]
+
+    def members(self, sort: str) -> frozenset[str]:
+        """The objects (or integers, as text) of a sort and of every sort below it."""
+        found: set[str] = set()
+        for entry in self.sorts.values():
+            if entry.name == sort or sort in self._ancestors(entry.name):
+                found.update(entry.objects)
+                if entry.range is not None:
+                    found.update(str(i) for i in range(entry.range[0], entry.range[1] + 1))
+        return frozenset(found)
+
+    def _ancestors(self, name: str) -> set[str]:
+        seen, todo = set(), [name]
+        while todo:
+            for parent in self.sorts[todo.pop()].parents:
+                if parent not in seen and parent in self.sorts:
+                    seen.add(parent)
+                    todo.append(parent)
+        return seen
+
+
+@dataclass(frozen=True, slots=True)
+class Rule:
+    """A CR rule or default: how an applied instance ``name(x..)`` reads in an
+    explanation (``explains`` in terms of ``variables``)."""
+
+    name: str
+    kind: str
+    variables: tuple[str, ...]
+    explains: str
+
+
+@dataclass(frozen=True, slots=True)
 class Manifest:
-    """A loaded manifest: where its programs are, and its belief schemas."""
+    """A loaded manifest: where its programs are, and its belief schemas. The
+    programs are read on demand and checked against the sha256 the manifest
+    records: a program changed after it was compiled is refused."""
 
     path: Path
     name: str
     version: str
     program: Path
+    program_sha256: str
     scenario_program: Path | None
+    scenario_sha256: str | None
+    current_step: int
     parts: tuple[str, ...]
     relevance: Relevance
     commit_threshold: float
     schemas: Mapping[str, Schema]
+    signature: Signature
+    restoring: bool | None = None          # None: a manifest before 1.4 does not say
+    rules: tuple[Rule, ...] = ()
+    _texts: dict = field(default_factory=dict, compare=False, repr=False)
 
     def program_text(self) -> str:
-        return self.program.read_text(encoding="utf-8")
+        return self._read(self.program, self.program_sha256)
+
+    def scenario_text(self) -> str | None:
+        if self.scenario_program is None:
+            return None
+        return self._read(self.scenario_program, self.scenario_sha256)
 
     def programs(self) -> list[str]:
         """The domain's program, and the scenario's if it was compiled with one."""
-        texts = [self.program_text()]
-        if self.scenario_program is not None:
-            texts.append(self.scenario_program.read_text(encoding="utf-8"))
-        return texts
+        scenario = self.scenario_text()
+        return [self.program_text()] + ([scenario] if scenario is not None else [])
+
+    def _read(self, path: Path, sha256: str | None) -> str:
+        text = self._texts.get(path)
+        if text is not None:
+            return text
+        try:
+            data = path.read_bytes()
+        except OSError as error:
+            raise ManifestError(f"{self.path.name}: cannot read the program {path.name}: "
+                                f"{error.strerror or error}") from None
+        if hashlib.sha256(data).hexdigest() != sha256:
+            raise ManifestError(f"{self.path.name}: the program {path.name} is not the one it was compiled "
+                                f"with (its sha256 differs from the manifest's): compile the domain again")
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError:
+            raise ManifestError(f"{self.path.name}: the program {path.name} is not UTF-8 text") from None
+        if "\0" in text:
+            raise ManifestError(f"{self.path.name}: the program {path.name} holds a NUL byte")
+        self._texts[path] = text
+        return text
 
     def schema(self, action: str) -> Schema:
         """The schema of an action, by name or by a ground action such as ``move(rob1,a2)``."""
@@ -97,16 +190,35 @@ class Manifest:
             raise ManifestError(f"{self.path.name} has no belief schema for `{name}` (it has {known})")
         return self.schemas[name]
 
+    def agent_actions(self) -> dict[str, int]:
+        """Each agent action's name and number of arguments."""
+        return {p.name: len(p.args) for p in self.signature.actions.values() if p.kind == "agent"}
+
+    @property
+    def has_exogenous(self) -> bool:
+        return any(p.kind == "exogenous" for p in self.signature.actions.values())
+
+
+MAX_BYTES = 256 * 1024 * 1024   # a manifest is read whole: refuse one larger than this
+
 
 def load(path: str | Path) -> Manifest:
-    """Read and check a manifest file written by ``alc compile``."""
+    """Read and check a manifest file written by ``alc compile``: every key the
+    runtime reads, with its type and range; the programs' paths (file names in the
+    manifest's folder); their sha256 when they are read."""
     path = Path(path)
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        if path.stat().st_size > MAX_BYTES:
+            raise ManifestError(f"{path} is larger than a manifest can be ({MAX_BYTES} bytes)")
+        data = json.loads(path.read_bytes().decode("utf-8"))
     except OSError as error:
         raise ManifestError(f"cannot read {path}: {error.strerror or error}") from None
+    except UnicodeDecodeError:
+        raise ManifestError(f"{path} is not UTF-8 text") from None
     except json.JSONDecodeError as error:
         raise ManifestError(f"{path} is not JSON: {error.msg} at line {error.lineno}") from None
+    except RecursionError:
+        raise ManifestError(f"{path} is nested too deeply to be a manifest") from None
     return parse(data, path)
 
 
@@ -115,48 +227,208 @@ def parse(data: dict, path: str | Path) -> Manifest:
     path = Path(path)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise ManifestError(f"{path.name} is not an alc manifest (no \"format\": \"{FORMAT}\")")
-    version = str(data.get("version", ""))
-    major, _, minor = version.partition(".")
-    if not major.isdigit() or int(major) != SUPPORTED_MAJOR:
+    version = data.get("version")
+    found = _VERSION.fullmatch(version) if isinstance(version, str) else None
+    shown = version if isinstance(version, str) and len(version) <= 20 else "(not major.minor)"
+    if found is None or int(found.group(1)) != SUPPORTED_MAJOR:
+        major = found.group(1) if found else "?"
         raise ManifestError(
-            f"{path.name} has manifest format version {version or '(none)'}, and this runtime reads "
+            f"{path.name} has manifest format version {shown or '(none)'}, and this runtime reads "
             f"only version {SUPPORTED_MAJOR}.x: recompile the domain with an alc whose manifest "
-            f"format is {SUPPORTED_MAJOR}.x, or use a runtime that reads {major or '?'}.x")
-    if not minor.isdigit() or int(minor) < SCHEMAS_SINCE_MINOR or "schemas" not in data:
+            f"format is {SUPPORTED_MAJOR}.x, or use a runtime that reads {major}.x")
+    minor = int(found.group(2))
+    if minor < SCHEMAS_SINCE_MINOR or "schemas" not in data:
         raise ManifestError(f"{path.name} (format {version}) has no belief schemas: they appeared in "
                             f"format {SUPPORTED_MAJOR}.{SCHEMAS_SINCE_MINOR}; recompile the domain")
-    try:
-        folder = path.parent
-        scenario = data.get("scenario")
-        relevance = data["relevance"]
-        schemas = {name: _schema(entry) for name, entry in sorted(data["schemas"].items())}
-        return Manifest(
-            path=path, name=data["name"], version=version,
-            program=folder / data["program"]["path"],
-            scenario_program=folder / scenario["program"]["path"] if scenario else None,
-            parts=tuple(p["name"] for p in data["program"]["parts"]),
-            relevance=Relevance(relevance["part"], relevance["changed"], relevance["object"],
-                                relevance["fluent"]),
-            commit_threshold=float(data["calibration"]["commit_threshold"]),
-            schemas=MappingProxyType(schemas))
-    except (KeyError, TypeError, ValueError) as error:
-        raise ManifestError(f"{path.name} is malformed for format {version}: {error!r}") from None
+    check = _Check(path.name)
+    folder = path.parent
+    program = check.dict(data, "program")
+    scenario = data.get("scenario")
+    if scenario is not None:
+        scenario = check.dict(data, "scenario")
+        scenario_program = check.dict(scenario, "program", "scenario")
+    relevance = check.dict(data, "relevance")
+    calibration = check.dict(data, "calibration")
+    threshold = check.number(calibration, "commit_threshold", "calibration")
+    if not 0.5 < threshold <= 1:
+        check.fail("calibration.commit_threshold", "is not in (0.5, 1]")
+    schemas = check.dict(data, "schemas")
+    reasoning = data.get("reasoning")
+    restoring, rules = None, ()
+    if reasoning is not None or minor >= 4:
+        reasoning = check.dict(data, "reasoning")
+        restoring = check.boolean(reasoning, "restoring", "reasoning")
+        rules = tuple(_rule(check, entry) for entry in check.list(reasoning, "rules", "reasoning"))
+    return Manifest(
+        path=path, name=check.name(data, "name"), version=version,
+        program=check.file(folder, program, "program"),
+        program_sha256=check.sha256(program, "program"),
+        scenario_program=check.file(folder, scenario_program, "scenario.program") if scenario else None,
+        scenario_sha256=check.sha256(scenario_program, "scenario.program") if scenario else None,
+        current_step=check.natural(scenario, "current_step", "scenario") if scenario else 0,
+        parts=tuple(check.name(part, "name", "program.parts") for part in check.list(program, "parts", "program")),
+        relevance=Relevance(*(check.name(relevance, key, "relevance") for key in ("part", "changed", "object",
+                                                                                 "fluent"))),
+        commit_threshold=threshold,
+        schemas=MappingProxyType({name: _schema(check, name, schemas[name]) for name in sorted(schemas)}),
+        signature=_signature(check, check.dict(data, "signature")),
+        restoring=restoring, rules=rules)
 
 
-def _schema(entry: dict) -> Schema:
-    action = entry["action"]
+_VERSION = re.compile(r"([0-9]{1,6})\.([0-9]{1,6})")
+_NAME = re.compile(r"[a-z_][A-Za-z0-9_']*")
+_SORT_NAME = re.compile(r"[a-z_][A-Za-z0-9_']*|-?[0-9]{1,10}")
+_SHA256 = re.compile(r"[0-9a-f]{64}")
+
+
+class _Check:
+    """Typed reads of a manifest's keys, each failing with one ManifestError that
+    names the manifest and the key."""
+
+    def __init__(self, name: str):
+        self.name_of_file = name
+
+    def fail(self, where: str, problem: str):
+        raise ManifestError(f"{self.name_of_file} is malformed: {where} {problem}; compile the domain again")
+
+    def get(self, data, key: str, where: str = ""):
+        if not isinstance(data, dict) or key not in data:
+            self.fail(f"{where}.{key}" if where else key, "is missing")
+        return data[key]
+
+    def dict(self, data, key: str, where: str = "") -> dict:
+        value = self.get(data, key, where)
+        if not isinstance(value, dict):
+            self.fail(f"{where}.{key}" if where else key, "is not an object")
+        return value
+
+    def list(self, data, key: str, where: str = "") -> list:
+        value = self.get(data, key, where)
+        if not isinstance(value, list):
+            self.fail(f"{where}.{key}" if where else key, "is not a list")
+        return value
+
+    def boolean(self, data, key: str, where: str = "") -> bool:
+        value = self.get(data, key, where)
+        if not isinstance(value, bool):
+            self.fail(f"{where}.{key}" if where else key, "is not true or false")
+        return value
+
+    def number(self, data, key: str, where: str = "") -> float:
+        value = self.get(data, key, where)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            self.fail(f"{where}.{key}" if where else key, "is not a finite number")
+        return float(value)
+
+    def probability(self, data, key: str, where: str = "") -> float:
+        value = self.number(data, key, where)
+        if not 0 < value < 1:
+            self.fail(f"{where}.{key}" if where else key, f"is {value:g}, not a probability strictly between 0 and 1")
+        return value
+
+    def natural(self, data, key: str, where: str = "") -> int:
+        value = self.get(data, key, where)
+        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < 2 ** 31:
+            self.fail(f"{where}.{key}" if where else key, "is not a step (a whole number from 0)")
+        return value
+
+    def name(self, data, key: str, where: str = "", pattern=_NAME) -> str:
+        value = self.get(data, key, where)
+        if not isinstance(value, str) or len(value) > 200 or not pattern.fullmatch(value):
+            self.fail(f"{where}.{key}" if where else key, "is not a name")
+        return value
+
+    def names(self, data, key: str, where: str = "", pattern=_NAME) -> tuple[str, ...]:
+        values = self.list(data, key, where)
+        for index, value in enumerate(values):
+            if not isinstance(value, str) or len(value) > 200 or not pattern.fullmatch(value):
+                self.fail(f"{where}.{key}[{index}]", "is not a name")
+        return tuple(values)
+
+    def sha256(self, data, where: str) -> str:
+        value = self.get(data, "sha256", where)
+        if not isinstance(value, str) or not _SHA256.fullmatch(value):
+            self.fail(f"{where}.sha256", "is not a sha256")
+        return value
+
+    def file(self, folder: Path, data, where: str) -> Path:
+        """A program's path: a plain file name, in the manifest's own folder (never
+        absolute, never through `..` or a link that leads out of it)."""
+        value = self.get(data, "path", where)
+        if not isinstance(value, str) or not value.endswith(".lp") or value != Path(value).name \
+                or value in (".lp", "..lp") or "\\" in value or "\0" in value:
+            self.fail(f"{where}.path", "is not the file name of a program beside the manifest")
+        path = folder / value
+        try:
+            inside = path.resolve().parent == folder.resolve()
+        except (OSError, RuntimeError):
+            inside = False
+        if not inside:
+            self.fail(f"{where}.path", "leads out of the manifest's folder")
+        return path
+
+
+def _rule(check: _Check, entry) -> Rule:
+    if not isinstance(entry, dict):
+        check.fail("reasoning.rules", "holds an entry that is not an object")
+    explains = check.get(entry, "explains", "reasoning.rules")
+    if not isinstance(explains, str) or len(explains) > 1000:
+        check.fail("reasoning.rules.explains", "is not a literal")
+    return Rule(check.name(entry, "name", "reasoning.rules"), check.name(entry, "kind", "reasoning.rules"),
+                check.names(entry, "variables", "reasoning.rules", re.compile(r"[A-Z_][A-Za-z0-9_']*")), explains)
+
+
+def _signature(check: _Check, data: dict) -> Signature:
+    sorts = {}
+    for entry in check.list(data, "sorts", "signature"):
+        name = check.name(entry, "name", "signature.sorts")
+        bounds = check.get(entry, "range", "signature.sorts")
+        if bounds is not None and (not isinstance(bounds, list) or len(bounds) != 2 or
+                                   not all(isinstance(b, int) and not isinstance(b, bool) and abs(b) < 2 ** 31
+                                           for b in bounds)):
+            check.fail("signature.sorts.range", "is not a pair of integers")
+        sorts[name] = Sort(name, check.names(entry, "parents", "signature.sorts"),
+                           check.names(entry, "objects", "signature.sorts", _SORT_NAME),
+                           tuple(bounds) if bounds is not None else None)
+
+    def predicates(key: str) -> Mapping[str, Predicate]:
+        found = {}
+        for entry in check.list(data, key, "signature"):
+            name = check.name(entry, "name", f"signature.{key}")
+            found[name] = Predicate(name, check.name(entry, "kind", f"signature.{key}"),
+                                    check.names(entry, "args", f"signature.{key}"))
+        return MappingProxyType(found)
+
+    return Signature(MappingProxyType(sorts), predicates("fluents"), predicates("statics"), predicates("actions"))
+
+
+def _schema(check: _Check, name: str, entry) -> Schema:
+    where = f"schemas.{name}"
+    if not isinstance(entry, dict):
+        check.fail(where, "is not an object")
+    action = check.dict(entry, "action", where)
     families = []
-    for variable in entry["variables"]:
-        observation = variable["observation"]
-        categorical = variable["kind"] == CATEGORICAL
+    for variable in check.list(entry, "variables", where):
+        observation = check.dict(variable, "observation", f"{where}.variables")
+        kind = check.name(variable, "kind", f"{where}.variables")
+        if kind not in (CATEGORICAL, BERNOULLI):
+            check.fail(f"{where}.variables.kind", f"is {kind!r}, not {CATEGORICAL} or {BERNOULLI}")
+        categorical = kind == CATEGORICAL
+        p_true = check.probability(observation, "p_observed_if_true", f"{where}.variables.observation")
+        p_false = check.probability(observation, "p_observed_if_false", f"{where}.variables.observation")
+        if not p_true > p_false:
+            check.fail(f"{where}.variables.observation", "has p_observed_if_true not above p_observed_if_false")
         families.append(Family(
-            fluent=variable["fluent"], kind=variable["kind"], args=tuple(variable["args"]),
-            key=tuple(variable["key"]) if categorical else (),
-            values=variable["domain"]["sort"] if categorical else None,
-            p_observed_if_true=float(observation["p_observed_if_true"]),
-            p_observed_if_false=float(observation["p_observed_if_false"]),
-            prior_confidence=float(variable["prior_confidence"])))
-    return Schema(action["name"], action["kind"], tuple(action["args"]),
-                  tuple(entry["relevant"]["fluents"]), tuple(families),
-                  tuple(d["fluent"] for d in entry["derived"]),
-                  float(entry["outcome"]["p_success"]))
+            fluent=check.name(variable, "fluent", f"{where}.variables"), kind=kind,
+            args=check.names(variable, "args", f"{where}.variables"),
+            key=check.names(variable, "key", f"{where}.variables") if categorical else (),
+            values=check.name(check.dict(variable, "domain", f"{where}.variables"), "sort",
+                              f"{where}.variables.domain") if categorical else None,
+            p_observed_if_true=p_true, p_observed_if_false=p_false,
+            prior_confidence=check.probability(variable, "prior_confidence", f"{where}.variables")))
+    relevant = check.dict(entry, "relevant", where)
+    return Schema(check.name(action, "name", f"{where}.action"), check.name(action, "kind", f"{where}.action"),
+                  check.names(action, "args", f"{where}.action"),
+                  check.names(relevant, "fluents", f"{where}.relevant"), tuple(families),
+                  tuple(check.name(d, "fluent", f"{where}.derived") for d in check.list(entry, "derived", where)),
+                  check.probability(check.dict(entry, "outcome", where), "p_success", f"{where}.outcome"))

@@ -1,0 +1,11 @@
+"""The names the compiler writes into every program and the solver and runtime read.
+
+A leaf module (no imports): the runtime reads compiled programs without loading
+the compiler, so the names both sides share live here.
+"""
+
+HOLDS, OCCURS, UNIQUE, MOVED = "alc_holds_", "alc_occurs_", "alc_unique_", "alc_moved_"
+NEVER = "alc_never_"
+APPLICATION = "alc_appl"      # alc_appl(R): CR rule or default instance R is applied
+EXOGENOUS_APPLICATION = "alc_exogenous"   # alc_appl(alc_exogenous(A, I)): A assumed at I
+NOW = "alc_now"               # alc_now(N): the history's current step
