@@ -20,6 +20,7 @@ import typer
 from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
 from alc.parse import collector_paused
 from alc.pipeline import Compiled, compile_files
+from alc.run_command import run_command
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Compile AL system descriptions to clingo ASP, plan, and explain.")
@@ -339,6 +340,9 @@ def lint_command(
 
     raise typer.Exit(run(paths, format, select, ignore, max_steps, domain, config,
                          echo=typer.echo, echo_err=lambda text: typer.echo(text, err=True)))
+
+
+app.command("run")(run_command)
 
 
 @app.command("lsp")

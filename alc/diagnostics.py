@@ -72,6 +72,8 @@ _RULES = [
     Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
     Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),
     Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),
+    Rule("R104", "invalid-artifact", ERROR, "a compiled artifact that cannot be run: malformed, tampered or of another version"),
+    Rule("R105", "invalid-journal", ERROR, "a journal that cannot be resumed: malformed, ended, or of another run"),
 ]
 
 RULES: dict[str, Rule] = {rule.name: rule for rule in _RULES}

@@ -80,6 +80,28 @@ def history_session(problem: Problem, semantics: str = CARDINALITY, horizon: int
     return (session, models) if models else None
 
 
+def follows(problem: Problem, actions: list[str], semantics: str = CARDINALITY,
+            deadline: float | None = None) -> bool:
+    """Whether ``actions``, one a step from the current one, still reach the goal
+    from the history: the history is settled first, as ``plan`` settles it (its
+    explanations fixed, the CR rules and defaults as cheap as they can be), and
+    then the actions must happen and the goal hold after the last."""
+    end = problem.now + len(actions)
+    mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
+    fallback = MINIMAL if problem.exogenous and problem.now > 0 else None
+    if fallback is not None:
+        mode = Mode(True, semantics, fallback, problem.restoring, interface=False, records=None)
+    session = Session(list(problem.programs), mode, only_mode=True, **_deadline(deadline))
+    session.as_recorded = fallback is not None
+    session.grow(problem.now)
+    if not session.as_recorded_first(session.settle):
+        return False
+    facts = "".join(f"hpd({action},{problem.now + i}).\n" for i, action in enumerate(actions))
+    session.add_part("alc_follows", facts)
+    session.grow(end)
+    return bool(session.models(query=end))
+
+
 @dataclass(frozen=True)
 class Diagnosis:
     """The answer sets of a history that explain it: ``explaining`` is true when

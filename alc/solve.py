@@ -339,6 +339,11 @@ class Session:
         if self._actions == _FREE:
             self._actions = _HELD
 
+    def add_part(self, part: str, text: str) -> None:
+        """Add a part without parameters (facts, say), ground with the next ground
+        call or before the next solve."""
+        self._add_and_ground(part, text)
+
     def _add_and_ground(self, part: str, text: str) -> None:
         """Add a part, to be ground with the next ground call or before the next solve."""
         try:

@@ -90,6 +90,9 @@ class History:
         the one it held before)."""
         self.assumed = [Record(action, step) for action, step in exogenous]
 
+    def assumed_actions(self) -> list[tuple[str, int]]:
+        return [(r.atom, r.step) for r in self.assumed]
+
     def actions(self, assumed: bool = True) -> list[tuple[str, int]]:
         """Every recorded action (with the assumed exogenous ones) and its step."""
         records = self.records + (self.assumed if assumed else [])

@@ -144,6 +144,7 @@ class Manifest:
     commit_threshold: float
     schemas: Mapping[str, Schema]
     signature: Signature
+    sensing: Mapping[str, tuple[float, float]] = field(default_factory=lambda: MappingProxyType({"": (0.9, 0.1)}))
     restoring: bool | None = None          # None: a manifest before 1.4 does not say
     rules: tuple[Rule, ...] = ()
     _texts: dict = field(default_factory=dict, compare=False, repr=False)
@@ -189,6 +190,11 @@ class Manifest:
             known = ", ".join(sorted(self.schemas))
             raise ManifestError(f"{self.path.name} has no belief schema for `{name}` (it has {known})")
         return self.schemas[name]
+
+    def observation(self, fluent: str) -> tuple[float, float]:
+        """The calibration's p(observed | true) and p(observed | false) of a fluent
+        (its own, or the defaults)."""
+        return self.sensing.get(fluent, self.sensing[""])
 
     def agent_actions(self) -> dict[str, int]:
         """Each agent action's name and number of arguments."""
@@ -272,7 +278,25 @@ def parse(data: dict, path: str | Path) -> Manifest:
         commit_threshold=threshold,
         schemas=MappingProxyType({name: _schema(check, name, schemas[name]) for name in sorted(schemas)}),
         signature=_signature(check, check.dict(data, "signature")),
-        restoring=restoring, rules=rules)
+        sensing=_sensing(check, calibration), restoring=restoring, rules=rules)
+
+
+def _sensing(check: _Check, calibration: dict) -> Mapping[str, tuple[float, float]]:
+    """The calibration's observation model: "" for the defaults, else per fluent."""
+    def model(entry: dict, where: str, default: tuple[float, float]) -> tuple[float, float]:
+        hit = check.probability(entry, "p_observed_if_true", where) if "p_observed_if_true" in entry else default[0]
+        alarm = check.probability(entry, "p_observed_if_false", where) if "p_observed_if_false" in entry \
+            else default[1]
+        if not hit > alarm:
+            check.fail(where, "has p_observed_if_true not above p_observed_if_false")
+        return hit, alarm
+    found = {"": model(check.dict(calibration, "defaults", "calibration"), "calibration.defaults", (0.9, 0.1))}
+    fluents = check.dict(calibration, "fluents", "calibration")
+    for name in sorted(fluents):
+        if not isinstance(fluents[name], dict) or not _NAME.fullmatch(name):
+            check.fail(f"calibration.fluents.{name[:40]}", "is not a fluent's observation model")
+        found[name] = model(fluents[name], f"calibration.fluents.{name}", found[""])
+    return MappingProxyType(found)
 
 
 _VERSION = re.compile(r"([0-9]{1,6})\.([0-9]{1,6})")

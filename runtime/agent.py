@@ -1,0 +1,359 @@
+"""The agent of the mixed architecture: ASP plans and explains, each action runs
+with a belief over its relevant part (Colaco and Sridharan, Sec. 3).
+
+For the next action of its plan the agent takes the action's relevant part of
+the transition from its history (``from_history``), sets the prior from what the
+history says, predicts the outcome, asks the world to execute the action and to
+look for the belief's literals, and updates the belief by Bayes' rule after each
+look, until every literal the action is expected to change is decided (its
+belief, or its complement's, at the commit threshold) or the look limit is
+reached. An attempt whose outcome the looks deny is tried again, up to a limit:
+the probabilistic level absorbs motion errors. What crossed the threshold is
+committed to the history as ``obs`` facts, with the action as ``hpd``.
+
+Before each action the agent checks that the rest of its plan still reaches the
+goal from what it now believes (``alc.history.follows``); if not, it plans again
+(``alc.history.plan_problem``, the planner of ``alc plan``), which explains an
+inconsistent history by a minimal set of exogenous actions first, as ``alc
+explain`` does (``alc.history.diagnose``). The explanation's exogenous actions are
+kept as assumed; when a later observation contradicts them, the recorded history
+is explained anew.
+
+Two policies share the loop: ``mixed`` (the above) and ``asp`` (ASP-only: each
+action executed once, one look for the literals it is expected to change, and
+each reading taken as true and committed at once).
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import clingo
+
+from alc.history import Diagnosis, Problem, diagnose, follows, plan_problem
+from alc.runtime.belief import Belief, instantiate
+from alc.runtime.commit import commit
+from alc.runtime.history import History
+from alc.runtime.interface import Looked, World
+from alc.runtime.manifest import Manifest, ManifestError
+from alc.runtime.transition import SolveError as TransitionError
+from alc.runtime.transition import from_history
+
+MIXED, ASP = "mixed", "asp"
+POLICIES = (MIXED, ASP)
+# Outcomes of a run (Trace.outcome).
+REACHED, NO_PLAN, STEP_LIMIT, UNEXPLAINED, TIME_LIMIT = \
+    "reached", "no-plan", "step-limit", "unexplained", "time-limit"
+
+Emit = Callable[[str, dict], None]
+
+
+@dataclass
+class Metrics:
+    """What a run counts and how long its parts took (wall seconds)."""
+
+    actions: int = 0
+    attempts: int = 0
+    looks: int = 0
+    commits: int = 0
+    wrong_commits: int = 0
+    diagnoses: int = 0
+    plans: int = 0
+    replans: int = 0
+    world_seconds: float = 0.0
+    planning_seconds: float = 0.0
+    diagnosis_seconds: float = 0.0
+    belief_seconds: float = 0.0
+    check_seconds: float = 0.0
+
+    def to_json(self) -> dict:
+        return {name: round(value, 6) if isinstance(value, float) else value
+                for name, value in self.__dict__.items()}
+
+    @staticmethod
+    def from_json(data: dict) -> Metrics:
+        metrics = Metrics()
+        for name, value in data.items():
+            if hasattr(metrics, name):
+                setattr(metrics, name, type(getattr(metrics, name))(value))
+        return metrics
+
+
+@dataclass
+class Decision:
+    """What the agent does next: an action, or the run's outcome."""
+
+    action: str | None = None
+    outcome: str | None = None
+    message: str = ""
+
+
+class TimeLimitReached(Exception):
+    """A solver call reached its time limit."""
+
+
+@dataclass
+class Agent:
+    """Decides and believes; knows the world only through ``World``.
+
+    threshold: the commit threshold (the manifest's by default, 0.85)
+    looks:     looks per attempt of an action (the paper's "time limit")
+    attempts:  executions of one action before what was seen is committed
+    horizon:   the longest plan searched for
+    time_limit: seconds for each solver call (None: unbounded)
+    """
+
+    artifact: Manifest
+    policy: str = MIXED
+    threshold: float | None = None
+    looks: int = 6
+    attempts: int = 3
+    horizon: int = 40
+    time_limit: float | None = None
+    history: History = field(init=False)
+    plan: list[str] | None = field(init=False, default=None)
+    metrics: Metrics = field(init=False, default_factory=Metrics)
+    explanation: list[str] | None = field(init=False, default=None)
+    scene: dict[str, float] = field(init=False, default_factory=dict)
+    committed_scene: dict[str, bool] = field(init=False, default_factory=dict)
+
+    def __post_init__(self):
+        if self.policy not in POLICIES:
+            raise ValueError(f"unknown policy {self.policy!r}: one of {', '.join(POLICIES)}")
+        if self.artifact.restoring is None:
+            raise ManifestError(f"{self.artifact.path.name} (format {self.artifact.version}) does not say how its "
+                                "history is reasoned with (manifest 1.4 on): compile the domain again")
+        if self.threshold is None:
+            self.threshold = self.artifact.commit_threshold
+        self.history = History(self.artifact)
+
+    # --- reasoning ------------------------------------------------------------------
+
+    def problem(self, assumed: bool = True) -> Problem:
+        return Problem(tuple(self.history.programs(assumed)), self.history.now, self.artifact.agent_actions(),
+                       self.artifact.has_exogenous, bool(self.artifact.restoring))
+
+    def _deadline(self) -> dict:
+        return {} if self.time_limit is None else {"deadline": time.monotonic() + self.time_limit}
+
+    def _timed(self, bucket: str, call):
+        started = time.perf_counter()
+        try:
+            return call()
+        except Exception as error:   # clingo's time limit, under its own name where alc.solve has one
+            if type(error).__name__ in ("TimeLimit", "TimeLimitReached"):
+                raise TimeLimitReached(str(error)) from None
+            raise
+        finally:
+            setattr(self.metrics, bucket, getattr(self.metrics, bucket) + time.perf_counter() - started)
+
+    def decide(self, emit: Emit) -> Decision:
+        """The next action: the plan's next one if the rest of the plan still
+        reaches the goal, else the first of a new plan; or the run's outcome."""
+        reason = "no plan yet"
+        if self.plan:
+            remaining = list(self.plan)
+            if self._timed("check_seconds", lambda: follows(self.problem(), remaining, **self._deadline())):
+                return Decision(self.plan[0])
+            reason = "the rest of the plan no longer reaches the goal from what is believed"
+        elif self.plan is not None:
+            reason = "the plan is done"
+        result = self._timed("planning_seconds", lambda: plan_problem(self.problem(), self.horizon,
+                                                                      **self._deadline()))
+        if result.status == "inconsistent" and self.history.assumed:
+            # The explanation held so far no longer fits what was seen since.
+            self.history.assume([])
+            result = self._timed("planning_seconds", lambda: plan_problem(self.problem(), self.horizon,
+                                                                          **self._deadline()))
+        if result.status == "inconsistent":
+            emit("inconsistent", {"message": "no explanation restores the history's consistency"})
+            return Decision(outcome=UNEXPLAINED, message="no explanation restores the history's consistency")
+        if result.assumed:
+            emit("inconsistent", {"message": "what was observed contradicts what the history says"})
+            self._explain(emit, [_exogenous(atom) for atom in result.assumed])
+        if result.status != "found":
+            return Decision(outcome=NO_PLAN, message=f"no plan of at most {self.horizon} steps reaches the goal")
+        self.metrics.plans += 1
+        actions = [a for step in result.plans[0] for a in step.actions]
+        if not actions:
+            self.plan = []
+            return Decision(outcome=REACHED, message="the goal is believed to hold")
+        replanned = self.plan is not None
+        self.metrics.replans += replanned
+        self.plan = actions
+        emit("plan", {"actions": actions, "length": len(actions), "replan": replanned, "reason": reason})
+        return Decision(actions[0])
+
+    def _explain(self, emit: Emit, chosen: list[tuple[str, int]]) -> None:
+        """Record the explanation the planner chose, and list every minimal one."""
+        self.metrics.diagnoses += 1
+        self.history.assume(self.history.assumed_actions() + chosen)
+        found = self._timed("diagnosis_seconds", lambda: diagnose(self.problem(assumed=False),
+                                                                  **self._deadline()))
+        alternatives = self.explanations(found) if found is not None else []
+        emit("explanation", {"chosen": [f"{a} at step {i}" for a, i in chosen],
+                             "alternatives": alternatives})
+
+    def explanations(self, diagnosis: Diagnosis) -> list[list[str]]:
+        """Each minimal explanation as text: exogenous actions and the literals
+        that CR rules conclude (defaults that do not hold are left out)."""
+        rules = {rule.name: rule for rule in self.artifact.rules}
+        shown = []
+        for exogenous, applied in diagnosis.models:
+            items = [f"{action} at step {step}" for action, step in exogenous]
+            for instance in applied:
+                rule = rules.get(instance.name)
+                if rule is not None and rule.kind == "cr_rule":
+                    items.append(f"{_instantiate(rule, instance)} (by {rule.name})")
+            if items not in shown:
+                shown.append(items)
+        return shown
+
+    # --- acting -------------------------------------------------------------------------
+
+    def act(self, action: str, world: World, emit: Emit, truth=None) -> None:
+        """Execute ``action`` at the current step, probabilistically (``mixed``) or
+        once (``asp``), and commit what was believed to the history."""
+        step = self.history.now
+        actions = self.history.actions() + [(action, step)]
+        try:
+            transition = self._timed("belief_seconds", lambda: from_history(
+                self.artifact, actions, self.history.programs(), **self._deadline())[step])
+        except TransitionError as error:
+            raise ManifestError(f"the history does not execute {action}: {error}") from None
+        started = time.perf_counter()
+        prior = instantiate(self.artifact.schema(action), transition, action)
+        belief = prior.predict()
+        # What the action is expected to change, among the belief's variables
+        # (defined fluents are derived, not believed).
+        expected = {atom: value for atom, value in transition.expected().items() if atom in belief.index}
+        self.metrics.belief_seconds += time.perf_counter() - started
+        self.metrics.actions += 1
+        if self.policy == ASP:
+            facts = self._act_once(action, world, emit, belief, expected, step)
+        else:
+            facts = self._act_probabilistically(action, world, emit, belief, expected)
+        self._commit(emit, facts, truth)
+        self.history.act(action, facts)
+        self.plan = self.plan[1:] if self.plan else self.plan
+
+    def _act_probabilistically(self, action, world, emit, belief: Belief, expected: dict) -> tuple[str, ...]:
+        atoms = belief_atoms(belief)
+        for attempt in range(1, self.attempts + 1):
+            self._execute(action, world, emit, attempt)
+            for look in range(1, self.looks + 1):
+                looked = self._look(world, atoms)
+                started = time.perf_counter()
+                belief = belief.update(belief.resolve(looked.seen.items()))
+                self.metrics.belief_seconds += time.perf_counter() - started
+                if all(_decided(belief, atom, self.threshold) for atom in expected):
+                    break
+            emit("belief", {"action": action, "attempt": attempt, "looks": look,
+                            "expected": {atom: round(_p(belief, atom, value), 4)
+                                         for atom, value in sorted(expected.items())}})
+            if all(_p(belief, atom, value) >= self.threshold for atom, value in expected.items()):
+                break
+            if attempt < self.attempts:
+                belief = belief.predict(rebase=False)
+        return commit(belief, self.threshold)
+
+    def _act_once(self, action, world, emit, belief: Belief, expected: dict, step: int) -> tuple[str, ...]:
+        self._execute(action, world, emit, 1)
+        looked = self._look(world, sorted(expected))
+        emit("belief", {"action": action, "attempt": 1, "looks": 1,
+                        "expected": {atom: 1.0 if looked.seen.get(atom) == value else 0.0
+                                     for atom, value in sorted(expected.items())}})
+        return tuple(sorted(f"obs({atom},{'true' if seen else 'false'},{step + 1})."
+                            for atom, seen in looked.seen.items()))
+
+    def _execute(self, action: str, world: World, emit: Emit, attempt: int) -> None:
+        executed = world.execute(action)
+        self.metrics.attempts += 1
+        self.metrics.world_seconds += executed.seconds
+
+    def _look(self, world: World, atoms: list[str]) -> Looked:
+        looked = world.look(atoms)
+        self.metrics.looks += 1
+        self.metrics.world_seconds += looked.seconds
+        return looked
+
+    def perceive(self, looked: Looked, emit: Emit, truth=None) -> None:
+        """Update the belief about what the world showed unasked (a partial scene
+        description) and commit what crossed the threshold, about the current state."""
+        if not looked.seen:
+            return
+        self.metrics.world_seconds += looked.seconds
+        for atom, seen in sorted(looked.seen.items()):
+            hit, alarm = self.artifact.observation(atom.split("(", 1)[0])
+            prior = self.scene.get(atom, 0.5)
+            likelihood = (hit, alarm) if seen else (1 - hit, 1 - alarm)
+            self.scene[atom] = likelihood[0] * prior / (likelihood[0] * prior + likelihood[1] * (1 - prior))
+        facts = []
+        for atom, p in sorted(self.scene.items()):
+            value = True if p >= self.threshold else False if 1 - p >= self.threshold else None
+            if value is not None and self.committed_scene.get(atom) != value:
+                self.committed_scene[atom] = value
+                facts.append(f"obs({atom},{'true' if value else 'false'},{self.history.now}).")
+        if facts:
+            self._commit(emit, tuple(facts), truth)
+            self.history.observe(facts)
+            if self.artifact.restoring:
+                found = self._timed("diagnosis_seconds", lambda: diagnose(self.problem(), **self._deadline()))
+                alternatives = self.explanations(found) if found is not None else []
+                if alternatives != self.explanation:
+                    self.explanation = alternatives
+                    emit("explanation", {"chosen": [], "alternatives": alternatives})
+
+    def _commit(self, emit: Emit, facts: tuple[str, ...], truth) -> None:
+        if not facts:
+            return
+        self.metrics.commits += len(facts)
+        wrong = []
+        if truth is not None:
+            for fact in facts:
+                atom, value = _fact_atom(fact)
+                if truth(atom) != value:
+                    wrong.append(fact)
+            self.metrics.wrong_commits += len(wrong)
+        emit("commit", {"facts": list(facts), **({"wrong": wrong} if truth is not None else {})})
+
+
+def belief_atoms(belief: Belief) -> list[str]:
+    """The atoms a belief can be updated on: its Bernoulli atoms and the named
+    categories of its categorical variables."""
+    return list(belief.atoms) + [c for c in belief.categories if c is not None]
+
+
+def _p(belief: Belief, atom: str, value: bool) -> float:
+    p = belief.probability(atom)
+    return p if value else 1 - p
+
+
+def _decided(belief: Belief, atom: str, threshold: float) -> bool:
+    p = belief.probability(atom)
+    return p >= threshold or 1 - p >= threshold
+
+
+def _exogenous(atom: str) -> tuple[str, int]:
+    """("lock(d2)", 0) from the planner's `expl(lock(d2),0)`."""
+    symbol = clingo.parse_term(atom)
+    action, step = symbol.arguments
+    return str(action), step.number
+
+
+def _fact_atom(fact: str) -> tuple[str, bool]:
+    symbol = clingo.parse_term(fact.rstrip("."))
+    return str(symbol.arguments[0]), symbol.arguments[1].name == "true"
+
+
+_VARIABLE = re.compile(r"(?<![A-Za-z0-9_'])[A-Z_][A-Za-z0-9_']*")
+
+
+def _instantiate(rule, instance: clingo.Symbol) -> str:
+    """The literal a rule's instance explains, its variables replaced by the
+    instance's arguments."""
+    binding = dict(zip(rule.variables, (str(a) for a in instance.arguments)))
+    return _VARIABLE.sub(lambda m: binding.get(m.group(0), m.group(0)), rule.explains)
