@@ -72,6 +72,16 @@ _RULES = [
     Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
     Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),
     Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),
+    Rule("R201", "invalid-world-file", ERROR, "a world file that cannot be read, is not TOML, or uses TOML the reader refuses"),
+    Rule("R202", "unknown-world-key", ERROR, "a key or table a world file does not have"),
+    Rule("R203", "unknown-world-name", ERROR, "a name that is no fluent, static or action of the kind the key needs"),
+    Rule("R204", "world-wrong-arity", ERROR, "an atom of a world file with the wrong number of arguments"),
+    Rule("R205", "unknown-world-object", ERROR, "an object constant of a world file that the domain does not declare"),
+    Rule("R206", "world-wrong-sort", ERROR, "an object of the wrong sort in an atom of a world file"),
+    Rule("R207", "world-probability-out-of-range", ERROR, "a probability of a world file outside [0, 1]"),
+    Rule("R208", "negative-time", ERROR, "a duration or a step of a world file below 0"),
+    Rule("R209", "world-wrong-type", ERROR, "a world file value of the wrong type"),
+    Rule("R210", "inconsistent-initial-state", ERROR, "a world's initial literals that the domain refuses"),
 ]
 
 RULES: dict[str, Rule] = {rule.name: rule for rule in _RULES}

@@ -1,0 +1,452 @@
+"""A simulated world: the truth an agent acts in, made of the compiled domain itself.
+
+The true state is a state of the domain (an answer set of its program), so it
+obeys every law. ``execute`` applies an action by the domain's own transition:
+the whole true state goes in as ``obs(F, true|false, 0)`` for every ground basic
+fluent, the action and the exogenous events as ``hpd(A, 0)``, and the state at
+step 1 is read off the first answer set. Noise comes from one seed, in separate
+streams for motion, sensing, exogenous events and the scene, so that how often
+an agent looks never changes what happens in the world.
+
+    SimulatedWorld(manifest, config, seed)   config: a WorldConfig (worldfile.read)
+    SimulatedWorld.from_file(manifest, path, seed=None)
+    world.execute("move(rob1,a2)") -> Executed      (alc.runtime.interface)
+    world.look(["is_open(d2)"])    -> Looked
+    world.scene()                  -> Looked
+    world.holds(atom), .state, .statics, .step, .time, .trace   (the simulator only)
+
+docs/runtime.md, "The simulated world", says what each noise does exactly.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import clingo
+import clingo.ast
+import numpy as np
+
+from alc.diagnostics import Diagnostics
+from alc.runtime.interface import Executed, Looked
+from alc.runtime.manifest import Manifest, load
+from alc.runtime.worldfile import Signature, WorldConfig, WorldError, read
+
+MESSAGE_LIMIT = 20
+DURATIONS = {"move": 15.0, "pickup": 5.0, "putdown": 5.0, "open": 5.0, "default": 5.0, "look": 1.0}
+STREAMS = ("motion", "sensing", "exogenous", "scene")
+_HISTORY = ("obs", "hpd", "alc_now")
+# the parts of one transition, from a complete state at 0 to the state at 1
+TRANSITION = [("base", []), *((part, [clingo.Number(t)]) for part, t in
+                                (("initial", 0), ("step", 0), ("history", 0), ("step", 1), ("history", 1)))]
+
+
+@dataclass(frozen=True, slots=True)
+class Happened:
+    """One executed agent action, for the trace: what was asked, what took effect
+    (None: nothing), why (done, failed, slipped, impossible), the exogenous events
+    that happened with it, and how long it took."""
+
+    step: int
+    asked: str
+    effect: str | None
+    outcome: str
+    events: tuple[str, ...]
+    seconds: float
+
+
+class _Messages:
+    def __init__(self):
+        self.errors: list[str] = []
+
+    def __call__(self, code, message: str) -> None:
+        if code in (clingo.MessageCode.RuntimeError, clingo.MessageCode.OperationUndefined):
+            self.errors.append(message.strip())
+
+
+def _statements(text: str) -> list:
+    out: list = []
+    clingo.ast.parse_string(text, out.append, message_limit=MESSAGE_LIMIT)
+    return [s for s in out if s.ast_type != clingo.ast.ASTType.Comment]
+
+
+def _fact(statement) -> clingo.Symbol | None:
+    """The ground atom of a fact ``name(..).``, else None."""
+    if statement.ast_type != clingo.ast.ASTType.Rule or len(statement.body):
+        return None
+    head = statement.head
+    if head.ast_type != clingo.ast.ASTType.Literal or head.sign != clingo.ast.Sign.NoSign:
+        return None
+    if head.atom.ast_type != clingo.ast.ASTType.SymbolicAtom:
+        return None
+    try:
+        return clingo.parse_term(str(head.atom.symbol))
+    except RuntimeError:
+        return None
+
+
+def scenario_observations(manifest: Manifest) -> tuple[list, dict[str, bool]]:
+    """The compiled scenario's statements less its history (obs, hpd, alc_now
+    facts), and its step-0 observations: atom -> value."""
+    if manifest.scenario_program is None:
+        return [], {}
+    kept, observed = [], {}
+    for statement in _statements(manifest.scenario_program.read_text(encoding="utf-8")):
+        fact = _fact(statement)
+        if fact is not None and fact.type == clingo.SymbolType.Function and fact.name in _HISTORY:
+            if fact.name == "obs" and len(fact.arguments) == 3 and fact.arguments[2] == clingo.Number(0):
+                observed[str(fact.arguments[0])] = fact.arguments[1].name == "true"
+            continue
+        kept.append(statement)
+    return kept, observed
+
+
+class _Program:
+    """The domain's and scenario's statements, parsed once, and the signature."""
+
+    def __init__(self, manifest: Manifest):
+        data = json.loads(manifest.path.read_text(encoding="utf-8"))
+        self.signature = Signature.from_manifest(data)
+        self.calibration = data.get("calibration", {})
+        self.domain = _statements(manifest.program_text())
+        self.scenario, self.observed = scenario_observations(manifest)
+
+    def control(self, arguments: Sequence[str], extra: str) -> tuple[clingo.Control, _Messages]:
+        messages = _Messages()
+        control = clingo.Control(list(arguments), logger=messages, message_limit=MESSAGE_LIMIT)
+        with clingo.ast.ProgramBuilder(control) as builder:
+            for statement in (*self.domain, *self.scenario, *_statements(extra)):
+                builder.add(statement)
+        return control, messages
+
+
+def _ground(control: clingo.Control, messages: _Messages, parts) -> None:
+    try:
+        control.ground(parts)
+    except RuntimeError:
+        raise WorldError("clingo refused the world's program: " + "; ".join(messages.errors)) from None
+
+
+def _seeds(seed: int | np.random.SeedSequence) -> dict[str, np.random.Generator]:
+    """One generator per stream, the children ``SeedSequence.spawn`` would give
+    first, made without spawning so that a sequence passed twice gives the same."""
+    root = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(int(seed))
+    return {name: np.random.Generator(np.random.PCG64(np.random.SeedSequence(
+        root.entropy, spawn_key=(*root.spawn_key, i), pool_size=root.pool_size)))
+        for i, name in enumerate(STREAMS)}
+
+
+class SimulatedWorld:
+    """The world of a compiled domain, with noise from one seed (an int or a
+    ``numpy.random.SeedSequence``). It implements ``alc.runtime.interface.World``."""
+
+    def __init__(self, manifest: Manifest | str | Path, config: WorldConfig | None = None,
+                 seed: int | np.random.SeedSequence = 0):
+        self.manifest = manifest if isinstance(manifest, Manifest) else load(manifest)
+        self.config = config or WorldConfig()
+        self._program = _Program(self.manifest)
+        self._rng = _seeds(seed)
+        self._step, self._time, self._trace = 0, 0.0, []
+        self._fluents, self._statics = self._initial_state()
+        self._control = None
+        self._neighbours = {}
+        for atom in self._statics:
+            symbol = clingo.parse_term(atom)
+            if symbol.name == "connected" and len(symbol.arguments) == 2:
+                self._neighbours.setdefault(str(symbol.arguments[0]), []).append(str(symbol.arguments[1]))
+
+    @classmethod
+    def from_file(cls, manifest: Manifest | str | Path, path: str | Path,
+                  seed: int | np.random.SeedSequence | None = None) -> "SimulatedWorld":
+        """A world from a world file checked against the manifest's signature;
+        ``seed`` wins over the file's, and 0 is taken when neither gives one.
+        Raises ``WorldError`` (with located diagnostics) for a bad file."""
+        manifest = manifest if isinstance(manifest, Manifest) else load(manifest)
+        data = json.loads(manifest.path.read_text(encoding="utf-8"))
+        config = read(path, Signature.from_manifest(data))
+        chosen = seed if seed is not None else config.seed if config.seed is not None else 0
+        return cls(manifest, config, chosen)
+
+    # --- the simulator's own view, for traces and tests
+    @property
+    def state(self) -> frozenset[str]:
+        """The true fluent atoms, basic and defined."""
+        return self._fluents
+
+    @property
+    def statics(self) -> frozenset[str]:
+        """The true static atoms of the world."""
+        return self._statics
+
+    @property
+    def step(self) -> int:
+        """The number of agent actions executed so far."""
+        return self._step
+
+    @property
+    def time(self) -> float:
+        """The simulated time so far: executed actions and looks."""
+        return self._time
+
+    @property
+    def trace(self) -> tuple[Happened, ...]:
+        return tuple(self._trace)
+
+    def holds(self, atom: str) -> bool:
+        """Whether a ground fluent or static atom is true in the world now."""
+        atom = self._atom(atom, ("basic", "defined", "static"))
+        return atom in self._fluents or atom in self._statics
+
+    # --- the World interface
+    def execute(self, action: str) -> Executed:
+        """Attempt a ground agent action: it may fail (no effect), slip (end at a
+        neighbour of its target), or be impossible in the true state (no effect);
+        the exogenous events of this step happen with it where they can."""
+        action = self._atom(action, ("agent",))
+        name = action.split("(", 1)[0]
+        outcome_draw, choice_draw = self._rng["motion"].random(2)
+        events = self._events()
+        p_fail, p_slip = self._motion(name)
+        applied = self._apply_events(events)
+        effect, outcome = None, "failed"
+        if outcome_draw >= p_fail:
+            candidates, outcome = [action], "done"
+            if outcome_draw < p_fail + p_slip:
+                slips = [a for a in self._slips(action) if self._solve(applied + [a]) is not None]
+                if slips:
+                    candidates, outcome = [slips[int(choice_draw * len(slips))]], "slipped"
+            state = self._solve(applied + candidates)
+            if state is None:
+                outcome = "impossible"
+            else:
+                effect = candidates[0]
+        if effect is None:
+            state = self._solve(applied) if applied else self._fluents
+        self._fluents = state
+        seconds = self._duration(name)
+        self._trace.append(Happened(self._step, action, effect, outcome, tuple(applied), seconds))
+        self._step += 1
+        self._time += seconds
+        return Executed(action, seconds)
+
+    def look(self, atoms: Sequence[str]) -> Looked:
+        """Look once for each atom: seen with p(seen | true) if it holds, with
+        p(seen | false) if not, from the sensing stream, one draw per atom."""
+        seen, seconds = {}, self._duration("look")
+        for atom in dict.fromkeys(self._atom(a, ("basic", "defined", "static")) for a in atoms):
+            seen[atom] = self._sense(atom, self._rng["sensing"])
+            seconds += self._sensing(atom)[2]
+        self._time += seconds
+        return Looked(seen, seconds)
+
+    def scene(self) -> Looked:
+        """The atoms of every scene entry whose condition holds now, each reported
+        with the sensing noise from the scene stream; it takes no time."""
+        shown: dict[str, None] = {}
+        for entry in self.config.scene:
+            if all(self.holds(atom) == positive for atom, positive in entry.when):
+                shown.update(dict.fromkeys(entry.atoms))
+        return Looked({atom: self._sense(atom, self._rng["scene"]) for atom in shown}, 0.0)
+
+    # --- noise and time
+    def _sense(self, atom: str, rng: np.random.Generator) -> bool:
+        p_true, p_false, _ = self._sensing(atom)
+        draw = rng.random()
+        return bool(draw < (p_true if atom in self._fluents or atom in self._statics else p_false))
+
+    def _sensing(self, atom: str) -> tuple[float, float, float]:
+        name = atom.split("(", 1)[0]
+        calibrated = self._calibrated(name)
+        given = self.config.sensing.get(name)
+        default = self.config.sensing.get("default")
+        values = []
+        for key, fallback in zip(("p_seen_if_true", "p_seen_if_false", "seconds"), (*calibrated, 0.0)):
+            value = getattr(given, key) if given else None
+            if value is None and default is not None:
+                value = getattr(default, key)
+            values.append(fallback if value is None else value)
+        return values[0], values[1], values[2]
+
+    def _calibrated(self, name: str) -> tuple[float, float]:
+        """The manifest's observation model of a fluent: its schema families', else
+        the calibration's entry for it, else the calibration's defaults."""
+        for schema in self.manifest.schemas.values():
+            for family in schema.families:
+                if family.fluent == name:
+                    return family.p_observed_if_true, family.p_observed_if_false
+        entry = {**self._program.calibration.get("defaults", {}), **self._program.calibration.get("fluents", {}).get(name, {})}
+        return float(entry.get("p_observed_if_true", 0.9)), float(entry.get("p_observed_if_false", 0.1))
+
+    def _motion(self, name: str) -> tuple[float, float]:
+        given, default = self.config.motion.get(name), self.config.motion.get("default")
+        p_fail = given.p_fail if given and given.p_fail is not None else \
+            default.p_fail if default and default.p_fail is not None else None
+        if p_fail is None:
+            if name in self.manifest.schemas:
+                p_fail = 1.0 - self.manifest.schemas[name].p_success
+            else:
+                p_fail = 1.0 - float(self._program.calibration.get("defaults", {}).get("p_success", 1.0))
+        p_slip = given.p_slip if given else default.p_slip if default else 0.0
+        return p_fail, p_slip
+
+    def _duration(self, name: str) -> float:
+        durations = self.config.durations
+        if name in durations:
+            return durations[name]
+        if name in DURATIONS and name != "default":
+            return DURATIONS[name]
+        return durations.get("default", DURATIONS["default"])
+
+    def _events(self) -> list[str]:
+        """The exogenous events of this step: scheduled ones, and each rated one
+        with its probability (one draw per rated event per step, whatever happens)."""
+        events = []
+        for entry in self.config.exogenous:
+            if entry.rate is not None:
+                if self._rng["exogenous"].random() < entry.rate:
+                    events.append(entry.action)
+            elif self._step in entry.at:
+                events.append(entry.action)
+        return list(dict.fromkeys(events))
+
+    def _slips(self, action: str) -> list[str]:
+        symbol = clingo.parse_term(action)
+        if not symbol.arguments:
+            return []
+        target = str(symbol.arguments[-1])
+        return [str(clingo.Function(symbol.name, [*symbol.arguments[:-1], clingo.parse_term(place)]))
+                for place in sorted(self._neighbours.get(target, [])) if place != target]
+
+    # --- the transition
+    def _apply_events(self, events: list[str]) -> list[str]:
+        """The events that can happen together in the true state, kept in order."""
+        applied: list[str] = []
+        for event in events:
+            if self._solve(applied + [event]) is not None:
+                applied.append(event)
+        return applied
+
+    def _atom(self, text: str, kinds: tuple[str, ...]) -> str:
+        try:
+            symbol = clingo.parse_term(text)
+        except RuntimeError:
+            raise WorldError(f"`{text}` is not a ground atom") from None
+        sig = self._program.signature
+        kind = sig.fluents.get(symbol.name, (None,))[0] or ("static" if symbol.name in sig.statics else None) \
+            or sig.actions.get(symbol.name, (None,))[0]
+        sorts = sig.args(symbol.name) if symbol.type == clingo.SymbolType.Function else None
+        if kind not in kinds or sorts is None or len(sorts) != len(symbol.arguments) or any(
+                str(a) not in sig.members.get(s, ()) for a, s in zip(symbol.arguments, sorts)):
+            raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")
+        return str(symbol)
+
+    def _initial_state(self) -> tuple[frozenset[str], frozenset[str]]:
+        """The scenario's step-0 observations, overridden atom by atom by the world
+        file's, with its statics, completed to the first preferred answer set."""
+        observed = {**self._program.observed, **self.config.initial}
+        state = self._complete(observed, self.config.statics)
+        if state is not None:
+            return state
+        found = Diagnostics()
+        for atom, value in sorted(self.config.initial.items()):
+            if self._complete({atom: value}, self.config.statics) is None:
+                found.report("inconsistent-initial-state", self.config.where.get(atom),
+                             f"`{'' if value else '-'}{atom}` contradicts the domain (with the world's statics)")
+        if not found.items:
+            found.report("inconsistent-initial-state", self.config.spans.get(("initial",)),
+                         "the scenario's initial observations, with the world's [initial] literals and "
+                         "statics, have no answer set of the domain",
+                         "a literal that contradicts a scenario observation of another atom (a thing "
+                         "moved elsewhere) needs that observation set false too")
+        sources = {self.config.path: self.config.text} if self.config.path else {}
+        raise WorldError("the world's initial state contradicts the domain", found.items, sources)
+
+    def _complete(self, observed: dict[str, bool], statics: Sequence[str]):
+        """The first optimal answer set (fewest CR applications, defaults kept) of
+        the domain with these step-0 observations and statics: (fluents, statics)."""
+        facts = "".join(f"obs({atom}, {'true' if value else 'false'}, 0).\n" for atom, value in sorted(observed.items()))
+        facts += "".join(f"{atom}.\n" for atom in statics)
+        control, messages = self._program.control(["--opt-mode=opt"], "#program base.\n" + facts)
+        _ground(control, messages, TRANSITION[:4] + [("cardinality", [clingo.Number(0)])])
+        best: list = []
+        control.solve(on_model=lambda model: best.__setitem__(slice(None), model.symbols(atoms=True)))
+        if not best:
+            return None
+        statics = self._program.signature.statics
+        return self._read(best, 0), frozenset(str(s) for s in best if s.name in statics and not s.negative
+                                               and len(s.arguments) == len(statics[s.name]))
+
+    def _read(self, symbols, step: int) -> frozenset[str]:
+        out = set()
+        step_symbol = clingo.Number(step)
+        for symbol in symbols:
+            if symbol.negative or not symbol.name.startswith("alc_holds_") or not symbol.arguments:
+                continue
+            if symbol.arguments[-1] != step_symbol:
+                continue
+            name = symbol.name[len("alc_holds_"):]
+            if name in self._program.signature.fluents:
+                out.add(str(clingo.Function(name, symbol.arguments[:-1])))
+        return frozenset(out)
+
+    def _transitions(self):
+        """The one control all transitions use: base, the initial state at 0, the
+        step to 1, grounded once, with the state and the actions as externals."""
+        if self._control is not None:
+            return self._control
+        sig = self._program.signature
+        lines = ["#program base.",
+                 "#external obs(F, true, 0) : fluent(basic, F).",
+                 "#external obs(F, false, 0) : fluent(basic, F).",
+                 "#external hpd(A, 0) : action(K, A)."]
+        lines += [f"alc_world_static({atom})." for atom in sorted(self._statics)]
+        for name, args in sorted(sig.statics.items()):
+            term = f"{name}({', '.join(f'X{i}' for i in range(len(args)))})" if args else name
+            lines.append(f":- {term}, not alc_world_static({term}).")
+            lines.append(f":- alc_world_static({term}), not {term}.")
+        lines += [f"#show alc_holds_{name}/{len(args) + 1}." for name, (_, args) in sorted(sig.fluents.items())]
+        control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
+        _ground(control, messages, TRANSITION)
+        basic = sorted((str(a.symbol.arguments[1]) for a in control.symbolic_atoms.by_signature("fluent", 2)
+                        if a.symbol.arguments[0].name == "basic"))
+        self._control = control
+        self._obs = {atom: (clingo.parse_term(f"obs({atom},true,0)"), clingo.parse_term(f"obs({atom},false,0)"))
+                     for atom in basic}
+        self._assigned: frozenset[str] | None = None
+        return control
+
+    def _solve(self, actions: list[str]) -> frozenset[str] | None:
+        """The state after ``actions`` happen together in the true state, or None
+        when they cannot (an executability condition fails)."""
+        control = self._transitions()
+        if self._assigned != self._fluents:
+            changed = self._obs if self._assigned is None else self._assigned ^ self._fluents
+            for atom in changed:
+                if atom in self._obs:
+                    true, false = self._obs[atom]
+                    value = atom in self._fluents
+                    control.assign_external(true, value)
+                    control.assign_external(false, not value)
+            self._assigned = self._fluents
+        # an external assigned false cannot be assumed true: assign, solve, reset
+        happened = [clingo.Function("hpd", [clingo.parse_term(action), clingo.Number(0)]) for action in actions]
+        if any(control.symbolic_atoms[symbol] is None for symbol in happened):
+            return None
+        found: list = []
+        for symbol in happened:
+            control.assign_external(symbol, True)
+        try:
+            result = control.solve(on_model=lambda model: found.extend(model.symbols(shown=True)))
+        finally:
+            for symbol in happened:
+                control.assign_external(symbol, False)
+        return self._read(found, 1) if result.satisfiable else None
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_control"] = None
+        state.pop("_obs", None)
+        state.pop("_assigned", None)
+        return state
