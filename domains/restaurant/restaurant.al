@@ -21,6 +21,11 @@
 %   basic fluent `locked(D)`; `open` has its effect only on an unlocked door,
 %   which is the paper's abnormality axiom with `ab(D)` read as `locked(D)`.
 %   A person can unlock the door when the robot asks (`ask_unlock`).
+% - The paper's other exogenous action, `moved_from(P, L)` with
+%     -has_location(P, L) if moved_from(P, L), has_location(P, L).
+%   is `move_person(P, A)`: the person walks to area A. With uniqueness among
+%   places the person is then no longer at the old place, and is somewhere: a
+%   person not found where expected is explained by where they may have gone.
 % - Example 2's attributes (colour, size, wheels) are defined fluents: they
 %   follow from an object's class, so an observed attribute is a reality check
 %   that only a class assignment can satisfy. Classes are objects of the sort
@@ -83,6 +88,7 @@ actions
   agent search_person(robot, area).
   agent ask_unlock(robot, door).
   exogenous lock(door).
+  exogenous move_person(person, area).   % adapted: the paper's moved_from
 
 laws
   % --- the map
@@ -109,6 +115,7 @@ laws
   ask_unlock(R, D) causes -locked(D).
   lock(D) causes locked(D).
   lock(D) causes -is_open(D).
+  move_person(P, A) causes has_location(P, A).
 
   % --- state constraints
   has_location(O, L) if has_location(R, L), in_hand(R, O).
@@ -138,6 +145,7 @@ laws
   impossible seat_person(R, P, T) if -located(R, P).
   impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
   impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
+  impossible move_person(P, A) if has_location(P, A).
 
   % --- classes and attributes (Example 2, Statements 6 and 7)
   subclass(table, furniture).
