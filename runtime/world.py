@@ -20,9 +20,11 @@ docs/runtime.md, "The simulated world", says what each noise does exactly.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 from typing import Sequence
 
 import clingo
@@ -46,7 +48,8 @@ TRANSITION = [("base", []), *((part, [clingo.Number(t)]) for part, t in
 @dataclass(frozen=True, slots=True)
 class Happened:
     """One executed agent action, for the trace: what was asked, what took effect
-    (None: nothing), why (done, failed, slipped, impossible), the exogenous events
+    (None: nothing), why (done; unchanged: it happened but changed nothing;
+    failed: a motion error; slipped; impossible in the true state), the events
     that happened with it, and how long it took."""
 
     step: int
@@ -222,6 +225,8 @@ class SimulatedWorld:
                 outcome = "impossible"
             else:
                 effect = candidates[0]
+                if state == (self._solve(applied) if applied else self._fluents):
+                    outcome = "unchanged"           # it happened; no causal law's condition held
         if effect is None:
             state = self._solve(applied) if applied else self._fluents
         self._fluents = state
@@ -392,15 +397,26 @@ class SimulatedWorld:
         return frozenset(out)
 
     def _transitions(self):
-        """The one control all transitions use: base, the initial state at 0, the
-        step to 1, grounded once, with the state and the actions as externals."""
+        """The one control all transitions use, grounded once: base, step(0),
+        step(1) and history(1), with the true basic atoms at step 0 and the
+        actions at 0 as externals. The state goes in as ``alc_holds_f(.., 0)``
+        directly, not as observations through initial(0): its uniqueness rules,
+        ground over an external per observation, are quadratic in the places
+        (8.8 s to ground at 100 areas, against 1.3 s with facts)."""
         if self._control is not None:
             return self._control
         sig = self._program.signature
         lines = ["#program base.",
-                 "#external obs(F, true, 0) : fluent(basic, F).",
-                 "#external obs(F, false, 0) : fluent(basic, F).",
+                 "#external alc_world_holds(F) : fluent(basic, F).",
                  "#external hpd(A, 0) : action(K, A)."]
+        for name, (kind, args) in sorted(sig.fluents.items()):
+            if kind != "basic":
+                continue
+            variables = ", ".join(f"X{i}" for i in range(len(args)))
+            term, with_step = (f"{name}({variables})", f"{variables}, 0") if args else (name, "0")
+            lines.append(f"alc_holds_{name}({with_step}) :- alc_world_holds({term}).")
+            # a law deriving a basic atom the state does not have is a contradiction
+            lines.append(f":- alc_holds_{name}({with_step}), not alc_world_holds({term}).")
         lines += [f"alc_world_static({atom})." for atom in sorted(self._statics)]
         for name, args in sorted(sig.statics.items()):
             term = f"{name}({', '.join(f'X{i}' for i in range(len(args)))})" if args else name
@@ -408,12 +424,12 @@ class SimulatedWorld:
             lines.append(f":- alc_world_static({term}), not {term}.")
         lines += [f"#show alc_holds_{name}/{len(args) + 1}." for name, (_, args) in sorted(sig.fluents.items())]
         control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
-        _ground(control, messages, TRANSITION)
-        basic = sorted((str(a.symbol.arguments[1]) for a in control.symbolic_atoms.by_signature("fluent", 2)
-                        if a.symbol.arguments[0].name == "basic"))
+        one = [clingo.Number(1)]
+        _ground(control, messages, [("base", []), ("step", [clingo.Number(0)]), ("step", one), ("history", one)])
         self._control = control
-        self._obs = {atom: (clingo.parse_term(f"obs({atom},true,0)"), clingo.parse_term(f"obs({atom},false,0)"))
-                     for atom in basic}
+        self._externals = {str(a.symbol.arguments[1]): clingo.Function("alc_world_holds", [a.symbol.arguments[1]])
+                           for a in control.symbolic_atoms.by_signature("fluent", 2)
+                           if a.symbol.arguments[0].name == "basic"}
         self._assigned: frozenset[str] | None = None
         return control
 
@@ -422,13 +438,10 @@ class SimulatedWorld:
         when they cannot (an executability condition fails)."""
         control = self._transitions()
         if self._assigned != self._fluents:
-            changed = self._obs if self._assigned is None else self._assigned ^ self._fluents
+            changed = self._externals if self._assigned is None else self._assigned ^ self._fluents
             for atom in changed:
-                if atom in self._obs:
-                    true, false = self._obs[atom]
-                    value = atom in self._fluents
-                    control.assign_external(true, value)
-                    control.assign_external(false, not value)
+                if atom in self._externals:
+                    control.assign_external(self._externals[atom], atom in self._fluents)
             self._assigned = self._fluents
         # an external assigned false cannot be assumed true: assign, solve, reset
         happened = [clingo.Function("hpd", [clingo.parse_term(action), clingo.Number(0)]) for action in actions]
@@ -445,8 +458,18 @@ class SimulatedWorld:
         return self._read(found, 1) if result.satisfiable else None
 
     def __getstate__(self):
-        state = self.__dict__.copy()
-        state["_control"] = None
-        state.pop("_obs", None)
-        state.pop("_assigned", None)
+        # clingo's control and AST, and the read-only mappings, do not pickle:
+        # keep the manifest's path and plain dicts, and rebuild the rest on load
+        state = {k: v for k, v in self.__dict__.items() if k not in ("_control", "_externals", "_assigned", "_program")}
+        state["manifest"] = self.manifest.path
+        state["config"] = {f.name: dict(v) if isinstance(v, MappingProxyType) else v
+                           for f in dataclasses.fields(self.config) if (v := getattr(self.config, f.name)) is not None}
         return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self.manifest = load(state["manifest"])
+        self.config = WorldConfig(**{k: MappingProxyType(v) if isinstance(v, dict) else v
+                                     for k, v in state["config"].items()})
+        self._program = _Program(self.manifest)
+        self._control = None

@@ -273,7 +273,10 @@ def parse(text: str, name: str, signature: Signature) -> WorldConfig:
         match = _AT.search(str(error))
         if line is None and match:
             line, column = int(match.group(1)), int(match.group(2))
-        message = _AT.sub("", getattr(error, "msg", None) or str(error)).strip()
+        elif line is None and "end of document" in str(error):
+            lines = text.rstrip().splitlines() or [""]
+            line, column = len(lines), len(lines[-1]) + 1      # just after the last text
+        message = _AT.sub("", getattr(error, "msg", None) or str(error)).replace("(at end of document)", "").strip()
         checker.found.report("invalid-world-file", Span(name, line or 1, column or 1, line or 1, (column or 1) + 1),
                              f"not valid TOML: {message}")
         raise WorldError(f"{name} is not valid TOML", checker.found.items, {name: text}) from None
@@ -357,11 +360,11 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
         if "at" in entry:
             steps = entry["at"] if isinstance(entry["at"], list) else [entry["at"]]
             for j, step in enumerate(steps):
-                where = ("exogenous", i, "at", j) if isinstance(entry["at"], list) else ("exogenous", i, "at")
+                at_path = ("exogenous", i, "at", j) if isinstance(entry["at"], list) else ("exogenous", i, "at")
                 if isinstance(step, bool) or not isinstance(step, int):
-                    c.report("world-wrong-type", where, "`at` must list step numbers (integers)")
+                    c.report("world-wrong-type", at_path, "`at` must list step numbers (integers)")
                 elif step < 0:
-                    c.report("negative-time", where, f"step {step} is negative")
+                    c.report("negative-time", at_path, f"step {step} is negative")
                 else:
                     at.append(step)
         rate = c.number(("exogenous", i, "rate"), entry["rate"], True) if "rate" in entry else None

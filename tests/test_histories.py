@@ -168,11 +168,12 @@ def test_cardinality_and_subset_minimal_cr_semantics_differ():
 def test_subset_semantics_lists_every_answer_set_of_a_minimal_set_of_applications():
     # In locked_door both defaults on the dish fail in every explanation: one set
     # of CR rule applications for all six sets of locks, which clingo's domRec
-    # enumeration alone would list once. A query sees both values of a fluent
-    # that the scene leaves open, under either semantics.
+    # enumeration alone would list once (with any moves of p1 beside them, which
+    # the history neither needs nor rules out). A query sees both values of a
+    # fluent that the scene leaves open, under either semantics.
     compiled = restaurant("locked_door")
     every = {e.exogenous for e in explain(compiled, every=True).explanations}
-    assert len(every) == 6
+    assert len({tuple(x for x in locks if x[0].startswith("lock(")) for locks in every}) == 6
     assert {e.exogenous for e in explain(compiled, every=True, semantics=SUBSET).explanations} == every
     for semantics in ("cardinality", "subset"):
         result = run("query", RESTAURANT / "restaurant.al", RESTAURANT / "scene_far.al", "in_hand(rob1, ds1)",
