@@ -244,7 +244,7 @@ class SimulatedWorld:
             seen[atom] = self._sense(atom, self._rng["sensing"])
             seconds += self._sensing(atom)[2]
         self._time += seconds
-        return Looked(seen, seconds)
+        return Looked(MappingProxyType(seen), seconds)
 
     def scene(self) -> Looked:
         """The atoms of every scene entry whose condition holds now, each reported
@@ -253,7 +253,7 @@ class SimulatedWorld:
         for entry in self.config.scene:
             if all(self.holds(atom) == positive for atom, positive in entry.when):
                 shown.update(dict.fromkeys(entry.atoms))
-        return Looked({atom: self._sense(atom, self._rng["scene"]) for atom in shown}, 0.0)
+        return Looked(MappingProxyType({atom: self._sense(atom, self._rng["scene"]) for atom in shown}), 0.0)
 
     # --- noise and time
     def _sense(self, atom: str, rng: np.random.Generator) -> bool:
@@ -401,8 +401,8 @@ class SimulatedWorld:
         step(1) and history(1), with the true basic atoms at step 0 and the
         actions at 0 as externals. The state goes in as ``alc_holds_f(.., 0)``
         directly, not as observations through initial(0): its uniqueness rules,
-        ground over an external per observation, are quadratic in the places
-        (8.8 s to ground at 100 areas, against 1.3 s with facts)."""
+        ground over an external per possible observation, are ground for every
+        pair of places per thing (1.9 s against 0.7 s at 100 areas)."""
         if self._control is not None:
             return self._control
         sig = self._program.signature

@@ -164,15 +164,22 @@ class _Checker:
     def report(self, name: str, path: tuple, message: str, help: str | None = None, key: bool = False):
         self.found.report(name, self.where(path, key), message, help)
 
-    def table(self, path: tuple, value, allowed: set[str] | None) -> dict:
+    def table(self, path: tuple, value, allowed: set[str], names: str | None = None) -> dict:
+        """A table's value, each key checked; ``names`` says what the keys other
+        than `default` and `look` name (an agent action, a fluent or static),
+        so that a misspelt name is R203, not an unknown key."""
         if not isinstance(value, dict):
             self.report("world-wrong-type", path, f"`{_dotted(path)}` must be a table")
             return {}
-        if allowed is not None:
-            for key in value:
-                if key not in allowed:
-                    self.report("unknown-world-key", path + (key,), f"unknown key `{key}` in `{_dotted(path) or 'the file'}`",
-                                suggest(key, allowed) or f"the keys here are {', '.join(sorted(allowed))}", key=True)
+        for key in value:
+            if key in allowed:
+                continue
+            if names is not None:
+                self.report("unknown-world-name", path + (key,), f"`{key}` in `[{_dotted(path)}]` is not {names}",
+                            suggest(key, allowed), key=True)
+            else:
+                self.report("unknown-world-key", path + (key,), f"unknown key `{key}` in `{_dotted(path) or 'the file'}`",
+                            suggest(key, allowed) or f"the keys here are {', '.join(sorted(allowed))}", key=True)
         return value
 
     def number(self, path: tuple, value, probability: bool) -> float | None:
@@ -315,7 +322,8 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
 
     agent = {n for n, (k, _) in c.sig.actions.items() if k == "agent"}
     motion = {}
-    for name, entry in c.table(("motion",), data.get("motion", {}), agent | {"default"}).items():
+    for name, entry in c.table(("motion",), data.get("motion", {}), agent | {"default"},
+                                   "an agent action of the domain (or `default`)").items():
         if name != "default" and name not in agent:
             continue
         entry = c.table(("motion", name), entry, MOTION)
@@ -330,7 +338,8 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
 
     observable = set(c.sig.fluents) | set(c.sig.statics)
     sensing = {}
-    for name, entry in c.table(("sensing",), data.get("sensing", {}), observable | {"default"}).items():
+    for name, entry in c.table(("sensing",), data.get("sensing", {}), observable | {"default"},
+                                   "a fluent or static of the domain (or `default`)").items():
         if name != "default" and name not in observable:
             continue
         entry = c.table(("sensing", name), entry, SENSING)
@@ -339,7 +348,8 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
 
     durations = {}
     timed = agent | {"default", "look"}
-    for name, value in c.table(("durations",), data.get("durations", {}), timed).items():
+    for name, value in c.table(("durations",), data.get("durations", {}), timed,
+                                   "an agent action of the domain (or `default`, `look`)").items():
         if name in timed:
             seconds = c.number(("durations", name), value, False)
             if seconds is not None:
@@ -351,7 +361,10 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
         if "action" not in entry:
             c.report("invalid-world-file", ("exogenous", i), "an [[exogenous]] table needs `action`")
             continue
-        action = c.atom(("exogenous", i, "action"), entry["action"], ("exogenous",)) if isinstance(entry["action"], str) else \
+        action = None
+        if isinstance(entry["action"], str):
+            action = c.atom(("exogenous", i, "action"), entry["action"], ("exogenous",))
+        else:
             c.report("world-wrong-type", ("exogenous", i, "action"), "`action` must be a string")
         if ("at" in entry) == ("rate" in entry):
             c.report("invalid-world-file", ("exogenous", i), "an [[exogenous]] table needs either `at` or `rate`")

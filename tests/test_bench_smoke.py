@@ -41,6 +41,12 @@ def test_bench_plan_quick():
     assert "worst ratio alc/hand" in out
 
 
+def test_bench_world_quick():
+    out = run_quick("bench.bench_world")
+    for name in ("restaurant", "restaurant_gen 10 areas"):
+        assert re.search(rf"^{name}\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}$", out, re.M), out
+
+
 @pytest.mark.parametrize("n_laws", [7, 120])
 def test_generated_domain_has_the_laws_asked_for(n_laws, tmp_path):
     from alc.pipeline import compile_files

@@ -263,9 +263,38 @@ def test_looking_more_often_does_not_change_what_happens(artifacts):
     ('[motion.move]\np_fail = 0.1\n', [("R201", 1, 8)]),
     ('[[exogenous]]\naction = "lock(d2)"\n', [("R201", 1, 1)]),
     ('[initial]\ntrue = "locked(d2)"\n', [("R209", 2, 8)]),
+    ('[sensing]\nis_opn = { p_seen_if_true = 0.5 }\n', [("R203", 2, 1)]),
+    ('[motion]\nlock = { p_fail = 0.5 }\n', [("R203", 2, 1)]),
+    ('[[exogenous]]\naction = "move(rob1,a2)"\nrate = 0.1\n', [("R203", 2, 10)]),
+    ('[colour]\nred = 1\n', [("R202", 1, 1)]),
 ])
 def test_every_world_file_error_is_located(artifacts, tmp_path, text, expected):
     assert error_at(artifacts, tmp_path, text) == expected
+
+
+def test_the_scanner_locates_keys_values_inline_tables_and_arrays_of_tables():
+    from alc.runtime.tomlspans import scan
+    text = ('seed = 7   # a comment with "quotes" and = signs\n[motion]\nmove = { p_fail = 0.2, p_slip = 0.1 }\n'
+            '[[exogenous]]\naction = "lock(d2)"\n[[exogenous]]\naction = \'lock(d2)\'\n'
+            'at = [\n  1,  # one\n  "x,]y",\n]\n')
+    spans = {path: (key.line, key.column, value.line, value.column, value.end_column)
+             for path, (key, value) in scan(text, "w.toml").items()}
+    assert spans[("seed",)] == (1, 1, 1, 8, 9)
+    assert spans[("motion", "move", "p_slip")] == (3, 24, 3, 33, 36)
+    assert spans[("motion", "move")][2:] == (3, 8, 38)
+    assert spans[("exogenous", 0, "action")] == (5, 1, 5, 10, 20)
+    assert spans[("exogenous", 1)][:2] == (6, 1)
+    assert spans[("exogenous", 1, "at", 0)] == (9, 3, 9, 3, 4)
+    assert spans[("exogenous", 1, "at", 1)] == (10, 3, 10, 3, 9)
+
+
+def test_explain_finds_that_the_person_walked_away():
+    from alc.explain import explain
+    from alc.pipeline import compile_files
+
+    result = explain(compile_files(RESTAURANT / "restaurant.al", RESTAURANT / "person_moved.al"))
+    assert sorted(e.exogenous for e in result.explanations) == [
+        (("move_person(p1,a1)", 0),), (("move_person(p1,a3)", 0),), (("move_person(p1,a4)", 0),)]
 
 
 def test_an_initial_literal_the_domain_refuses_is_located(artifacts, tmp_path):
@@ -289,6 +318,15 @@ def test_a_world_file_diagnostic_renders_with_its_source(artifacts, tmp_path):
         SimulatedWorld.from_file(artifacts["return_dish"], path)
     text = render_all(caught.value.diagnostics, caught.value.sources)
     assert text.startswith("w.toml:2:9: R203") and "did you mean `is_open`?" in text
+
+
+def test_the_docs_world_file_is_valid(artifacts, tmp_path):
+    text = (ROOT / "docs" / "runtime.md").read_text(encoding="utf-8")
+    [block] = re.findall(r"^```toml\n(.*?)^```$", text, flags=re.M | re.S)
+    path = tmp_path / "doc.toml"
+    path.write_text(block, encoding="utf-8")
+    w = SimulatedWorld.from_file(artifacts[re.search(r"Goes with (\w+)\.al", block).group(1)], path)
+    assert w.holds("locked(d2)") and w.config.seed == 7 and w.config.exogenous[0].at == (1,)
 
 
 def test_every_shipped_world_loads_against_its_scenario(artifacts):
