@@ -84,10 +84,13 @@ def compile_command(
                                               help="a scenario whose facts to compile too"),
     output: Optional[Path] = typer.Option(None, "-o", "--output", file_okay=False,
                                           help="the output folder (default: build/<domain>)"),
+    calibration: Optional[Path] = typer.Option(None, "--calibration", exists=True, dir_okay=False,
+                                               help="the belief calibration (default: DOMAIN.calibration.json "
+                                                    "beside the domain, if there is one)"),
     format: Format = typer.Option(Format.text, "--format"),
 ) -> None:
     """Compile DOMAIN (and SCENARIO) to DIR/<name>.lp and the manifest DIR/<name>.json."""
-    compiled = _compile(domain, scenario, format)
+    compiled = _compile(domain, scenario, format, calibration)
     folder = output or Path("build") / compiled.name
     written = _write(compiled, folder)
     if format is Format.json:

@@ -83,18 +83,15 @@ def history_session(problem: Problem, semantics: str = CARDINALITY, horizon: int
 def follows(problem: Problem, actions: list[str], semantics: str = CARDINALITY,
             deadline: float | None = None) -> bool:
     """Whether ``actions``, one a step from the current one, still reach the goal
-    from the history: the history is settled first, as ``plan`` settles it (its
-    explanations fixed, the CR rules and defaults as cheap as they can be), and
-    then the actions must happen and the goal hold after the last."""
+    from the history as recorded (not explained: a history that needs an
+    explanation is for the planner to explain). The history is settled first, as
+    ``plan`` settles it (the CR rules and defaults as cheap as they can be), then
+    the actions must happen and the goal hold after the last."""
     end = problem.now + len(actions)
     mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
-    fallback = MINIMAL if problem.exogenous and problem.now > 0 else None
-    if fallback is not None:
-        mode = Mode(True, semantics, fallback, problem.restoring, interface=False, records=None)
     session = Session(list(problem.programs), mode, only_mode=True, **_deadline(deadline))
-    session.as_recorded = fallback is not None
     session.grow(problem.now)
-    if not session.as_recorded_first(session.settle):
+    if not session.settle():
         return False
     facts = "".join(f"hpd({action},{problem.now + i}).\n" for i, action in enumerate(actions))
     session.add_part("alc_follows", facts)

@@ -37,8 +37,8 @@ def run_command(
     seed: int = typer.Option(0, "--seed", min=0, help="the seed of everything random in the world"),
     policy: Policy = typer.Option(Policy.mixed, "--policy", help="mixed (the paper's), or asp (ASP only)"),
     max_steps: int = typer.Option(60, "--max-steps", min=0, max=100_000, help="the most actions to execute"),
-    looks: int = typer.Option(6, "--looks", min=1, max=1000, help="looks per attempt of an action"),
-    attempts: int = typer.Option(3, "--attempts", min=1, max=100, help="attempts of an action"),
+    looks: int = typer.Option(8, "--looks", min=1, max=1000, help="looks per attempt of an action"),
+    attempts: int = typer.Option(5, "--attempts", min=1, max=100, help="attempts of an action"),
     horizon: int = typer.Option(40, "--horizon", min=0, max=10_000, help="the longest plan to search for"),
     time_limit: Optional[float] = typer.Option(None, "--time-limit", min=0.001,
                                                help="seconds for each solver call"),
@@ -67,9 +67,9 @@ def run_command(
         manifest = runtime.load(artifact)
         agent = Agent(manifest, policy.value, looks=looks, attempts=attempts, horizon=horizon,
                       time_limit=time_limit)
+        simulated = _world(manifest, world, seed, format)
     except runtime.ManifestError as error:
         fail("invalid-artifact", artifact, str(error))
-    simulated = _world(manifest, world, seed, format)
 
     def show(event) -> None:
         if format is Format.json:

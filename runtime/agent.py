@@ -63,6 +63,8 @@ class Metrics:
     diagnoses: int = 0
     plans: int = 0
     replans: int = 0
+    failures: int = 0                # actions taken back as failed without effect
+    largest_belief: int = 0          # the most probabilities one action's belief kept
     world_seconds: float = 0.0
     planning_seconds: float = 0.0
     diagnosis_seconds: float = 0.0
@@ -100,7 +102,14 @@ class Agent:
     """Decides and believes; knows the world only through ``World``.
 
     threshold: the commit threshold (the manifest's by default, 0.85)
-    looks:     looks per attempt of an action (the paper's "time limit")
+    looks:     looks per attempt of an action at most (the paper's "time limit")
+    min_looks: looks per attempt at least: one look after a confident prediction
+               can cross the threshold alone
+    confidence: the belief (in a literal or its complement) at which the agent
+               stops looking; what crossed ``threshold`` by then is committed. Above
+               the threshold, so that a commit rests on more than the first look
+               that crossed it (at 0.85 a single look after a confident prediction
+               does, and is wrong about one time in ten when the action failed)
     attempts:  executions of one action before what was seen is committed
     horizon:   the longest plan searched for
     time_limit: seconds for each solver call (None: unbounded)
@@ -109,8 +118,10 @@ class Agent:
     artifact: Manifest
     policy: str = MIXED
     threshold: float | None = None
-    looks: int = 6
-    attempts: int = 3
+    looks: int = 8
+    min_looks: int = 2
+    confidence: float = 0.97
+    attempts: int = 5
     horizon: int = 40
     time_limit: float | None = None
     history: History = field(init=False)
@@ -119,6 +130,7 @@ class Agent:
     explanation: list[str] | None = field(init=False, default=None)
     scene: dict[str, float] = field(init=False, default_factory=dict)
     committed_scene: dict[str, bool] = field(init=False, default_factory=dict)
+    _undone: dict[int, int] = field(init=False, default_factory=dict)
 
     def __post_init__(self):
         if self.policy not in POLICIES:
@@ -150,9 +162,13 @@ class Agent:
         finally:
             setattr(self.metrics, bucket, getattr(self.metrics, bucket) + time.perf_counter() - started)
 
-    def decide(self, emit: Emit) -> Decision:
+    def decide(self, emit: Emit, undo: bool = True) -> Decision:
         """The next action: the plan's next one if the rest of the plan still
-        reaches the goal, else the first of a new plan; or the run's outcome."""
+        reaches the goal, else the first of a new plan; or the run's outcome.
+        When not even exogenous actions explain what was committed after the last
+        action (``undo``), the action is taken to have failed without effect (the
+        domain has no way to say so: a move that fell short after every attempt):
+        it and its commits are taken back and the plan goes on from before it."""
         reason = "no plan yet"
         if self.plan:
             remaining = list(self.plan)
@@ -170,6 +186,8 @@ class Agent:
                                                                           **self._deadline()))
         if result.status == "inconsistent":
             emit("inconsistent", {"message": "no explanation restores the history's consistency"})
+            if undo and self._undo(emit):
+                return self.decide(emit, undo=False)
             return Decision(outcome=UNEXPLAINED, message="no explanation restores the history's consistency")
         if result.assumed:
             emit("inconsistent", {"message": "what was observed contradicts what the history says"})
@@ -186,6 +204,23 @@ class Agent:
         self.plan = actions
         emit("plan", {"actions": actions, "length": len(actions), "replan": replanned, "reason": reason})
         return Decision(actions[0])
+
+    def _undo(self, emit: Emit) -> bool:
+        step = self.history.now - 1
+        if self._undone.get(step, 0) >= 2:   # the same step failed so twice: not a fluke
+            return False
+        undone = self.history.undo()
+        if undone is None:
+            return False
+        self._undone[step] = self._undone.get(step, 0) + 1
+        action, dropped = undone
+        for record in dropped:
+            self.committed_scene.pop(record.atom, None)
+        self.metrics.failures += 1
+        self.plan = [action] + list(self.plan or [])
+        emit("failed", {"action": action, "dropped": [r.fact() for r in dropped],
+                        "message": "no explanation fits what was seen after it: taken to have had no effect"})
+        return True
 
     def _explain(self, emit: Emit, chosen: list[tuple[str, int]]) -> None:
         """Record the explanation the planner chose, and list every minimal one."""
@@ -223,9 +258,13 @@ class Agent:
             transition = self._timed("belief_seconds", lambda: from_history(
                 self.artifact, actions, self.history.programs(), **self._deadline())[step])
         except TransitionError as error:
-            raise ManifestError(f"the history does not execute {action}: {error}") from None
+            # decide() found the plan executable: the runtime's reading of the
+            # history and the planner's disagree, which is a bug, not bad input.
+            raise RuntimeError(f"the history does not execute {action}, which the plan has next: {error}") \
+                from None
         started = time.perf_counter()
         prior = instantiate(self.artifact.schema(action), transition, action)
+        self.metrics.largest_belief = max(self.metrics.largest_belief, prior.size)
         belief = prior.predict()
         # What the action is expected to change, among the belief's variables
         # (defined fluents are derived, not believed).
@@ -249,7 +288,7 @@ class Agent:
                 started = time.perf_counter()
                 belief = belief.update(belief.resolve(looked.seen.items()))
                 self.metrics.belief_seconds += time.perf_counter() - started
-                if all(_decided(belief, atom, self.threshold) for atom in expected):
+                if look >= self.min_looks and all(_decided(belief, atom, self.confidence) for atom in expected):
                     break
             emit("belief", {"action": action, "attempt": attempt, "looks": look,
                             "expected": {atom: round(_p(belief, atom, value), 4)

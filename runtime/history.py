@@ -80,6 +80,18 @@ class History:
         for fact in facts:
             self.records.append(_obs(fact))
 
+    def undo(self) -> tuple[str, list[Record]] | None:
+        """Take back the last action and what was committed after it (None if the
+        history has no action of the agent's since the scenario): the action is
+        taken to have failed without effect, which the domain cannot say."""
+        last = next((r for r in reversed(self.records) if r.value is None), None)
+        if last is None or last.step != self.now - 1:
+            return None
+        dropped = [r for r in self.records if r.step == self.now and r.value is not None]
+        self.records = [r for r in self.records if r is not last and r not in dropped]
+        self.now -= 1
+        return last.atom, dropped
+
     def observe(self, facts: Iterable[str]) -> None:
         """Record ``obs`` facts committed about the current state (no action)."""
         for fact in facts:

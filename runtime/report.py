@@ -38,6 +38,8 @@ def describe(event: Event) -> str | None:
     if kind == "scene":
         seen = [atom for atom, was in data["seen"].items() if was]
         return f"step {step}: in view: " + ", ".join(seen) if seen else None
+    if kind == "failed":
+        return f"step {step}: {data['action']} taken back: {data['message']}"
     if kind == "inconsistent":
         return f"step {step}: inconsistent: {data['message']}"
     if kind == "explanation":

@@ -27,6 +27,7 @@ from typing import Callable, IO
 
 from alc.runtime.agent import (NO_PLAN, REACHED, STEP_LIMIT, TIME_LIMIT, UNEXPLAINED, Agent, Metrics,
                                TimeLimitReached)
+from alc.runtime.goal import goal_holds
 from alc.runtime.history import Record
 from alc.runtime.interface import Executed, Looked, World
 
@@ -127,7 +128,7 @@ def run(agent: Agent, world: World, max_steps: int = 60, on_event: Callable[[Eve
     records of the run (artifact, world file, seed), checked again on resume."""
     started = time.perf_counter()
     header = dict(header or {}, policy=agent.policy, threshold=agent.threshold, looks=agent.looks,
-                  attempts=agent.attempts, max_steps=max_steps)
+                  min_looks=agent.min_looks, confidence=agent.confidence, attempts=agent.attempts, max_steps=max_steps)
     state = None
     if resume is not None:
         state, kept = _read_journal(Path(resume), header)
@@ -172,9 +173,11 @@ def _loop(agent: Agent, world: _Journaled, emit: _Recorder, max_steps: int, trut
 
 def _goal_in_world(agent: Agent, world: World) -> bool | None:
     """Whether the scenario's goal holds in the world's true state, where the
-    world can tell it (the simulator: ``goal_holds``)."""
-    check = getattr(world, "goal_holds", None)
-    return check(agent.artifact) if check is not None else None
+    world makes it known (the simulator's ``state`` and ``statics``)."""
+    state = getattr(world, "state", None)
+    if state is None:
+        return None
+    return goal_holds(agent.artifact, state, getattr(world, "statics", ()))
 
 
 def _state(agent: Agent) -> dict:
@@ -182,7 +185,8 @@ def _state(agent: Agent) -> dict:
     return {"now": history.now, "records": [r.to_json() for r in history.records],
             "assumed": [r.to_json() for r in history.assumed], "plan": agent.plan,
             "scene": agent.scene, "committed_scene": agent.committed_scene,
-            "explanation": agent.explanation, "metrics": agent.metrics.to_json()}
+            "explanation": agent.explanation, "undone": {str(k): v for k, v in agent._undone.items()},
+            "metrics": agent.metrics.to_json()}
 
 
 def _restore(agent: Agent, world: World, entry: dict) -> None:
@@ -196,6 +200,7 @@ def _restore(agent: Agent, world: World, entry: dict) -> None:
         agent.scene = {str(k): float(v) for k, v in state["scene"].items()}
         agent.committed_scene = {str(k): bool(v) for k, v in state["committed_scene"].items()}
         agent.explanation = state["explanation"]
+        agent._undone = {int(k): int(v) for k, v in state["undone"].items()}
         agent.metrics = Metrics.from_json(state["metrics"])
     except (KeyError, TypeError, ValueError, AttributeError) as error:
         raise JournalError(f"the journal's last checkpoint is malformed: {error}") from None

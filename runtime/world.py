@@ -145,6 +145,10 @@ class SimulatedWorld:
     """The world of a compiled domain, with noise from one seed (an int or a
     ``numpy.random.SeedSequence``). It implements ``alc.runtime.interface.World``."""
 
+    # From the same seed, the same calls get the same answers: a resumed run asks
+    # the calls its journal records again (alc.runtime.run).
+    replayable = True
+
     def __init__(self, manifest: Manifest | str | Path, config: WorldConfig | None = None,
                  seed: int | np.random.SeedSequence = 0):
         self.manifest = manifest if isinstance(manifest, Manifest) else load(manifest)
