@@ -191,7 +191,7 @@ class Agent:
             return Decision(outcome=UNEXPLAINED, message="no explanation restores the history's consistency")
         if result.assumed:
             emit("inconsistent", {"message": "what was observed contradicts what the history says"})
-            self._explain(emit, [_exogenous(atom) for atom in result.assumed])
+            result = self._explain(emit, result)
         if result.status != "found":
             return Decision(outcome=NO_PLAN, message=f"no plan of at most {self.horizon} steps reaches the goal")
         self.metrics.plans += 1
@@ -222,15 +222,33 @@ class Agent:
                         "message": "no explanation fits what was seen after it: taken to have had no effect"})
         return True
 
-    def _explain(self, emit: Emit, chosen: list[tuple[str, int]]) -> None:
-        """Record the explanation the planner chose, and list every minimal one."""
+    def _explain(self, emit: Emit, planned) -> object:
+        """Take up an explanation of the history and plan with it: every minimal
+        explanation is listed, and the agent keeps the first under which the goal
+        does not hold yet, so that it acts to find out rather than conclude that
+        the task is done on the strength of an assumption (a guest not found where
+        expected may have walked to the table's own place: one explanation of three
+        would end the run). The planner's own choice, ``planned``, where none differs
+        (its explanation is then of the recorded history and what was assumed)."""
         self.metrics.diagnoses += 1
-        self.history.assume(self.history.assumed_actions() + chosen)
-        found = self._timed("diagnosis_seconds", lambda: diagnose(self.problem(assumed=False),
-                                                                  **self._deadline()))
+        # The recorded history is explained anew: an explanation taken up before
+        # that what was seen since contradicts is dropped, not added to.
+        held: list[tuple[str, int]] = []
+        self.history.assume([])
+        found = self._timed("diagnosis_seconds", lambda: diagnose(self.problem(), **self._deadline()))
+        candidates = [list(exogenous) for exogenous, _ in found.models] if found is not None else []
+        chosen, result = [_exogenous(atom) for atom in planned.assumed], planned
+        for exogenous in candidates:
+            self.history.assume(held + exogenous)
+            trial = self._timed("planning_seconds", lambda: plan_problem(self.problem(), self.horizon,
+                                                                         **self._deadline()))
+            if trial.status == "found" and not trial.assumed and trial.length:
+                chosen, result = exogenous, trial
+                break
+        self.history.assume(held + chosen)
         alternatives = self.explanations(found) if found is not None else []
-        emit("explanation", {"chosen": [f"{a} at step {i}" for a, i in chosen],
-                             "alternatives": alternatives})
+        emit("explanation", {"chosen": [f"{a} at step {i}" for a, i in chosen], "alternatives": alternatives})
+        return result
 
     def explanations(self, diagnosis: Diagnosis) -> list[list[str]]:
         """Each minimal explanation as text: exogenous actions and the literals

@@ -261,3 +261,16 @@ def test_an_artifact_of_another_major_version_or_tampered_is_refused(return_dish
         program.write("goal(0).\n")
     result = CliRunner().invoke(app, ["run", str(folder / "restaurant.json")])
     assert result.exit_code == 1 and "R104" in result.output and "sha256" in result.output
+
+
+def test_a_guest_who_walked_away_is_searched_for_and_seated(tmp_path):
+    artifact = runtime.load(compile_to(tmp_path, "seat_guest.al"))
+    world = SimulatedWorld.from_file(artifact, WORLDS / "seat_moved.toml", seed=1)
+    events = []
+    trace = runtime.run(runtime.Agent(artifact), world, on_event=events.append)
+    assert trace.outcome == "reached" and trace.goal_in_world is True
+    chosen = [e.data["chosen"] for e in events if e.kind == "explanation"]
+    # Not where it searched first: the guest is assumed elsewhere, never at the
+    # table's own place (which would end the run on an assumption).
+    assert chosen and all("move_person(p1,a2)" not in " ".join(c) for c in chosen)
+    assert world.holds("has_location(p1,a2)")
