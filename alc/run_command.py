@@ -23,6 +23,7 @@ EXIT_TIME_LIMIT = 3
 class Policy(str, Enum):
     mixed = "mixed"
     asp = "asp"
+    prob = "prob"
 
 
 class Format(str, Enum):
@@ -35,7 +36,7 @@ def run_command(
     world: Optional[Path] = typer.Option(None, "--world", help="a world file (TOML); default: the scenario "
                                          "as the true state, with the calibration's noise"),
     seed: int = typer.Option(0, "--seed", min=0, help="the seed of everything random in the world"),
-    policy: Policy = typer.Option(Policy.mixed, "--policy", help="mixed (the paper's), or asp (ASP only)"),
+    policy: Policy = typer.Option(Policy.mixed, "--policy", help="mixed (the paper's), asp (ASP only) or prob (greedy probabilistic)"),
     max_steps: int = typer.Option(60, "--max-steps", min=0, max=100_000, help="the most actions to execute"),
     looks: int = typer.Option(8, "--looks", min=1, max=1000, help="looks per attempt of an action"),
     attempts: int = typer.Option(5, "--attempts", min=1, max=100, help="attempts of an action"),
@@ -50,7 +51,7 @@ def run_command(
     explain, replan. Exit 0 when the goal is reached (and holds in the world),
     1 otherwise or on bad input, 3 when a solver call reaches --time-limit."""
     from alc import runtime
-    from alc.runtime.agent import REACHED, TIME_LIMIT, Agent
+    from alc.runtime.agent import REACHED, TIME_LIMIT, make_agent
     from alc.runtime.report import describe
     from alc.runtime.run import JournalError
 
@@ -65,8 +66,8 @@ def run_command(
 
     try:
         manifest = runtime.load(artifact)
-        agent = Agent(manifest, policy.value, looks=looks, attempts=attempts, horizon=horizon,
-                      time_limit=time_limit)
+        agent = make_agent(manifest, policy.value, looks=looks, attempts=attempts, horizon=horizon,
+                           time_limit=time_limit)
         simulated = _world(manifest, world, seed, format)
     except runtime.ManifestError as error:
         fail("invalid-artifact", artifact, str(error))

@@ -16,7 +16,7 @@ ASP program beside it, and never imports the compiler:
 See docs/runtime.md.
 """
 
-from alc.runtime.agent import Agent, Metrics
+from alc.runtime.agent import Agent, Metrics, make_agent
 from alc.runtime.belief import Belief, Observations, instantiate
 from alc.runtime.commit import accepts, commit
 from alc.runtime.interface import Executed, Looked, World
@@ -26,4 +26,4 @@ from alc.runtime.transition import SolveError, Transition, from_history, from_st
 
 __all__ = ["Agent", "Belief", "Event", "Executed", "JournalError", "Looked", "Manifest", "ManifestError",
            "Metrics", "Observations", "Schema", "SolveError", "Trace", "Transition", "World", "accepts",
-           "commit", "from_history", "from_states", "instantiate", "load", "run"]
+           "commit", "from_history", "from_states", "instantiate", "load", "make_agent", "run"]

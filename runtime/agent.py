@@ -36,14 +36,14 @@ import clingo
 from alc.history import Diagnosis, Problem, diagnose, follows, plan_problem
 from alc.runtime.belief import Belief, instantiate
 from alc.runtime.commit import commit
-from alc.runtime.history import History
+from alc.runtime.history import History, Record
 from alc.runtime.interface import Looked, World
 from alc.runtime.manifest import Manifest, ManifestError
 from alc.runtime.transition import SolveError as TransitionError
 from alc.runtime.transition import from_history
 
-MIXED, ASP = "mixed", "asp"
-POLICIES = (MIXED, ASP)
+MIXED, ASP, GREEDY = "mixed", "asp", "prob"
+POLICIES = (MIXED, ASP, GREEDY)
 # Outcomes of a run (Trace.outcome).
 REACHED, NO_PLAN, STEP_LIMIT, UNEXPLAINED, TIME_LIMIT = \
     "reached", "no-plan", "step-limit", "unexplained", "time-limit"
@@ -141,6 +141,30 @@ class Agent:
         if self.threshold is None:
             self.threshold = self.artifact.commit_threshold
         self.history = History(self.artifact)
+
+    # --- the state a journal's checkpoint keeps ---------------------------------------
+
+    def to_json(self) -> dict:
+        history = self.history
+        return {"now": history.now, "records": [r.to_json() for r in history.records],
+                "assumed": [r.to_json() for r in history.assumed], "plan": self.plan,
+                "scene": self.scene, "committed_scene": self.committed_scene,
+                "explanation": self.explanation, "undone": {str(k): v for k, v in self._undone.items()},
+                "metrics": self.metrics.to_json()}
+
+    def from_json(self, state: dict) -> None:
+        """Take up the state ``to_json`` gave (KeyError, TypeError, ValueError if
+        it is not one)."""
+        history = self.history
+        history.now = int(state["now"])
+        history.records = [Record.from_json(r) for r in state["records"]]
+        history.assumed = [Record.from_json(r) for r in state["assumed"]]
+        self.plan = list(state["plan"]) if state["plan"] is not None else None
+        self.scene = {str(k): float(v) for k, v in state["scene"].items()}
+        self.committed_scene = {str(k): bool(v) for k, v in state["committed_scene"].items()}
+        self.explanation = state["explanation"]
+        self._undone = {int(k): int(v) for k, v in state["undone"].items()}
+        self.metrics = Metrics.from_json(state["metrics"])
 
     # --- reasoning ------------------------------------------------------------------
 
@@ -376,6 +400,16 @@ class Agent:
                     wrong.append(fact)
             self.metrics.wrong_commits += len(wrong)
         emit("commit", {"facts": list(facts), **({"wrong": wrong} if truth is not None else {})})
+
+
+def make_agent(artifact: Manifest, policy: str = MIXED, **settings) -> Agent:
+    """The agent of a policy: ``mixed`` and ``asp`` (Agent), ``prob``
+    (alc.runtime.greedy.GreedyAgent); ``settings`` as Agent takes them."""
+    if policy == GREEDY:
+        from alc.runtime.greedy import GreedyAgent
+
+        return GreedyAgent(artifact, **settings)
+    return Agent(artifact, policy, **settings)
 
 
 def belief_atoms(belief: Belief) -> list[str]:

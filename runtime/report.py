@@ -38,6 +38,11 @@ def describe(event: Event) -> str | None:
     if kind == "scene":
         seen = [atom for atom, was in data["seen"].items() if was]
         return f"step {step}: in view: " + ", ".join(seen) if seen else None
+    if kind == "choose":
+        return f"step {step}: choose {data['action']} (distance to the goal {data['distance']:g}, " \
+               f"{data['candidates']} executable)"
+    if kind == "revise":
+        return f"  revise the most likely state: {data['atom']} {'true' if data['value'] else 'false'}"
     if kind == "failed":
         return f"step {step}: {data['action']} taken back: {data['message']}"
     if kind == "inconsistent":

@@ -168,7 +168,7 @@ def _loop(agent: Agent, world: _Journaled, emit: _Recorder, max_steps: int, trut
             agent.perceive(world.scene(), emit, truth)
         except TimeLimitReached as error:
             return TIME_LIMIT, f"a solver call reached the time limit of {agent.time_limit:g} s ({error})"
-        emit("checkpoint", {"state": _state(agent)})
+        emit("checkpoint", {"state": agent.to_json()})
 
 
 def _goal_in_world(agent: Agent, world: World) -> bool | None:
@@ -180,30 +180,11 @@ def _goal_in_world(agent: Agent, world: World) -> bool | None:
     return goal_holds(agent.artifact, state, getattr(world, "statics", ()))
 
 
-def _state(agent: Agent) -> dict:
-    history = agent.history
-    return {"now": history.now, "records": [r.to_json() for r in history.records],
-            "assumed": [r.to_json() for r in history.assumed], "plan": agent.plan,
-            "scene": agent.scene, "committed_scene": agent.committed_scene,
-            "explanation": agent.explanation, "undone": {str(k): v for k, v in agent._undone.items()},
-            "metrics": agent.metrics.to_json()}
-
-
 def _restore(agent: Agent, world: World, entry: dict) -> None:
-    state = entry["state"]
     try:
-        history = agent.history
-        history.now = int(state["now"])
-        history.records = [Record.from_json(r) for r in state["records"]]
-        history.assumed = [Record.from_json(r) for r in state["assumed"]]
-        agent.plan = list(state["plan"]) if state["plan"] is not None else None
-        agent.scene = {str(k): float(v) for k, v in state["scene"].items()}
-        agent.committed_scene = {str(k): bool(v) for k, v in state["committed_scene"].items()}
-        agent.explanation = state["explanation"]
-        agent._undone = {int(k): int(v) for k, v in state["undone"].items()}
-        agent.metrics = Metrics.from_json(state["metrics"])
+        agent.from_json(entry["state"])
     except (KeyError, TypeError, ValueError, AttributeError) as error:
-        raise JournalError(f"the journal's last checkpoint is malformed: {error}") from None
+        raise JournalError(f"the journal's last checkpoint is malformed: {error!r}") from None
     if getattr(world, "replayable", False):
         _replay(world, entry["calls"])
 

@@ -206,6 +206,25 @@ class SimulatedWorld:
         atom = self._atom(atom, ("basic", "defined", "static"))
         return atom in self._fluents or atom in self._statics
 
+    def successor(self, state: frozenset[str], actions: Sequence[str] = ()) -> frozenset[str] | None:
+        """The state after ``actions`` happen together in ``state`` (the true fluent
+        atoms, basic and defined, of a state of this domain), by the domain's own
+        transition; with no actions, the state itself if the domain accepts it.
+        None where the actions cannot happen or the state is no state. The world's
+        own state is left as it is: an agent's model of the world asks this."""
+        saved = self._fluents
+        self._fluents = frozenset(state)
+        try:
+            return self._solve([self._atom(a, ("agent", "exogenous")) for a in actions])
+        finally:
+            self._fluents = saved
+
+    @property
+    def basic_atoms(self) -> frozenset[str]:
+        """Every ground basic fluent atom of the domain."""
+        self._transitions()
+        return frozenset(self._externals)
+
     # --- the World interface
     def execute(self, action: str) -> Executed:
         """Attempt a ground agent action: it may fail (no effect), slip (end at a

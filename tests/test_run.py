@@ -274,3 +274,35 @@ def test_a_guest_who_walked_away_is_searched_for_and_seated(tmp_path):
     # table's own place (which would end the run on an assumption).
     assert chosen and all("move_person(p1,a2)" not in " ".join(c) for c in chosen)
     assert world.holds("has_location(p1,a2)")
+
+
+@pytest.mark.parametrize("policy", ["asp", "prob"])
+def test_the_baselines_run_example_1(return_dish, policy, tmp_path):
+    """With sensors that never err: ASP-only takes every reading as true, and one
+    false reading among the six a move looks for ends its run (as it does with
+    the calibration's sensors, seed 7), which the experiment measures."""
+    artifact = runtime.load(return_dish)
+    exact = tmp_path / "exact.toml"
+    exact.write_text((WORLDS / "locked_door.toml").read_text()
+                     + "\n[sensing]\ndefault = { p_seen_if_true = 1.0, p_seen_if_false = 0.0 }\n")
+    world = SimulatedWorld.from_file(artifact, exact, seed=7)
+    events = []
+    trace = runtime.run(runtime.make_agent(artifact, policy), world, on_event=events.append)
+    assert trace.outcome == "reached" and trace.goal_in_world is True
+    kinds = {e.kind for e in events}
+    if policy == "prob":
+        # No ASP: no plan, no commit, no diagnosis; a choice per action, on a belief
+        # over every basic fluent (each look asks for all of them).
+        assert not kinds & {"plan", "commit", "explanation"} and "choose" in kinds
+        looks = [e for e in events if e.kind == "look"]
+        assert all(len(e.data["atoms"]) == len(looks[0].data["atoms"]) for e in looks)
+        assert "locked(d2)" in looks[0].data["atoms"] and "has_location(t2,a4)" in looks[0].data["atoms"]
+    else:
+        assert "explanation" in kinds and trace.metrics.looks == trace.metrics.actions
+
+
+def test_the_greedy_agent_finds_a_guest_who_walked_away(tmp_path):
+    artifact = runtime.load(compile_to(tmp_path, "seat_guest.al"))
+    world = SimulatedWorld.from_file(artifact, WORLDS / "seat_moved.toml", seed=1)
+    trace = runtime.run(runtime.make_agent(artifact, "prob"), world)
+    assert trace.outcome == "reached" and trace.goal_in_world is True
