@@ -375,6 +375,8 @@ class Agent:
         facts = []
         for atom, p in sorted(self.scene.items()):
             value = True if p >= self.threshold else False if 1 - p >= self.threshold else None
+            if self.policy == ASP:   # each reading taken as true at once
+                value = looked.seen.get(atom, self.committed_scene.get(atom))
             if value is not None and self.committed_scene.get(atom) != value:
                 self.committed_scene[atom] = value
                 facts.append(f"obs({atom},{'true' if value else 'false'},{self.history.now}).")
