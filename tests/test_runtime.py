@@ -348,10 +348,18 @@ def test_docs_calibration_block_is_valid(tmp_path):
     assert schemas["move"]["outcome"]["p_success"] == 0.7
 
 
-def test_docs_python_block_runs(tmp_path, monkeypatch):
-    result = subprocess.run([sys.executable, "-m", "alc", "compile", str(RESTAURANT), str(RETURN_DISH),
-                             "-o", str(tmp_path / "build" / "restaurant")], capture_output=True, text=True)
-    assert result.returncode == 0, result.stderr
+def test_docs_python_blocks_run(tmp_path, monkeypatch):
+    """Every python block of docs/runtime.md, in order, in a folder with the
+    artifacts its examples name and the repository's domains/."""
+    for folder in ("restaurant", "rd"):
+        result = subprocess.run([sys.executable, "-m", "alc", "compile", str(RESTAURANT), str(RETURN_DISH),
+                                 "-o", str(tmp_path / "build" / folder)], capture_output=True, text=True)
+        assert result.returncode == 0, result.stderr
+    (tmp_path / "domains").symlink_to(ROOT / "domains")
     monkeypatch.chdir(tmp_path)
-    [block] = doc_blocks("python")
-    exec(compile(block, "docs/runtime.md", "exec"), {})
+    blocks = doc_blocks("python")
+    assert len(blocks) >= 3
+    namespace: dict = {}
+    for block in blocks:
+        exec(compile(block, "docs/runtime.md", "exec"), namespace)
+    assert namespace["trace"].outcome == "reached" and namespace["trace"].goal_in_world is True
