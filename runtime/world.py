@@ -21,6 +21,7 @@ docs/runtime.md, "The simulated world", says what each noise does exactly.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -69,10 +70,13 @@ class _Messages:
             self.errors.append(message.strip())
 
 
-def _statements(text: str) -> list:
+@functools.lru_cache(maxsize=8)
+def _statements(text: str) -> tuple:
+    """A program's statements, parsed once per text in a process: the worlds of
+    many trials over one artifact share them."""
     out: list = []
     clingo.ast.parse_string(text, out.append, message_limit=MESSAGE_LIMIT)
-    return [s for s in out if s.ast_type != clingo.ast.ASTType.Comment]
+    return tuple(s for s in out if s.ast_type != clingo.ast.ASTType.Comment)
 
 
 def _fact(statement) -> clingo.Symbol | None:
@@ -156,6 +160,7 @@ class SimulatedWorld:
         self._program = _Program(self.manifest)
         self._rng = _seeds(seed)
         self._step, self._time, self._trace = 0, 0.0, []
+        self._noise: dict[str, tuple[float, float, float]] = {}
         self._fluents, self._statics = self._initial_state()
         self._control = None
         self._neighbours = {}
@@ -235,23 +240,21 @@ class SimulatedWorld:
         outcome_draw, choice_draw = self._rng["motion"].random(2)
         events = self._events()
         p_fail, p_slip = self._motion(name)
-        applied = self._apply_events(events)
-        effect, outcome = None, "failed"
+        applied, after_events = self._apply_events(events)
+        state, effect, outcome = after_events, None, "failed"
         if outcome_draw >= p_fail:
-            candidates, outcome = [action], "done"
+            chosen, outcome = action, "done"
             if outcome_draw < p_fail + p_slip:
                 slips = [a for a in self._slips(action) if self._solve(applied + [a]) is not None]
                 if slips:
-                    candidates, outcome = [slips[int(choice_draw * len(slips))]], "slipped"
-            state = self._solve(applied + candidates)
-            if state is None:
+                    chosen, outcome = slips[int(choice_draw * len(slips))], "slipped"
+            after = self._solve(applied + [chosen])
+            if after is None:
                 outcome = "impossible"
             else:
-                effect = candidates[0]
-                if state == (self._solve(applied) if applied else self._fluents):
+                state, effect = after, chosen
+                if after == after_events:
                     outcome = "unchanged"           # it happened; no causal law's condition held
-        if effect is None:
-            state = self._solve(applied) if applied else self._fluents
         self._fluents = state
         seconds = self._duration(name)
         self._trace.append(Happened(self._step, action, effect, outcome, tuple(applied), seconds))
@@ -286,6 +289,11 @@ class SimulatedWorld:
 
     def _sensing(self, atom: str) -> tuple[float, float, float]:
         name = atom.split("(", 1)[0]
+        if name not in self._noise:
+            self._noise[name] = self._sensing_of(name)
+        return self._noise[name]
+
+    def _sensing_of(self, name: str) -> tuple[float, float, float]:
         calibrated = self._calibrated(name)
         given = self.config.sensing.get(name)
         default = self.config.sensing.get("default")
@@ -316,7 +324,8 @@ class SimulatedWorld:
                 p_fail = 1.0 - self.manifest.schemas[name].p_success
             else:
                 p_fail = 1.0 - float(self._program.calibration.get("defaults", {}).get("p_success", 1.0))
-        p_slip = given.p_slip if given else default.p_slip if default else 0.0
+        p_slip = given.p_slip if given and given.p_slip is not None else \
+            default.p_slip if default and default.p_slip is not None else 0.0
         return p_fail, p_slip
 
     def _duration(self, name: str) -> float:
@@ -348,13 +357,17 @@ class SimulatedWorld:
                 for place in sorted(self._neighbours.get(target, [])) if place != target]
 
     # --- the transition
-    def _apply_events(self, events: list[str]) -> list[str]:
-        """The events that can happen together in the true state, kept in order."""
+    def _apply_events(self, events: list[str]) -> tuple[list[str], frozenset[str]]:
+        """The events that can happen together in the true state, kept in order,
+        and the state after them alone."""
         applied: list[str] = []
+        state = self._fluents
         for event in events:
-            if self._solve(applied + [event]) is not None:
+            after = self._solve(applied + [event])
+            if after is not None:
                 applied.append(event)
-        return applied
+                state = after
+        return applied, state
 
     def _atom(self, text: str, kinds: tuple[str, ...]) -> str:
         try:
@@ -362,9 +375,11 @@ class SimulatedWorld:
         except RuntimeError:
             raise WorldError(f"`{text}` is not a ground atom") from None
         sig = self._program.signature
+        if symbol.type != clingo.SymbolType.Function or symbol.negative:
+            raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")
         kind = sig.fluents.get(symbol.name, (None,))[0] or ("static" if symbol.name in sig.statics else None) \
             or sig.actions.get(symbol.name, (None,))[0]
-        sorts = sig.args(symbol.name) if symbol.type == clingo.SymbolType.Function else None
+        sorts = sig.args(symbol.name)
         if kind not in kinds or sorts is None or len(sorts) != len(symbol.arguments) or any(
                 str(a) not in sig.members.get(s, ()) for a, s in zip(symbol.arguments, sorts)):
             raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")

@@ -50,8 +50,8 @@ class WorldError(Exception):
 
 @dataclass(frozen=True, slots=True)
 class Motion:
-    p_fail: float | None = None           # None: 1 - the manifest's p_success
-    p_slip: float = 0.0
+    p_fail: float | None = None           # None: `default`'s, else 1 - the manifest's p_success
+    p_slip: float | None = None           # None: `default`'s, else 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -334,7 +334,7 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
         if values.get("p_slip") and "connected" not in c.sig.statics:
             c.report("invalid-world-file", ("motion", name, "p_slip"),
                      "`p_slip` needs a static `connected(location, location)` in the domain")
-        motion[name] = Motion(values.get("p_fail"), values.get("p_slip") or 0.0)
+        motion[name] = Motion(values.get("p_fail"), values.get("p_slip"))
 
     observable = set(c.sig.fluents) | set(c.sig.statics)
     sensing = {}

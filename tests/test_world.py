@@ -88,7 +88,7 @@ def test_an_action_impossible_in_the_true_state_changes_nothing(artifacts):
 
 def test_an_unknown_action_or_atom_is_refused(artifacts):
     w = world(artifacts)
-    for bad in ("fly(rob1)", "move(rob1)", "move(a1,rob1)", "lock(d2)"):
+    for bad in ("fly(rob1)", "move(rob1)", "move(a1,rob1)", "lock(d2)", "-move(rob1,a2)", "3", "move(rob1,"):
         with pytest.raises(WorldError):
             w.execute(bad)
     with pytest.raises(WorldError):
@@ -100,6 +100,14 @@ def test_motion_failure_leaves_the_state_as_it_was(artifacts):
     before = w.state
     w.execute("move(rob1,a2)")
     assert w.state == before and w.trace[0].outcome == "failed"
+
+
+def test_an_entry_takes_what_it_does_not_set_from_default(artifacts):
+    motion = MappingProxyType({"default": Motion(0.3, 0.1), "move": Motion(p_fail=0.5)})
+    sensing = MappingProxyType({"default": Sensing(0.7, 0.2, 2.0), "is_open": Sensing(p_seen_if_true=0.6)})
+    w = world(artifacts, motion=motion, sensing=sensing)
+    assert w._motion("move") == (0.5, 0.1) and w._motion("open") == (0.3, 0.1)
+    assert w._sensing("is_open(d2)") == (0.6, 0.2, 2.0) and w._sensing("locked(d2)") == (0.7, 0.2, 2.0)
 
 
 def test_the_default_motion_error_is_the_manifests(artifacts):
