@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
@@ -94,13 +93,24 @@ def _fact(statement) -> clingo.Symbol | None:
         return None
 
 
+def _head_name(statement) -> str | None:
+    """The predicate of a rule's plain head, else None."""
+    if statement.ast_type != clingo.ast.ASTType.Rule:
+        return None
+    head = statement.head
+    if head.ast_type != clingo.ast.ASTType.Literal or head.atom.ast_type != clingo.ast.ASTType.SymbolicAtom:
+        return None
+    symbol = head.atom.symbol
+    return symbol.name if symbol.ast_type == clingo.ast.ASTType.Function else None
+
+
 def scenario_observations(manifest: Manifest) -> tuple[list, dict[str, bool]]:
     """The compiled scenario's statements less its history (obs, hpd, alc_now
     facts), and its step-0 observations: atom -> value."""
     if manifest.scenario_program is None:
         return [], {}
     kept, observed = [], {}
-    for statement in _statements(manifest.scenario_program.read_text(encoding="utf-8")):
+    for statement in _statements(manifest.scenario_text()):
         fact = _fact(statement)
         if fact is not None and fact.type == clingo.SymbolType.Function and fact.name in _HISTORY:
             if fact.name == "obs" and len(fact.arguments) == 3 and fact.arguments[2] == clingo.Number(0):
@@ -114,11 +124,10 @@ class _Program:
     """The domain's and scenario's statements, parsed once, and the signature."""
 
     def __init__(self, manifest: Manifest):
-        data = json.loads(manifest.path.read_text(encoding="utf-8"))
-        self.signature = Signature.from_manifest(data)
-        self.calibration = data.get("calibration", {})
+        self.signature = Signature.from_manifest(manifest)
         self.domain = _statements(manifest.program_text())
         self.scenario, self.observed = scenario_observations(manifest)
+        self.has_goal = any(_head_name(s) == "goal" for s in self.scenario)
 
     def control(self, arguments: Sequence[str], extra: str) -> tuple[clingo.Control, _Messages]:
         messages = _Messages()
@@ -176,8 +185,7 @@ class SimulatedWorld:
         ``seed`` wins over the file's, and 0 is taken when neither gives one.
         Raises ``WorldError`` (with located diagnostics) for a bad file."""
         manifest = manifest if isinstance(manifest, Manifest) else load(manifest)
-        data = json.loads(manifest.path.read_text(encoding="utf-8"))
-        config = read(path, Signature.from_manifest(data))
+        config = read(path, Signature.from_manifest(manifest))
         chosen = seed if seed is not None else config.seed if config.seed is not None else 0
         return cls(manifest, config, chosen)
 
@@ -229,6 +237,20 @@ class SimulatedWorld:
         """Every ground basic fluent atom of the domain."""
         self._transitions()
         return frozenset(self._externals)
+
+    replayable = True       # the same seed answers the same calls the same: alc run --resume replays them
+
+    def goal_holds(self, artifact: Manifest | None = None) -> bool | None:
+        """Whether the scenario's goal holds in the true state now; None when the
+        scenario has no goal, or ``artifact`` (the agent's) is not this world's
+        domain and scenario (its programs' sha256 differ)."""
+        if artifact is not None and (artifact.program_sha256, artifact.scenario_sha256) != (
+                self.manifest.program_sha256, self.manifest.scenario_sha256):
+            return None
+        if not self._program.has_goal:
+            return None
+        found = self._model([])
+        return found is not None and clingo.Function("goal", [clingo.Number(0)]) in found
 
     # --- the World interface
     def execute(self, action: str) -> Executed:
@@ -306,24 +328,16 @@ class SimulatedWorld:
         return values[0], values[1], values[2]
 
     def _calibrated(self, name: str) -> tuple[float, float]:
-        """The manifest's observation model of a fluent: its schema families', else
-        the calibration's entry for it, else the calibration's defaults."""
-        for schema in self.manifest.schemas.values():
-            for family in schema.families:
-                if family.fluent == name:
-                    return family.p_observed_if_true, family.p_observed_if_false
-        entry = {**self._program.calibration.get("defaults", {}), **self._program.calibration.get("fluents", {}).get(name, {})}
-        return float(entry.get("p_observed_if_true", 0.9)), float(entry.get("p_observed_if_false", 0.1))
+        """The manifest's observation model of a fluent or static: the calibration's
+        entry for it, else its defaults (the schemas' families carry the same)."""
+        return self.manifest.observation(name)
 
     def _motion(self, name: str) -> tuple[float, float]:
         given, default = self.config.motion.get(name), self.config.motion.get("default")
         p_fail = given.p_fail if given and given.p_fail is not None else \
             default.p_fail if default and default.p_fail is not None else None
-        if p_fail is None:
-            if name in self.manifest.schemas:
-                p_fail = 1.0 - self.manifest.schemas[name].p_success
-            else:
-                p_fail = 1.0 - float(self._program.calibration.get("defaults", {}).get("p_success", 1.0))
+        if p_fail is None:       # every agent action has a schema
+            p_fail = 1.0 - self.manifest.schemas[name].p_success if name in self.manifest.schemas else 0.0
         p_slip = given.p_slip if given and given.p_slip is not None else \
             default.p_slip if default and default.p_slip is not None else 0.0
         return p_fail, p_slip
@@ -461,6 +475,7 @@ class SimulatedWorld:
             lines.append(f":- {term}, not alc_world_static({term}).")
             lines.append(f":- alc_world_static({term}), not {term}.")
         lines += [f"#show alc_holds_{name}/{len(args) + 1}." for name, (_, args) in sorted(sig.fluents.items())]
+        lines.append("#show goal/1.")
         control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
         one = [clingo.Number(1)]
         _ground(control, messages, [("base", []), ("step", [clingo.Number(0)]), ("step", one), ("history", one)])
@@ -474,6 +489,12 @@ class SimulatedWorld:
     def _solve(self, actions: list[str]) -> frozenset[str] | None:
         """The state after ``actions`` happen together in the true state, or None
         when they cannot (an executability condition fails)."""
+        found = self._model(actions)
+        return None if found is None else self._read(found, 1)
+
+    def _model(self, actions: list[str]) -> list[clingo.Symbol] | None:
+        """The shown atoms of the first answer set in which ``actions`` happen in
+        the true state, or None."""
         control = self._transitions()
         if self._assigned != self._fluents:
             changed = self._externals if self._assigned is None else self._assigned ^ self._fluents
@@ -493,7 +514,7 @@ class SimulatedWorld:
         finally:
             for symbol in happened:
                 control.assign_external(symbol, False)
-        return self._read(found, 1) if result.satisfiable else None
+        return found if result.satisfiable else None
 
     def __getstate__(self):
         # clingo's control and AST, and the read-only mappings, do not pickle:

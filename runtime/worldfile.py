@@ -28,6 +28,7 @@ import clingo
 
 from alc.ast import Span
 from alc.diagnostics import Diagnostic, Diagnostics, suggest
+from alc.runtime.manifest import Manifest
 from alc.runtime.tomlspans import Unsupported, scan
 
 if sys.version_info >= (3, 11):
@@ -94,8 +95,9 @@ class WorldConfig:
 
 @dataclass(frozen=True, slots=True)
 class Signature:
-    """The manifest's ``signature``: each name's kind and argument sorts, and the
-    members of every sort (its subsorts' objects and its integer range)."""
+    """The manifest's ``signature`` as the checks read it: each name's kind and
+    argument sorts, and the members of every sort (its subsorts' objects and its
+    integer range), computed once."""
 
     fluents: Mapping[str, tuple[str, tuple[str, ...]]]      # name -> (basic|defined, args)
     statics: Mapping[str, tuple[str, ...]]
@@ -103,30 +105,13 @@ class Signature:
     members: Mapping[str, frozenset[str]]
 
     @classmethod
-    def from_manifest(cls, data: dict) -> "Signature":
-        sig = data["signature"]
-        children: dict[str, list[str]] = {}
-        own: dict[str, set[str]] = {}
-        for sort in sig["sorts"]:
-            own[sort["name"]] = set(sort["objects"])
-            if sort.get("range"):
-                low, high = sort["range"]
-                own[sort["name"]] |= {str(n) for n in range(low, high + 1)}
-            for parent in sort["parents"]:
-                children.setdefault(parent, []).append(sort["name"])
-
-        def members(name: str, seen: frozenset = frozenset()) -> set[str]:
-            out = set(own.get(name, ()))
-            for child in children.get(name, ()):
-                if child not in seen:
-                    out |= members(child, seen | {name})
-            return out
-
+    def from_manifest(cls, manifest: Manifest) -> "Signature":
+        sig = manifest.signature
         return cls(
-            fluents=MappingProxyType({f["name"]: (f["kind"], tuple(f["args"])) for f in sig["fluents"]}),
-            statics=MappingProxyType({s["name"]: tuple(s["args"]) for s in sig["statics"]}),
-            actions=MappingProxyType({a["name"]: (a["kind"], tuple(a["args"])) for a in sig["actions"]}),
-            members=MappingProxyType({name: frozenset(members(name)) for name in own}))
+            fluents=MappingProxyType({p.name: (p.kind, p.args) for p in sig.fluents.values()}),
+            statics=MappingProxyType({p.name: p.args for p in sig.statics.values()}),
+            actions=MappingProxyType({p.name: (p.kind, p.args) for p in sig.actions.values()}),
+            members=MappingProxyType({name: sig.members(name) for name in sig.sorts}))
 
     def args(self, name: str) -> tuple[str, ...] | None:
         if name in self.fluents:
