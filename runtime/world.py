@@ -391,9 +391,7 @@ class SimulatedWorld:
         sig = self._program.signature
         if symbol.type != clingo.SymbolType.Function or symbol.negative:
             raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")
-        kind = sig.fluents.get(symbol.name, (None,))[0] or ("static" if symbol.name in sig.statics else None) \
-            or sig.actions.get(symbol.name, (None,))[0]
-        sorts = sig.args(symbol.name)
+        kind, sorts = sig.kind(symbol.name), sig.args(symbol.name)
         if kind not in kinds or sorts is None or len(sorts) != len(symbol.arguments) or any(
                 str(a) not in sig.members.get(s, ()) for a, s in zip(symbol.arguments, sorts)):
             raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")

@@ -102,7 +102,7 @@ class Signature:
     fluents: Mapping[str, tuple[str, tuple[str, ...]]]      # name -> (basic|defined, args)
     statics: Mapping[str, tuple[str, ...]]
     actions: Mapping[str, tuple[str, tuple[str, ...]]]      # name -> (agent|exogenous, args)
-    members: Mapping[str, frozenset[str]]
+    members: Mapping[str, frozenset[str]]                   # sort -> members; "" -> every object
 
     @classmethod
     def from_manifest(cls, manifest: Manifest) -> "Signature":
@@ -111,7 +111,21 @@ class Signature:
             fluents=MappingProxyType({p.name: (p.kind, p.args) for p in sig.fluents.values()}),
             statics=MappingProxyType({p.name: p.args for p in sig.statics.values()}),
             actions=MappingProxyType({p.name: (p.kind, p.args) for p in sig.actions.values()}),
-            members=MappingProxyType({name: sig.members(name) for name in sig.sorts}))
+            members=MappingProxyType({"": frozenset().union(*(sig.members(n) for n in sig.sorts)),
+                                      **{name: sig.members(name) for name in sig.sorts}}))
+
+    @property
+    def every(self) -> frozenset[str]:
+        """Every object (and integer) of the domain."""
+        return self.members.get("", frozenset())
+
+    def kind(self, name: str) -> str | None:
+        """basic, defined, static, agent or exogenous; None for an undeclared name."""
+        if name in self.fluents:
+            return self.fluents[name][0]
+        if name in self.statics:
+            return "static"
+        return self.actions[name][0] if name in self.actions else None
 
     def args(self, name: str) -> tuple[str, ...] | None:
         if name in self.fluents:
@@ -206,13 +220,10 @@ class _Checker:
             self.report("invalid-world-file", path, f"`{text}` is not a ground atom such as `has_location(rob1,a2)`")
             return None
         name = symbol.name
-        kind = (self.sig.fluents.get(name, (None,))[0] or ("static" if name in self.sig.statics else None)
-                or self.sig.actions.get(name, (None,))[0])
+        kind = self.sig.kind(name)
         if kind not in kinds:
             wanted = " or ".join(_KIND_WORDS[k] for k in kinds)
-            names = [n for n in (*self.sig.fluents, *self.sig.statics, *self.sig.actions)
-                     if (self.sig.fluents.get(n, (None,))[0] or ("static" if n in self.sig.statics else None)
-                         or self.sig.actions.get(n, (None,))[0]) in kinds]
+            names = [n for n in (*self.sig.fluents, *self.sig.statics, *self.sig.actions) if self.sig.kind(n) in kinds]
             what = f"is {_KIND_WORDS[kind]}, not " if kind else "is not declared as "
             self.report("unknown-world-name", path, f"`{name}` {what}{wanted}", suggest(name, names))
             return None
@@ -221,12 +232,11 @@ class _Checker:
             self.report("world-wrong-arity", path,
                         f"`{name}` takes {len(sorts)} argument(s) ({', '.join(sorts)}), not {len(symbol.arguments)}")
             return None
-        every = set().union(*self.sig.members.values())
         for argument, sort in zip(symbol.arguments, sorts):
             constant = str(argument)
-            if constant not in every:
+            if constant not in self.sig.every:
                 self.report("unknown-world-object", path, f"`{constant}` is not an object of the domain",
-                            suggest(constant, every))
+                            suggest(constant, self.sig.every))
                 return None
             if constant not in self.sig.members.get(sort, ()):
                 self.report("world-wrong-sort", path, f"`{constant}` is not of sort `{sort}` in `{text}`")
