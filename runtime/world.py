@@ -93,17 +93,6 @@ def _fact(statement) -> clingo.Symbol | None:
         return None
 
 
-def _head_name(statement) -> str | None:
-    """The predicate of a rule's plain head, else None."""
-    if statement.ast_type != clingo.ast.ASTType.Rule:
-        return None
-    head = statement.head
-    if head.ast_type != clingo.ast.ASTType.Literal or head.atom.ast_type != clingo.ast.ASTType.SymbolicAtom:
-        return None
-    symbol = head.atom.symbol
-    return symbol.name if symbol.ast_type == clingo.ast.ASTType.Function else None
-
-
 def scenario_observations(manifest: Manifest) -> tuple[list, dict[str, bool]]:
     """The compiled scenario's statements less its history (obs, hpd, alc_now
     facts), and its step-0 observations: atom -> value."""
@@ -127,7 +116,6 @@ class _Program:
         self.signature = Signature.from_manifest(manifest)
         self.domain = _statements(manifest.program_text())
         self.scenario, self.observed = scenario_observations(manifest)
-        self.has_goal = any(_head_name(s) == "goal" for s in self.scenario)
 
     def control(self, arguments: Sequence[str], extra: str) -> tuple[clingo.Control, _Messages]:
         messages = _Messages()
@@ -237,20 +225,6 @@ class SimulatedWorld:
         """Every ground basic fluent atom of the domain."""
         self._transitions()
         return frozenset(self._externals)
-
-    replayable = True       # the same seed answers the same calls the same: alc run --resume replays them
-
-    def goal_holds(self, artifact: Manifest | None = None) -> bool | None:
-        """Whether the scenario's goal holds in the true state now; None when the
-        scenario has no goal, or ``artifact`` (the agent's) is not this world's
-        domain and scenario (its programs' sha256 differ)."""
-        if artifact is not None and (artifact.program_sha256, artifact.scenario_sha256) != (
-                self.manifest.program_sha256, self.manifest.scenario_sha256):
-            return None
-        if not self._program.has_goal:
-            return None
-        found = self._model([])
-        return found is not None and clingo.Function("goal", [clingo.Number(0)]) in found
 
     # --- the World interface
     def execute(self, action: str) -> Executed:
@@ -473,7 +447,6 @@ class SimulatedWorld:
             lines.append(f":- {term}, not alc_world_static({term}).")
             lines.append(f":- alc_world_static({term}), not {term}.")
         lines += [f"#show alc_holds_{name}/{len(args) + 1}." for name, (_, args) in sorted(sig.fluents.items())]
-        lines.append("#show goal/1.")
         control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
         one = [clingo.Number(1)]
         _ground(control, messages, [("base", []), ("step", [clingo.Number(0)]), ("step", one), ("history", one)])

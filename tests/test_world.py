@@ -77,17 +77,16 @@ def test_the_whole_plan_returns_the_dish(artifacts):
     assert [h.outcome for h in w.trace] == ["done"] * 5 and w.time == 55.0
 
 
-def test_the_world_says_whether_the_scenarios_goal_holds(artifacts, tmp_path):
+def test_the_world_is_replayable_and_the_goal_is_read_off_its_state(artifacts):
+    from alc.runtime.goal import goal_holds
     from alc.runtime.manifest import load
 
     w = world(artifacts)
-    assert w.replayable and w.goal_holds(load(artifacts["return_dish"])) is False
+    manifest = load(artifacts["return_dish"])
+    assert w.replayable and not goal_holds(manifest, w.state, w.statics)
     for action in PLAN:
         w.execute(action)
-    assert w.goal_holds() is True
-    assert w.goal_holds(load(artifacts["seat_guest"])) is None          # another scenario's artifact
-    scene = compile_to(tmp_path, RESTAURANT / "restaurant.al", RESTAURANT / "scene_far.al")
-    assert SimulatedWorld(scene, None, 0).goal_holds() is None           # no goal
+    assert goal_holds(manifest, w.state, w.statics)
 
 
 def test_an_action_impossible_in_the_true_state_changes_nothing(artifacts):
