@@ -353,5 +353,7 @@ def test_docs_python_block_runs(tmp_path, monkeypatch):
                              "-o", str(tmp_path / "build" / "restaurant")], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     monkeypatch.chdir(tmp_path)
-    [block] = doc_blocks("python")
+    # the runtime's own example; the later ones (the loop, a robot adapter) need a
+    # run's artifact or a robot
+    [block] = [b for b in doc_blocks("python") if "runtime.commit(" in b]
     exec(compile(block, "docs/runtime.md", "exec"), {})
