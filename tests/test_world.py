@@ -367,3 +367,11 @@ def test_a_world_pickles_without_its_clingo_control(artifacts):
     again.execute("move(rob1,d2)")
     w.execute("move(rob1,d2)")
     assert again.state == w.state and again.holds("has_location(rob1,d2)")
+
+
+def test_the_docs_table_lists_every_world_file_code():
+    from alc.diagnostics import CODES
+
+    text = (ROOT / "docs" / "runtime.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| (R2\d\d) \| ([a-z0-9-]+) \|", text, re.M)
+    assert rows == sorted((code, rule.name) for code, rule in CODES.items() if code.startswith("R2"))
