@@ -21,7 +21,7 @@ docs/runtime.md, "The simulated world", says what each noise does exactly.
 from __future__ import annotations
 
 import dataclasses
-import json
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
@@ -69,10 +69,13 @@ class _Messages:
             self.errors.append(message.strip())
 
 
-def _statements(text: str) -> list:
+@functools.lru_cache(maxsize=8)
+def _statements(text: str) -> tuple:
+    """A program's statements, parsed once per text in a process: the worlds of
+    many trials over one artifact share them."""
     out: list = []
     clingo.ast.parse_string(text, out.append, message_limit=MESSAGE_LIMIT)
-    return [s for s in out if s.ast_type != clingo.ast.ASTType.Comment]
+    return tuple(s for s in out if s.ast_type != clingo.ast.ASTType.Comment)
 
 
 def _fact(statement) -> clingo.Symbol | None:
@@ -96,7 +99,7 @@ def scenario_observations(manifest: Manifest) -> tuple[list, dict[str, bool]]:
     if manifest.scenario_program is None:
         return [], {}
     kept, observed = [], {}
-    for statement in _statements(manifest.scenario_program.read_text(encoding="utf-8")):
+    for statement in _statements(manifest.scenario_text()):
         fact = _fact(statement)
         if fact is not None and fact.type == clingo.SymbolType.Function and fact.name in _HISTORY:
             if fact.name == "obs" and len(fact.arguments) == 3 and fact.arguments[2] == clingo.Number(0):
@@ -110,9 +113,7 @@ class _Program:
     """The domain's and scenario's statements, parsed once, and the signature."""
 
     def __init__(self, manifest: Manifest):
-        data = json.loads(manifest.path.read_text(encoding="utf-8"))
-        self.signature = Signature.from_manifest(data)
-        self.calibration = data.get("calibration", {})
+        self.signature = Signature.from_manifest(manifest)
         self.domain = _statements(manifest.program_text())
         self.scenario, self.observed = scenario_observations(manifest)
 
@@ -156,6 +157,7 @@ class SimulatedWorld:
         self._program = _Program(self.manifest)
         self._rng = _seeds(seed)
         self._step, self._time, self._trace = 0, 0.0, []
+        self._noise: dict[str, tuple[float, float, float]] = {}
         self._fluents, self._statics = self._initial_state()
         self._control = None
         self._neighbours = {}
@@ -171,8 +173,7 @@ class SimulatedWorld:
         ``seed`` wins over the file's, and 0 is taken when neither gives one.
         Raises ``WorldError`` (with located diagnostics) for a bad file."""
         manifest = manifest if isinstance(manifest, Manifest) else load(manifest)
-        data = json.loads(manifest.path.read_text(encoding="utf-8"))
-        config = read(path, Signature.from_manifest(data))
+        config = read(path, Signature.from_manifest(manifest))
         chosen = seed if seed is not None else config.seed if config.seed is not None else 0
         return cls(manifest, config, chosen)
 
@@ -235,23 +236,21 @@ class SimulatedWorld:
         outcome_draw, choice_draw = self._rng["motion"].random(2)
         events = self._events()
         p_fail, p_slip = self._motion(name)
-        applied = self._apply_events(events)
-        effect, outcome = None, "failed"
+        applied, after_events = self._apply_events(events)
+        state, effect, outcome = after_events, None, "failed"
         if outcome_draw >= p_fail:
-            candidates, outcome = [action], "done"
+            chosen, outcome = action, "done"
             if outcome_draw < p_fail + p_slip:
                 slips = [a for a in self._slips(action) if self._solve(applied + [a]) is not None]
                 if slips:
-                    candidates, outcome = [slips[int(choice_draw * len(slips))]], "slipped"
-            state = self._solve(applied + candidates)
-            if state is None:
+                    chosen, outcome = slips[int(choice_draw * len(slips))], "slipped"
+            after = self._solve(applied + [chosen])
+            if after is None:
                 outcome = "impossible"
             else:
-                effect = candidates[0]
-                if state == (self._solve(applied) if applied else self._fluents):
+                state, effect = after, chosen
+                if after == after_events:
                     outcome = "unchanged"           # it happened; no causal law's condition held
-        if effect is None:
-            state = self._solve(applied) if applied else self._fluents
         self._fluents = state
         seconds = self._duration(name)
         self._trace.append(Happened(self._step, action, effect, outcome, tuple(applied), seconds))
@@ -286,6 +285,11 @@ class SimulatedWorld:
 
     def _sensing(self, atom: str) -> tuple[float, float, float]:
         name = atom.split("(", 1)[0]
+        if name not in self._noise:
+            self._noise[name] = self._sensing_of(name)
+        return self._noise[name]
+
+    def _sensing_of(self, name: str) -> tuple[float, float, float]:
         calibrated = self._calibrated(name)
         given = self.config.sensing.get(name)
         default = self.config.sensing.get("default")
@@ -298,25 +302,18 @@ class SimulatedWorld:
         return values[0], values[1], values[2]
 
     def _calibrated(self, name: str) -> tuple[float, float]:
-        """The manifest's observation model of a fluent: its schema families', else
-        the calibration's entry for it, else the calibration's defaults."""
-        for schema in self.manifest.schemas.values():
-            for family in schema.families:
-                if family.fluent == name:
-                    return family.p_observed_if_true, family.p_observed_if_false
-        entry = {**self._program.calibration.get("defaults", {}), **self._program.calibration.get("fluents", {}).get(name, {})}
-        return float(entry.get("p_observed_if_true", 0.9)), float(entry.get("p_observed_if_false", 0.1))
+        """The manifest's observation model of a fluent or static: the calibration's
+        entry for it, else its defaults (the schemas' families carry the same)."""
+        return self.manifest.observation(name)
 
     def _motion(self, name: str) -> tuple[float, float]:
         given, default = self.config.motion.get(name), self.config.motion.get("default")
         p_fail = given.p_fail if given and given.p_fail is not None else \
             default.p_fail if default and default.p_fail is not None else None
-        if p_fail is None:
-            if name in self.manifest.schemas:
-                p_fail = 1.0 - self.manifest.schemas[name].p_success
-            else:
-                p_fail = 1.0 - float(self._program.calibration.get("defaults", {}).get("p_success", 1.0))
-        p_slip = given.p_slip if given else default.p_slip if default else 0.0
+        if p_fail is None:       # every agent action has a schema
+            p_fail = 1.0 - self.manifest.schemas[name].p_success if name in self.manifest.schemas else 0.0
+        p_slip = given.p_slip if given and given.p_slip is not None else \
+            default.p_slip if default and default.p_slip is not None else 0.0
         return p_fail, p_slip
 
     def _duration(self, name: str) -> float:
@@ -348,13 +345,17 @@ class SimulatedWorld:
                 for place in sorted(self._neighbours.get(target, [])) if place != target]
 
     # --- the transition
-    def _apply_events(self, events: list[str]) -> list[str]:
-        """The events that can happen together in the true state, kept in order."""
+    def _apply_events(self, events: list[str]) -> tuple[list[str], frozenset[str]]:
+        """The events that can happen together in the true state, kept in order,
+        and the state after them alone."""
         applied: list[str] = []
+        state = self._fluents
         for event in events:
-            if self._solve(applied + [event]) is not None:
+            after = self._solve(applied + [event])
+            if after is not None:
                 applied.append(event)
-        return applied
+                state = after
+        return applied, state
 
     def _atom(self, text: str, kinds: tuple[str, ...]) -> str:
         try:
@@ -362,9 +363,9 @@ class SimulatedWorld:
         except RuntimeError:
             raise WorldError(f"`{text}` is not a ground atom") from None
         sig = self._program.signature
-        kind = sig.fluents.get(symbol.name, (None,))[0] or ("static" if symbol.name in sig.statics else None) \
-            or sig.actions.get(symbol.name, (None,))[0]
-        sorts = sig.args(symbol.name) if symbol.type == clingo.SymbolType.Function else None
+        if symbol.type != clingo.SymbolType.Function or symbol.negative:
+            raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")
+        kind, sorts = sig.kind(symbol.name), sig.args(symbol.name)
         if kind not in kinds or sorts is None or len(sorts) != len(symbol.arguments) or any(
                 str(a) not in sig.members.get(s, ()) for a, s in zip(symbol.arguments, sorts)):
             raise WorldError(f"`{text}` is not a ground {' or '.join(kinds)} atom of the domain")
@@ -459,6 +460,12 @@ class SimulatedWorld:
     def _solve(self, actions: list[str]) -> frozenset[str] | None:
         """The state after ``actions`` happen together in the true state, or None
         when they cannot (an executability condition fails)."""
+        found = self._model(actions)
+        return None if found is None else self._read(found, 1)
+
+    def _model(self, actions: list[str]) -> list[clingo.Symbol] | None:
+        """The shown atoms of the first answer set in which ``actions`` happen in
+        the true state, or None."""
         control = self._transitions()
         if self._assigned != self._fluents:
             changed = self._externals if self._assigned is None else self._assigned ^ self._fluents
@@ -478,7 +485,7 @@ class SimulatedWorld:
         finally:
             for symbol in happened:
                 control.assign_external(symbol, False)
-        return self._read(found, 1) if result.satisfiable else None
+        return found if result.satisfiable else None
 
     def __getstate__(self):
         # clingo's control and AST, and the read-only mappings, do not pickle:

@@ -28,6 +28,7 @@ import clingo
 
 from alc.ast import Span
 from alc.diagnostics import Diagnostic, Diagnostics, suggest
+from alc.runtime.manifest import Manifest
 from alc.runtime.tomlspans import Unsupported, scan
 
 if sys.version_info >= (3, 11):
@@ -50,8 +51,8 @@ class WorldError(Exception):
 
 @dataclass(frozen=True, slots=True)
 class Motion:
-    p_fail: float | None = None           # None: 1 - the manifest's p_success
-    p_slip: float = 0.0
+    p_fail: float | None = None           # None: `default`'s, else 1 - the manifest's p_success
+    p_slip: float | None = None           # None: `default`'s, else 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,39 +95,37 @@ class WorldConfig:
 
 @dataclass(frozen=True, slots=True)
 class Signature:
-    """The manifest's ``signature``: each name's kind and argument sorts, and the
-    members of every sort (its subsorts' objects and its integer range)."""
+    """The manifest's ``signature`` as the checks read it: each name's kind and
+    argument sorts, and the members of every sort (its subsorts' objects and its
+    integer range), computed once."""
 
     fluents: Mapping[str, tuple[str, tuple[str, ...]]]      # name -> (basic|defined, args)
     statics: Mapping[str, tuple[str, ...]]
     actions: Mapping[str, tuple[str, tuple[str, ...]]]      # name -> (agent|exogenous, args)
-    members: Mapping[str, frozenset[str]]
+    members: Mapping[str, frozenset[str]]                   # sort -> members; "" -> every object
 
     @classmethod
-    def from_manifest(cls, data: dict) -> "Signature":
-        sig = data["signature"]
-        children: dict[str, list[str]] = {}
-        own: dict[str, set[str]] = {}
-        for sort in sig["sorts"]:
-            own[sort["name"]] = set(sort["objects"])
-            if sort.get("range"):
-                low, high = sort["range"]
-                own[sort["name"]] |= {str(n) for n in range(low, high + 1)}
-            for parent in sort["parents"]:
-                children.setdefault(parent, []).append(sort["name"])
-
-        def members(name: str, seen: frozenset = frozenset()) -> set[str]:
-            out = set(own.get(name, ()))
-            for child in children.get(name, ()):
-                if child not in seen:
-                    out |= members(child, seen | {name})
-            return out
-
+    def from_manifest(cls, manifest: Manifest) -> "Signature":
+        sig = manifest.signature
         return cls(
-            fluents=MappingProxyType({f["name"]: (f["kind"], tuple(f["args"])) for f in sig["fluents"]}),
-            statics=MappingProxyType({s["name"]: tuple(s["args"]) for s in sig["statics"]}),
-            actions=MappingProxyType({a["name"]: (a["kind"], tuple(a["args"])) for a in sig["actions"]}),
-            members=MappingProxyType({name: frozenset(members(name)) for name in own}))
+            fluents=MappingProxyType({p.name: (p.kind, p.args) for p in sig.fluents.values()}),
+            statics=MappingProxyType({p.name: p.args for p in sig.statics.values()}),
+            actions=MappingProxyType({p.name: (p.kind, p.args) for p in sig.actions.values()}),
+            members=MappingProxyType({"": frozenset().union(*(sig.members(n) for n in sig.sorts)),
+                                      **{name: sig.members(name) for name in sig.sorts}}))
+
+    @property
+    def every(self) -> frozenset[str]:
+        """Every object (and integer) of the domain."""
+        return self.members.get("", frozenset())
+
+    def kind(self, name: str) -> str | None:
+        """basic, defined, static, agent or exogenous; None for an undeclared name."""
+        if name in self.fluents:
+            return self.fluents[name][0]
+        if name in self.statics:
+            return "static"
+        return self.actions[name][0] if name in self.actions else None
 
     def args(self, name: str) -> tuple[str, ...] | None:
         if name in self.fluents:
@@ -221,13 +220,10 @@ class _Checker:
             self.report("invalid-world-file", path, f"`{text}` is not a ground atom such as `has_location(rob1,a2)`")
             return None
         name = symbol.name
-        kind = (self.sig.fluents.get(name, (None,))[0] or ("static" if name in self.sig.statics else None)
-                or self.sig.actions.get(name, (None,))[0])
+        kind = self.sig.kind(name)
         if kind not in kinds:
             wanted = " or ".join(_KIND_WORDS[k] for k in kinds)
-            names = [n for n in (*self.sig.fluents, *self.sig.statics, *self.sig.actions)
-                     if (self.sig.fluents.get(n, (None,))[0] or ("static" if n in self.sig.statics else None)
-                         or self.sig.actions.get(n, (None,))[0]) in kinds]
+            names = [n for n in (*self.sig.fluents, *self.sig.statics, *self.sig.actions) if self.sig.kind(n) in kinds]
             what = f"is {_KIND_WORDS[kind]}, not " if kind else "is not declared as "
             self.report("unknown-world-name", path, f"`{name}` {what}{wanted}", suggest(name, names))
             return None
@@ -236,12 +232,11 @@ class _Checker:
             self.report("world-wrong-arity", path,
                         f"`{name}` takes {len(sorts)} argument(s) ({', '.join(sorts)}), not {len(symbol.arguments)}")
             return None
-        every = set().union(*self.sig.members.values())
         for argument, sort in zip(symbol.arguments, sorts):
             constant = str(argument)
-            if constant not in every:
+            if constant not in self.sig.every:
                 self.report("unknown-world-object", path, f"`{constant}` is not an object of the domain",
-                            suggest(constant, every))
+                            suggest(constant, self.sig.every))
                 return None
             if constant not in self.sig.members.get(sort, ()):
                 self.report("world-wrong-sort", path, f"`{constant}` is not of sort `{sort}` in `{text}`")
@@ -334,7 +329,7 @@ def _check(c: _Checker, data: dict) -> WorldConfig:
         if values.get("p_slip") and "connected" not in c.sig.statics:
             c.report("invalid-world-file", ("motion", name, "p_slip"),
                      "`p_slip` needs a static `connected(location, location)` in the domain")
-        motion[name] = Motion(values.get("p_fail"), values.get("p_slip") or 0.0)
+        motion[name] = Motion(values.get("p_fail"), values.get("p_slip"))
 
     observable = set(c.sig.fluents) | set(c.sig.statics)
     sensing = {}

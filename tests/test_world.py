@@ -77,6 +77,18 @@ def test_the_whole_plan_returns_the_dish(artifacts):
     assert [h.outcome for h in w.trace] == ["done"] * 5 and w.time == 55.0
 
 
+def test_the_world_is_replayable_and_the_goal_is_read_off_its_state(artifacts):
+    from alc.runtime.goal import goal_holds
+    from alc.runtime.manifest import load
+
+    w = world(artifacts)
+    manifest = load(artifacts["return_dish"])
+    assert w.replayable and not goal_holds(manifest, w.state, w.statics)
+    for action in PLAN:
+        w.execute(action)
+    assert goal_holds(manifest, w.state, w.statics)
+
+
 def test_an_action_impossible_in_the_true_state_changes_nothing(artifacts):
     w = world(artifacts)
     before = w.state
@@ -88,7 +100,7 @@ def test_an_action_impossible_in_the_true_state_changes_nothing(artifacts):
 
 def test_an_unknown_action_or_atom_is_refused(artifacts):
     w = world(artifacts)
-    for bad in ("fly(rob1)", "move(rob1)", "move(a1,rob1)", "lock(d2)"):
+    for bad in ("fly(rob1)", "move(rob1)", "move(a1,rob1)", "lock(d2)", "-move(rob1,a2)", "3", "move(rob1,"):
         with pytest.raises(WorldError):
             w.execute(bad)
     with pytest.raises(WorldError):
@@ -100,6 +112,14 @@ def test_motion_failure_leaves_the_state_as_it_was(artifacts):
     before = w.state
     w.execute("move(rob1,a2)")
     assert w.state == before and w.trace[0].outcome == "failed"
+
+
+def test_an_entry_takes_what_it_does_not_set_from_default(artifacts):
+    motion = MappingProxyType({"default": Motion(0.3, 0.1), "move": Motion(p_fail=0.5)})
+    sensing = MappingProxyType({"default": Sensing(0.7, 0.2, 2.0), "is_open": Sensing(p_seen_if_true=0.6)})
+    w = world(artifacts, motion=motion, sensing=sensing)
+    assert w._motion("move") == (0.5, 0.1) and w._motion("open") == (0.3, 0.1)
+    assert w._sensing("is_open(d2)") == (0.6, 0.2, 2.0) and w._sensing("locked(d2)") == (0.7, 0.2, 2.0)
 
 
 def test_the_default_motion_error_is_the_manifests(artifacts):
@@ -347,3 +367,11 @@ def test_a_world_pickles_without_its_clingo_control(artifacts):
     again.execute("move(rob1,d2)")
     w.execute("move(rob1,d2)")
     assert again.state == w.state and again.holds("has_location(rob1,d2)")
+
+
+def test_the_docs_table_lists_every_world_file_code():
+    from alc.diagnostics import CODES
+
+    text = (ROOT / "docs" / "runtime.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| (R2\d\d) \| ([a-z0-9-]+) \|", text, re.M)
+    assert rows == sorted((code, rule.name) for code, rule in CODES.items() if code.startswith("R2"))
