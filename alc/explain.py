@@ -71,10 +71,12 @@ def problem(compiled: Compiled) -> Problem:
 
 
 def plan_scenario(compiled: Compiled, max_steps: int, all_plans: bool = False,
-                  sequential: bool = True, semantics: str = CARDINALITY) -> PlanResult:
+                  sequential: bool = True, semantics: str = CARDINALITY,
+                  deadline: float | None = None) -> PlanResult:
     """Shortest plans from the scenario's current step, as `alc plan` finds them
-    (alc.history.plan_problem)."""
-    return plan_problem(problem(compiled), max_steps, all_plans, sequential, semantics)
+    (alc.history.plan_problem); ``deadline`` as in ``alc.solve.plan``: TimeLimit
+    when it comes first."""
+    return plan_problem(problem(compiled), max_steps, all_plans, sequential, semantics, deadline)
 
 
 def _has_exogenous(compiled: Compiled) -> bool:
@@ -83,20 +85,27 @@ def _has_exogenous(compiled: Compiled) -> bool:
 
 def history_session(compiled: Compiled, semantics: str = CARDINALITY, horizon: int | None = None,
                     extra: str = "", fallback: str = MINIMAL, timing: Timing | None = None,
-                    interface: bool = True, beyond_applications: bool = False) -> tuple[Session, list] | None:
-    """The history's answer sets, as recorded or explained (alc.history.history_session)."""
+                    interface: bool = True, beyond_applications: bool = False,
+                    deadline: float | None = None) -> tuple[Session, list] | None:
+    """The history's answer sets, as recorded or explained (alc.history.history_session);
+    ``deadline``: TimeLimit when it comes first (``alc.solve.Session``)."""
     return history.history_session(problem(compiled), semantics, horizon, extra, fallback, timing, interface,
-                                   beyond_applications)
+                                   beyond_applications, deadline)
 
 
-def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY) -> ExplainResult:
+def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALITY,
+            deadline: float | None = None) -> ExplainResult:
+    """The minimal (or ``every``) explanation of the scenario's history; with the
+    records no explanation reconciles if there is none. ``deadline``: TimeLimit
+    when it comes first."""
     now = compiled.lowered_scenario.current_step
     result = ExplainResult("consistent", EVERY if every else MINIMAL, now)
     found = history_session(compiled, semantics, extra=PROJECTION, fallback=result.mode,
-                            timing=result.timing, interface=False, beyond_applications=every)
+                            timing=result.timing, interface=False, beyond_applications=every,
+                            deadline=deadline)
     if found is None:
         result.status = "unexplainable"
-        result.conflicts = conflicts(compiled)
+        result.conflicts = conflicts(compiled, deadline)
         return result
     session, models = found
     explanations = {_explanation(compiled, atoms): None for atoms in models}
@@ -107,13 +116,13 @@ def explain(compiled: Compiled, every: bool = False, semantics: str = CARDINALIT
     return result
 
 
-def conflicts(compiled: Compiled) -> list[ast.Span]:
+def conflicts(compiled: Compiled, deadline: float | None = None) -> list[ast.Span]:
     """The fewest observations and happenings whose removal lets the history be
     explained (under either CR semantics: ``smallest_relaxation``): each by its
     span in the scenario."""
     from alc.relax import smallest_relaxation
 
-    culprits = smallest_relaxation(compiled, laws=False) or []
+    culprits = smallest_relaxation(compiled, laws=False, deadline=deadline) or []
     return [c.span for c in culprits]
 
 
@@ -154,12 +163,13 @@ class QueryResult:
 
 
 def query(compiled: Compiled, literal: ast.Literal, step: int | None,
-          semantics: str = CARDINALITY) -> QueryResult | None:
+          semantics: str = CARDINALITY, deadline: float | None = None) -> QueryResult | None:
     """Whether a ground literal holds in every answer set of the (explained)
     history (true), its complement does in every one (false), or neither
     (unknown). Answer sets are projected onto the literal and its complement, so
     they are counted as distinct values, not as distinct models. None when the
-    history has no answer set even with explanations."""
+    history has no answer set even with explanations. ``deadline``: TimeLimit
+    when it comes first."""
     fluents = {p.name for p in compiled.model.signature.fluents()}
     atom = term_text(literal.atom)
     if literal.atom.name in fluents:
@@ -172,7 +182,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         at = None
         positive = atom
         extra = f"#project {positive}.\n#project -{atom}.\n"
-    found = history_session(compiled, semantics, at, extra, beyond_applications=True)
+    found = history_session(compiled, semantics, at, extra, beyond_applications=True, deadline=deadline)
     if found is None:
         return None
     session, models = found

@@ -25,20 +25,21 @@ class Culprit:
 
 
 def smallest_relaxation(compiled: Compiled, laws: bool = True, horizon: int | None = None,
-                        restoring: bool = True) -> list[Culprit] | None:
+                        restoring: bool = True, deadline: float | None = None) -> list[Culprit] | None:
     """What to drop, fewest first. With ``horizon`` the goal must hold there (a
     plan of horizon - current step actions); without, only the history must be
     consistent. None if nothing droppable helps. The count of what is dropped is
     minimised (priority 3), so the CR rules are minimised by count too (priority
     1): whether an explanation exists does not depend on the CR semantics, and
-    under the subset semantics clingo would not optimise at all."""
+    under the subset semantics clingo would not optimise at all. ``deadline``:
+    TimeLimit when it comes first (``alc.solve.Session``)."""
     model = compiled.model
     lowered, law_spans = relax_domain(compiled.lowered_domain) if laws else (compiled.lowered_domain, {})
     domain = domain_text(model, lowered)
     scenario = render_scenario(model, lower_scenario(model, relaxed=True)).text
     now = compiled.lowered_scenario.current_step
     mode = Mode(True, CARDINALITY, MINIMAL, restoring, records=now)
-    session = Session([domain, scenario], mode)
+    session = Session([domain, scenario], mode, deadline=deadline)
     target = now if horizon is None else max(horizon, now)
     session.grow(target)
     models = session.models(query=horizon)

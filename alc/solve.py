@@ -5,6 +5,13 @@ a ``Mode`` asks for, t = 0, 1, ..., several steps to a ground call), and solved
 under the external ``query(t)`` for each horizon from the current step on; the
 first satisfiable horizon gives the shortest plans. Models are copied out inside ``on_model``: a ``clingo.Model`` is
 never kept.
+
+A ``deadline`` (a ``time.monotonic()`` value, or None for none) bounds a
+session's work: a solve still running at the deadline is cancelled, and
+``TimeLimit`` raised. clingo 5 cannot interrupt grounding (``Control.interrupt``
+stops only a solve), so the deadline is checked before and after each ground
+call: one ground call may run past it. This module imports nothing of the
+compiler's front end, so that the runtime may use it.
 """
 
 from __future__ import annotations
@@ -129,12 +136,58 @@ class ClingoMessages:
 _PARSED_NAME = re.compile(r"<string>:(?=\d)")
 
 
-class SolveError(Exception):
+class Unfinished(Exception):
+    """clingo's work on a program did not come to its end (SolveError, TimeLimit)."""
+
+
+class SolveError(Unfinished):
     """clingo refused the program: its messages, with their locations."""
 
     def __init__(self, messages: list[str]):
         super().__init__("; ".join(messages) or "clingo failed")
         self.messages = messages
+
+
+class TimeLimit(Unfinished):
+    """The ``deadline`` (a ``time.monotonic()`` value) came before clingo's work
+    was done; the work was interrupted, and its session may not be used again."""
+
+    def __init__(self, deadline: float):
+        super().__init__("the time limit was reached")
+        self.deadline = deadline
+
+    def __reduce__(self):   # to cross from lint's worker processes whole
+        return TimeLimit, (self.deadline,)
+
+
+def check_deadline(deadline: float | None) -> None:
+    """TimeLimit if ``deadline`` has come (None: never)."""
+    if deadline is not None and time.monotonic() >= deadline:
+        raise TimeLimit(deadline)
+
+
+def solve_within(control: clingo.Control, deadline: float | None, **arguments) -> clingo.SolveResult:
+    """``control.solve(**arguments)``, cancelled at ``deadline`` with TimeLimit.
+    Without a deadline, the plain call: an asynchronous solve starts a thread.
+    With one, ``on_model`` runs in clingo's solving thread."""
+    if deadline is None:
+        return control.solve(**arguments)
+    remaining = deadline - time.monotonic()
+    if remaining <= 0:
+        raise TimeLimit(deadline)
+    with control.solve(async_=True, **arguments) as handle:
+        if not handle.wait(remaining):
+            handle.cancel()
+            raise TimeLimit(deadline)
+        return handle.get()
+
+
+def ground_within(control: clingo.Control, parts, deadline: float | None) -> None:
+    """``control.ground(parts)`` if ``deadline`` has not come, then TimeLimit if
+    it came meanwhile (clingo 5 cannot interrupt grounding)."""
+    check_deadline(deadline)
+    control.ground(parts)
+    check_deadline(deadline)
 
 
 class Session:
@@ -145,10 +198,14 @@ class Session:
     costs gringo something for every rule of its parts, whatever they derive."""
 
     def __init__(self, programs: list[str], mode: Mode = Mode(), every_model: bool = False,
-                 extra: str = "", project: bool = False, only_mode: bool = False):
+                 extra: str = "", project: bool = False, only_mode: bool = False,
+                 deadline: float | None = None):
         """``only_mode``: give clingo only base and the parts the mode grounds (the
         compiled programs' other parts, such as relevance(t) and state(t), cost
-        parsing time); ``extra`` is always given whole."""
+        parsing time); ``extra`` is always given whole. ``deadline``: a
+        ``time.monotonic()`` value after which grounding and solving raise
+        TimeLimit (the module's docstring says how closely)."""
+        self.deadline = deadline
         self.messages = ClingoMessages()
         self.programs = programs
         self.mode = mode
@@ -181,6 +238,7 @@ class Session:
                 _load(self.control, text, self.messages)
         except RuntimeError:
             raise SolveError(self.messages.errors) from None
+        check_deadline(deadline)
         self._pending: list = [("base", [])]
 
     def _ground(self, parts) -> None:
@@ -188,7 +246,10 @@ class Session:
         parts, self._pending = self._pending + list(parts), []
         started = time.perf_counter()
         try:
-            self.control.ground(parts)
+            if self.deadline is None:
+                self.control.ground(parts)
+            else:
+                ground_within(self.control, parts, self.deadline)
         except RuntimeError:
             raise SolveError(self.messages.errors) from None
         finally:
@@ -237,7 +298,10 @@ class Session:
             self.control.assign_external(atom.literal, True)
         started = time.perf_counter()
         try:
-            self.control.solve(on_model=on_model, assumptions=self._assumptions)
+            if self.deadline is None:
+                self.control.solve(on_model=on_model, assumptions=self._assumptions)
+            else:
+                solve_within(self.control, self.deadline, on_model=on_model, assumptions=self._assumptions)
         finally:
             self.timing.solve_seconds += time.perf_counter() - started
             if atom is not None:
@@ -299,7 +363,8 @@ class Session:
         """Subset-minimal explanations: the plan keeps to one of them."""
         probe = Session(self.programs, self.mode, every_model=True, project=True,
                         extra=PROJECT_APPLICATIONS
-                        + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n", only_mode=True)
+                        + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n", only_mode=True,
+                        deadline=self.deadline)
         probe.as_recorded = self.as_recorded
         probe._hold_actions()
         probe.grow(self.horizon)
@@ -504,7 +569,7 @@ def _step_json(step: Step) -> dict:
 
 def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_steps: int,
          all_plans: bool = False, sequential: bool = True, mode: Mode | None = None,
-         ahead: bool = True, fallback: str | None = None) -> PlanResult:
+         ahead: bool = True, fallback: str | None = None, deadline: float | None = None) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
     maps each agent action's name to its number of arguments; ``start`` is the
     history's current step (ValueError if the history runs further or ends
@@ -523,7 +588,10 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
 
     The plan is read off each action's predicate, `alc_occurs_a(X.., I)`: occurs/2
     is derived in interface(t), which planning does not ground. (A textbook
-    program, whose actions are occurs/2 itself, is read the same way.)"""
+    program, whose actions are occurs/2 itself, is read the same way.)
+
+    ``deadline``: a ``time.monotonic()`` value; TimeLimit if the plans are not
+    found by then (see the module's docstring)."""
     mode = replace(mode or Mode(sequential=sequential), interface=False, records=start)
     if start == 0:
         # No step before the start, so no exogenous action to assume: diagnose(t)
@@ -539,7 +607,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         f"#show {OCCURS}{name}/{arity + 1}.\n" for name, arity in sorted(agent_actions.items()))
     session = Session(programs, mode, every_model=all_plans,
                       extra=shown + (_projection(agent_actions) if all_plans else ""), project=all_plans,
-                      only_mode=True)
+                      only_mode=True, deadline=deadline)
     result = PlanResult("no-plan", start, max_steps)
     session.as_recorded = fallback is not None
     limit = start + max_steps

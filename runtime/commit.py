@@ -58,9 +58,10 @@ def _obs(atom: str, value: bool, step: int) -> str:
 
 
 def accepts(manifest: Manifest, actions: Iterable[tuple[str, int]], facts: Iterable[str],
-            programs: list[str] | None = None) -> bool:
+            programs: list[str] | None = None, deadline: float | None = None) -> bool:
     """Whether the artifact's programs (or ``programs``), with ``actions`` (ground
-    action, step) happening and the committed ``facts``, have an answer set."""
+    action, step) happening and the committed ``facts``, have an answer set.
+    alc.solve.TimeLimit if ``deadline`` (a ``time.monotonic()`` value) comes first."""
     committed = "#program base.\n" + "\n".join(facts) + "\n"
-    _, models = answer_sets(manifest, actions, programs, extra=[committed])
+    _, models = answer_sets(manifest, actions, programs, extra=[committed], deadline=deadline)
     return bool(models)

@@ -13,6 +13,11 @@ True or False when every preferred answer set agrees, None when they differ
 completed by the program's ``state(t)`` part instead of the transition rules:
 it is how a robot with its own state estimate, or a benchmark on a domain too
 large to ground over a horizon, asks what is relevant.
+
+Each takes a ``deadline`` (a ``time.monotonic()`` value, default None: none),
+honoured as ``alc.solve`` honours it: a solve running at the deadline is
+cancelled, the deadline is checked between ground calls (clingo 5 cannot
+interrupt one), and ``alc.solve.TimeLimit`` is raised.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ from typing import Iterable, Mapping
 import clingo
 
 from alc.runtime.manifest import Manifest
+from alc.solve import ground_within, solve_within
 
 VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
 MESSAGE_LIMIT = 20
@@ -67,15 +73,15 @@ def _readout(manifest: Manifest, sorts: Iterable[str]) -> str:
 
 
 def _values(control: clingo.Control, manifest: Manifest, relevant: list[clingo.Symbol],
-            errors: list[str]) -> list[list[clingo.Symbol]]:
+            errors: list[str], deadline: float | None = None) -> list[list[clingo.Symbol]]:
     """A second solve: the values before and after of every fluent relevant in
     some preferred answer set (relevance differs between answer sets: a fluent
     that does not change in one is not relevant there)."""
     facts = "".join(f"{CANDIDATE}({s.arguments[0]}, {s.arguments[1]}).\n" for s in relevant
                     if s.name == manifest.relevance.fluent)
     control.add(CANDIDATE, [], facts + _value_rules(CANDIDATE))
-    _ground(control, [(CANDIDATE, [])], errors)
-    return _preferred_models(control)
+    _ground(control, [(CANDIDATE, [])], errors, deadline)
+    return _preferred_models(control, deadline)
 
 
 def _value_rules(fluents: str) -> str:
@@ -106,14 +112,14 @@ def _control(arguments: list[str], texts: list[str]) -> tuple[clingo.Control, li
     return control, errors
 
 
-def _ground(control: clingo.Control, parts, errors: list[str]) -> None:
+def _ground(control: clingo.Control, parts, errors: list[str], deadline: float | None = None) -> None:
     try:
-        control.ground(parts)
+        ground_within(control, parts, deadline)
     except RuntimeError:
         raise SolveError("; ".join(errors) or "clingo could not ground the programs") from None
 
 
-def _preferred_models(control: clingo.Control) -> list[list[clingo.Symbol]]:
+def _preferred_models(control: clingo.Control, deadline: float | None = None) -> list[list[clingo.Symbol]]:
     """The shown atoms of the brave consequences of the preferred (optimal, when
     optimising) answer sets: the last model clingo reports; empty if none."""
     found: list[tuple[bool, list[clingo.Symbol]]] = []
@@ -121,17 +127,18 @@ def _preferred_models(control: clingo.Control) -> list[list[clingo.Symbol]]:
     def on_model(model: clingo.Model) -> None:
         found.append((bool(model.cost) and not model.optimality_proven, model.symbols(shown=True)))
 
-    control.solve(on_model=on_model)
+    solve_within(control, deadline, on_model=on_model)
     final = [symbols for provisional, symbols in found if not provisional]
     return final[-1:]
 
 
 def answer_sets(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
                 programs: list[str] | None = None, horizon: int | None = None,
-                extra: Iterable[str] = ()) -> tuple[int, list[list[clingo.Symbol]]]:
+                extra: Iterable[str] = (), deadline: float | None = None) -> tuple[int, list[list[clingo.Symbol]]]:
     """The horizon and the shown atoms of the preferred answer sets of the history
     in ``programs`` (default: the artifact's) with ``actions`` (pairs of ground
-    action and step) happening and the ``extra`` programs (e.g. committed facts)."""
+    action and step) happening and the ``extra`` programs (e.g. committed facts).
+    alc.solve.TimeLimit if ``deadline`` comes first."""
     actions = list(actions)
     horizon = max([horizon or 0] + [step + 1 for _, step in actions])
     texts = (programs or manifest.programs()) + [only_these_actions(actions),
@@ -139,7 +146,7 @@ def answer_sets(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
     # Brave consequences of the preferred answer sets: every answer set has a
     # complete state, so a fluent with one polarity here has it in all of them.
     control, errors = _control(["--models=0", "--opt-mode=optN", "--enum-mode=brave"], texts)
-    _ground(control, [("base", [])], errors)
+    _ground(control, [("base", [])], errors, deadline)
     for t in range(horizon + 1):
         number = [clingo.Number(t)]
         wanted = ("initial", "history", "cardinality", "interface") if t == 0 else \
@@ -147,28 +154,30 @@ def answer_sets(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
         parts = [("step", number)] + [(part, number) for part in wanted if part in manifest.parts]
         if t > 0:
             parts.append((manifest.relevance.part, number))
-        _ground(control, parts, errors)
-    models = _preferred_models(control)
+        _ground(control, parts, errors, deadline)
+    models = _preferred_models(control, deadline)
     if models:
-        models += _values(control, manifest, models[0], errors)
+        models += _values(control, manifest, models[0], errors, deadline)
     return horizon, models
 
 
 def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
-                 programs: list[str] | None = None, horizon: int | None = None) -> list[Transition]:
+                 programs: list[str] | None = None, horizon: int | None = None,
+                 deadline: float | None = None) -> list[Transition]:
     """The transitions of the history up to ``horizon`` with ``actions`` happening
-    (see ``answer_sets``), from step 0."""
-    horizon, models = answer_sets(manifest, actions, programs, horizon)
+    (see ``answer_sets``), from step 0. alc.solve.TimeLimit if ``deadline`` comes first."""
+    horizon, models = answer_sets(manifest, actions, programs, horizon, deadline=deadline)
     if not models:
         raise SolveError("no answer set executes these actions from the history")
     return [_transition(manifest, models, step) for step in range(horizon)]
 
 
 def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str],
-                after: Iterable[str], step: int = 0) -> Transition:
+                after: Iterable[str], step: int = 0, deadline: float | None = None) -> Transition:
     """The relevant part of <s1, actions, s2> for two consistent states given as
     their true basic atoms: the program's ``state(t)`` part completes each one with
-    the state constraints, every fluent not derived true being false."""
+    the state constraints, every fluent not derived true being false.
+    alc.solve.TimeLimit if ``deadline`` comes first."""
     facts = ["#program base."]
     facts += [f"holds({atom}, {step})." for atom in before]
     facts += [f"holds({atom}, {step + 1})." for atom in after]
@@ -181,9 +190,10 @@ def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str
              (manifest.relevance.part, [clingo.Number(step + 1)]), (CANDIDATE, [])]
     if "cardinality" in manifest.parts:
         parts.append(("cardinality", [clingo.Number(0)]))
-    _ground(control, parts, errors)
+    _ground(control, parts, errors, deadline)
     last: list[list[clingo.Symbol]] = []
-    control.solve(on_model=lambda model: last.__setitem__(slice(None), [model.symbols(shown=True)]))
+    solve_within(control, deadline,
+                 on_model=lambda model: last.__setitem__(slice(None), [model.symbols(shown=True)]))
     if not last:
         raise SolveError("the states contradict the domain's state constraints or statics")
     return _transition(manifest, last, step)

@@ -621,14 +621,14 @@ def test_the_probe_in_parts_runs_in_a_daemonic_process(tmp_path, monkeypatch):
         assert pool.apply(_lint_codes, (tmp_path,)) == _lint_codes(tmp_path)
 
 
-def _die_in_a_worker(index, cut=None):
+def _die_in_a_worker(index, cut=None, deadline=None):
     import multiprocessing
     import os
 
     from alc.lint import states
     if multiprocessing.parent_process() is not None:
         os._exit(9)
-    return states._probe_task.__wrapped__(index, cut)
+    return states._probe_task.__wrapped__(index, cut, deadline)
 
 
 def test_the_probe_in_parts_survives_a_worker_that_dies(tmp_path, monkeypatch):

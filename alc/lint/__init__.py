@@ -13,13 +13,14 @@ A file with errors stops after the stage that found them.
 
 API (also what the language server calls):
 
-    lint_paths(paths, config=None, domain=None) -> list[Diagnostic]
+    lint_paths(paths, config=None, domain=None, deadline=None) -> list[Diagnostic]
         Files and folders (every `.al` file below), as `alc lint` does.
         ``domain`` is the domain file to lint scenarios with, instead of the one
-        beside them.
+        beside them. ``deadline`` (a ``time.monotonic()`` value): what runs
+        clingo raises alc.solve.TimeLimit once it has come.
 
     lint_source(text, path, domain_text=None, domain_path=None, config=None,
-                semantic=True) -> list[Diagnostic]
+                semantic=True, deadline=None) -> list[Diagnostic]
         One document from memory, e.g. an editor's unsaved buffer at ``path``. A
         domain is linted with the scenarios beside ``path`` on disk; a scenario
         with ``domain_text`` (at ``domain_path``) if given, else with the domain
@@ -28,7 +29,7 @@ API (also what the language server calls):
         W5), for re-checking on every keystroke. Only diagnostics about ``path`` are
         returned.
 
-    Linter(config, overlays).lint_file(path) / .lint_paths(paths)
+    Linter(config, overlays, semantic, deadline).lint_file(path) / .lint_paths(paths)
         The same with the sources kept (``.sources``, for rendering).
 
 ``config`` is an ``alc.lint.config.LintConfig`` (``load_config()`` reads
@@ -58,8 +59,9 @@ class Linter:
     """One lint run: the sources it read, and the configuration it applies."""
 
     def __init__(self, config: LintConfig | None = None, overlays: dict[str, str] | None = None,
-                 semantic: bool = True):
+                 semantic: bool = True, deadline: float | None = None):
         self.config = config or LintConfig()
+        self.deadline = deadline
         self.workspace = Workspace(overlays)
         self.semantic = semantic
         self._done: dict[str, list[Diagnostic]] = {}
@@ -105,7 +107,7 @@ class Linter:
         found = conflicts(model) if self._enabled("W201", path) else []
         if self.semantic and (found or self._enabled("W3", path) or self._enabled("W4", path)):
             try:
-                check_states(source.document, model, scenarios, found, out)
+                check_states(source.document, model, scenarios, found, out, self.deadline)
             except ProbeError as error:
                 out.report("clingo-message", None, "clingo refused the lint probe: " + "; ".join(error.messages))
         return out.items
@@ -150,7 +152,7 @@ class Linter:
             check_goals(model, out)
         if self.semantic and self._enabled("W5", path):
             try:
-                check_outcome(model, self.config.max_steps, out)
+                check_outcome(model, self.config.max_steps, out, self.deadline)
             except SolveError as error:
                 out.report("clingo-message", None, f"clingo refused the program of {path}: "
                            + "; ".join(error.messages))
@@ -160,19 +162,21 @@ def _tidy(diagnostics) -> list[Diagnostic]:
     return sorted(dict.fromkeys(diagnostics), key=Diagnostic.sort_key)
 
 
-def lint_paths(paths, config: LintConfig | None = None, domain=None) -> list[Diagnostic]:
+def lint_paths(paths, config: LintConfig | None = None, domain=None,
+               deadline: float | None = None) -> list[Diagnostic]:
     """Lint files and folders; see the module's docstring."""
-    return Linter(config).lint_paths(paths, domain)
+    return Linter(config, deadline=deadline).lint_paths(paths, domain)
 
 
 def lint_source(text: str, path: str, domain_text: str | None = None, domain_path: str | None = None,
-                config: LintConfig | None = None, semantic: bool = True) -> list[Diagnostic]:
+                config: LintConfig | None = None, semantic: bool = True,
+                deadline: float | None = None) -> list[Diagnostic]:
     """Lint one document held in memory; see the module's docstring."""
     path = normal(path)
     overlays = {path: text}
     if domain_text is not None:
         domain_path = normal(domain_path or "<domain>.al")
         overlays[domain_path] = domain_text
-    linter = Linter(config, overlays, semantic)
+    linter = Linter(config, overlays, semantic, deadline)
     found = linter.lint_file(path, domain_path)
     return _tidy(d for d in linter.config.keep(found) if d.span is None or normal(d.span.path) == path)

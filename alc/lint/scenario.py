@@ -41,25 +41,27 @@ def check_goals(model: Model, diagnostics: Diagnostics) -> None:
                                    help="check the goal, or add the causal law that changes the fluent")
 
 
-def check_outcome(model: Model, max_steps: int, diagnostics: Diagnostics) -> None:
-    """W501 (no plan) or W502 (no consistent history), with the culprits."""
+def check_outcome(model: Model, max_steps: int, diagnostics: Diagnostics,
+                  deadline: float | None = None) -> None:
+    """W501 (no plan) or W502 (no consistent history), with the culprits;
+    alc.solve.TimeLimit if ``deadline`` comes first."""
     compiled = compiled_of(model)
     name = ast.file_name(model.documents[-1].path)
     start = compiled.lowered_scenario.current_step
     if model.goals:
-        result = plan_scenario(compiled, max_steps)
+        result = plan_scenario(compiled, max_steps, deadline=deadline)
         if result.status == "found":
             return
         if result.status == "no-plan":
-            culprits = smallest_relaxation(compiled, laws=True, horizon=start + max_steps)
+            culprits = smallest_relaxation(compiled, laws=True, horizon=start + max_steps, deadline=deadline)
             _report(diagnostics, "no-plan", culprits, model.goals[0].node.span,
                     f"no plan of at most {max_steps} steps reaches the goal of {name} from step {start}",
                     f"a plan of at most {max_steps} steps exists")
             return
     else:
-        if history_session(compiled, interface=False) is not None:
+        if history_session(compiled, interface=False, deadline=deadline) is not None:
             return
-    culprits = smallest_relaxation(compiled, laws=True)
+    culprits = smallest_relaxation(compiled, laws=True, deadline=deadline)
     first = (model.happenings + model.observations + model.initial)
     anchor = first[-1].node.span if first else model.documents[-1].items[0].span if model.documents[-1].items else None
     _report(diagnostics, "unexplainable-history", culprits, anchor,

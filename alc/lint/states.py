@@ -38,6 +38,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field, fields, replace
+from functools import partial
 
 import clingo
 
@@ -50,7 +51,7 @@ from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, framing, indexed_
                        vocabulary)
 from alc.partition import Partition
 from alc.signature import BASIC, EXOGENOUS, Signature
-from alc.solve import MESSAGE_LIMIT, ClingoMessages
+from alc.solve import MESSAGE_LIMIT, ClingoMessages, TimeLimit, ground_within, solve_within
 
 from alc.lint.shape import Conflict, report_conflict
 from alc.lint.usage import mentions
@@ -288,12 +289,13 @@ SHOWN = (("alc_lint_can", 1), ("alc_lint_changes", 1),
          ("alc_lint_conflict", 1))
 
 
-def _control(arguments: list[str], text: str, parts) -> tuple[clingo.Control, ClingoMessages]:
+def _control(arguments: list[str], text: str, parts,
+             deadline: float | None = None) -> tuple[clingo.Control, ClingoMessages]:
     messages = ClingoMessages()
     control = clingo.Control(arguments, logger=messages, message_limit=MESSAGE_LIMIT)
     try:
         control.add("base", [], text)
-        control.ground(parts)
+        ground_within(control, parts, deadline)
     except RuntimeError:
         raise ProbeError(messages.errors) from None
     return control, messages
@@ -318,18 +320,19 @@ class _Clock:
         self.mark = now
 
 
-def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] | None = None) -> Probe:
+def probe(context: Context, conflicts: list[Conflict], timing: dict[str, float] | None = None,
+          deadline: float | None = None) -> Probe:
     """The context's probe, one part of the domain at a time (``parts``): the
     parts share no fluent, static, action or default, so a state of the whole is
     a state of each, and what some state allows in one part some state of the
     whole allows. Where there are several parts and several cores, the parts are
     probed in worker processes (``_probe_all``). ``timing``, if given, receives
     the seconds of the stages, each summed over the parts, and of the whole
-    probe ("probe: in all")."""
+    probe ("probe: in all"). ``deadline``: alc.solve.TimeLimit when it comes first."""
     started = time.perf_counter()
     cut = parts(context.model, conflicts)
     laps = {"probe: parts": time.perf_counter() - started}
-    found = _probe_all(cut, laps)
+    found = _probe_all(cut, laps, deadline)
     laps["probe: in all"] = time.perf_counter() - started
     if timing is not None:
         for name, seconds in laps.items():
@@ -363,7 +366,7 @@ def workers(tasks: int) -> int:
     return max(1, min(cores, tasks))
 
 
-def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
+def _probe_all(cut, timing: dict[str, float], deadline: float | None = None) -> list[Probe]:
     """Every part's probe, in order. A worker that dies (killed for its memory,
     say) breaks the pool, and the parts are then probed in this process."""
     global _PARTS
@@ -376,7 +379,7 @@ def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
         # while the others wait (results are put back in the parts' order).
         order = sorted(range(len(cut)), key=lambda k: -_weight(cut[k][0]))
         try:
-            by_part = dict(zip(order, pool.map(_probe_task, order)))
+            by_part = dict(zip(order, pool.map(partial(_probe_task, deadline=deadline), order)))
             results = [by_part[k] for k in range(len(cut))]
         except BrokenProcessPool:
             results = None
@@ -384,12 +387,12 @@ def _probe_all(cut, timing: dict[str, float]) -> list[Probe]:
             pool.shutdown(cancel_futures=True)   # on Ctrl-C, no part waiting is started
             _PARTS = []
     if results is None:
-        results = [_probe_task(k, cut) for k in range(len(cut))]
+        results = [_probe_task(k, cut, deadline) for k in range(len(cut))]
     found = []
     for outcome, laps in results:
         for name, seconds in laps.items():
             timing[name] = timing.get(name, 0.0) + seconds
-        if isinstance(outcome, ProbeError):
+        if isinstance(outcome, (ProbeError, TimeLimit)):
             raise outcome
         found.append(outcome)
     return found
@@ -410,18 +413,20 @@ def _weight(model: Model) -> int:
     return atoms + len(model.constraints) + len(model.causal_laws) + len(model.impossibles) + len(model.statics)
 
 
-def _probe_task(index: int, cut=None) -> tuple[Probe | ProbeError, dict[str, float]]:
-    """One part's probe and its timing; clingo's refusal is returned, not raised,
-    to cross from a worker process whole."""
+def _probe_task(index: int, cut=None,
+                deadline: float | None = None) -> tuple[Probe | ProbeError | TimeLimit, dict[str, float]]:
+    """One part's probe and its timing; clingo's refusal, or the time limit, is
+    returned, not raised, to cross from a worker process whole."""
     model, questions, framed = (cut if cut is not None else _PARTS)[index]
     laps: dict[str, float] = {}
     try:
-        return _probe_part(model, questions, framed, _Clock(laps)), laps
-    except ProbeError as error:
+        return _probe_part(model, questions, framed, _Clock(laps), deadline), laps
+    except (ProbeError, TimeLimit) as error:
         return error, laps
 
 
-def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: bool, clock: _Clock) -> Probe:
+def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: bool, clock: _Clock,
+                deadline: float | None = None) -> Probe:
     """Three solves of one part's probe program: one state, for reference;
     the brave consequences of the questions; and, apart, those of whether each
     basic fluent differs from the reference in some state (asked together, the
@@ -431,7 +436,7 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: boo
     solve shows. The result's context is left for ``probe`` to set."""
     text = _program(model, _initial_state(model, framed), _questions(model, conflicts))
     clock.lap("probe: lower and render")
-    control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])])
+    control, messages = _control(["--models=1", "--heuristic=Domain"], text, STEPS + [("alc_lint", [])], deadline)
     clock.lap("probe: ground")
     reference_flag = clingo.Function("alc_lint_reference")
     found: list[list[clingo.Symbol]] = []
@@ -441,16 +446,16 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: boo
 
     try:
         control.assign_external(reference_flag, True)
-        control.solve(on_model=on_model)
+        solve_within(control, deadline, on_model=on_model)
         clock.lap("probe: solve, reference")
         if not found:
-            return Probe(None, False, culprits=_culprits(model, framed))
+            return Probe(None, False, culprits=_culprits(model, framed, deadline))
         reference = found[0]   # the first solve shows only the reference state
         with control.backend() as backend:   # facts, without a text to write and parse
             for symbol in reference:
                 backend.add_rule([backend.add_atom(symbol)])
         control.add("alc_lint_ref", [], _differs(model))
-        control.ground([("alc_lint_ref", [])])
+        ground_within(control, [("alc_lint_ref", [])], deadline)
         clock.lap("probe: ground the reference")
         control.assign_external(reference_flag, False)
         control.configuration.solve.enum_mode = "brave"
@@ -459,7 +464,7 @@ def _probe_part(model: Model, conflicts: list[tuple[int, Conflict]], framed: boo
         for flag in ("alc_lint_questions", "alc_lint_varies"):
             control.assign_external(clingo.Function(flag), True)
             found.clear()
-            control.solve(on_model=on_model)
+            solve_within(control, deadline, on_model=on_model)
             control.assign_external(clingo.Function(flag), False)
             answers += found[0] if found else []
             clock.lap(f"probe: solve, brave ({flag[len('alc_lint_'):]})")
@@ -588,7 +593,7 @@ def _names(node) -> set[str]:
     return names
 
 
-def _culprits(model: Model, framed: bool = True) -> list[ast.Span]:
+def _culprits(model: Model, framed: bool = True, deadline: float | None = None) -> list[ast.Span]:
     """The fewest laws (state constraints, `false if`, statics, defaults) whose
     removal lets some state satisfy the rest."""
     spans: dict[str, ast.Span] = {}
@@ -596,9 +601,9 @@ def _culprits(model: Model, framed: bool = True) -> list[ast.Span]:
     scenario = relax_laws(lower_scenario(model), ("statics", "restore_static", "restore_initial"), spans) \
         if model.has_scenario else None
     text = _program(model, relaxed, "", scenario)
-    control, messages = _control(["--opt-mode=opt", "--models=0"], text, STEPS)
+    control, messages = _control(["--opt-mode=opt", "--models=0"], text, STEPS, deadline)
     best: list[list[clingo.Symbol]] = []
-    control.solve(on_model=lambda m: best.__setitem__(slice(None), [list(m.symbols(atoms=True))]))
+    solve_within(control, deadline, on_model=lambda m: best.__setitem__(slice(None), [list(m.symbols(atoms=True))]))
     if not best:
         return []
     keys = sorted(str(a.arguments[0]) for a in best[0] if a.name == "alc_off")
@@ -612,9 +617,10 @@ def _inhabited(model: Model, sorts) -> bool:
 
 
 def check_states(domain: ast.Document, model: Model, scenarios, conflicts: list[Conflict],
-                 diagnostics: Diagnostics) -> None:
-    """W201 (confirmation), W301-W303 and W401-W403 for a checked domain."""
-    probes = [probe(c, conflicts) for c in contexts(domain, model, scenarios)]
+                 diagnostics: Diagnostics, deadline: float | None = None) -> None:
+    """W201 (confirmation), W301-W303 and W401-W403 for a checked domain;
+    alc.solve.TimeLimit if ``deadline`` comes first."""
+    probes = [probe(c, conflicts, deadline=deadline) for c in contexts(domain, model, scenarios)]
     reported: set[ast.Span] = set()
     for p in probes:
         if p.consistent:
