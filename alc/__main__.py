@@ -1,3 +1,3 @@
-from alc.cli import main
+from alc.stop import main
 
 main()

@@ -1,7 +1,8 @@
 """The `alc` command.
 
 Exit codes as ruff's: 0 clean, 1 diagnostics reported (or no plan), 2 usage or
-internal error. Bad input never shows a traceback.
+internal error; and 3 when `--time-limit` is reached, 130 on Ctrl-C (alc/stop.py).
+Bad input never shows a traceback.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ import gc
 import json
 import os
 import sys
+import time
 from contextlib import contextmanager
 from enum import Enum
 from pathlib import Path
@@ -32,6 +34,21 @@ class Format(str, Enum):
 
 
 ExistingFile = typer.Argument(..., exists=True, dir_okay=False, readable=True)
+TimeLimitOption = typer.Option(None, "--time-limit", min=0.0, metavar="SECONDS",
+                               help="stop after this many seconds (exit code 3)")
+
+
+def _deadline(seconds: Optional[float]) -> Optional[float]:
+    """The ``time.monotonic()`` at which a command given ``--time-limit SECONDS``
+    stops, from now; the watcher (alc/stop.py) ends the process shortly after it
+    if a ground call, which clingo cannot interrupt, runs past it."""
+    if seconds is None:
+        return None
+    from alc import stop
+
+    deadline = time.monotonic() + seconds
+    stop.arm(deadline)
+    return deadline
 
 
 def _fail(diagnostics, sources: dict[str, str], format: Format) -> None:
@@ -47,17 +64,27 @@ def _fail(diagnostics, sources: dict[str, str], format: Format) -> None:
 
 @contextmanager
 def _clingo_errors(compiled: Compiled, format: Format):
-    """clingo refusing a compiled program is reported as P103, not a traceback."""
-    from alc.solve import SolveError
+    """clingo refusing a compiled program is reported as P103, not a traceback;
+    the time limit ends the command with exit code 3."""
+    from alc.solve import SolveError, TimeLimit
 
     try:
         yield
+    except TimeLimit:
+        _time_up()
     except SolveError as error:
         diagnostics = Diagnostics()
         for message in error.messages or [str(error)]:
             diagnostics.report("clingo-message", None, message,
                                help="this is a bug in alc's translation: please report it with the files")
         _fail(diagnostics, compiled.sources, format)
+
+
+def _time_up() -> None:
+    from alc.stop import TIME_LIMIT, TIME_LIMIT_MESSAGE
+
+    typer.echo(TIME_LIMIT_MESSAGE, err=True)
+    raise typer.Exit(TIME_LIMIT)
 
 
 def _compile(domain: Path, scenario: Optional[Path], format: Format,
@@ -138,20 +165,22 @@ def plan_command(
                                     help="let several agent actions happen at one step"),
     semantics: Semantics = SemanticsOption,
     format: Format = typer.Option(Format.text, "--format"),
+    time_limit: Optional[float] = TimeLimitOption,
 ) -> None:
     """Find a shortest plan from the scenario's current step to its goal, after
     explaining the history if it needs it."""
     from alc.explain import plan_scenario
 
+    deadline = _deadline(time_limit)
     compiled = _compile(domain, scenario, format)
     if not compiled.model.goals:
         diagnostics = Diagnostics()
         diagnostics.report("no-goal", None, f"{scenario} has no `goal` section: there is nothing to plan for")
         _fail(diagnostics, compiled.sources, format)
     with _clingo_errors(compiled, format):
-        result = plan_scenario(compiled, max_steps, all_plans, not concurrent, semantics.value)
+        result = plan_scenario(compiled, max_steps, all_plans, not concurrent, semantics.value, deadline)
     if result.status == "inconsistent":
-        _unexplainable(compiled, scenario, format)
+        _unexplainable(compiled, scenario, format, deadline)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
     elif result.status == "found":
@@ -171,11 +200,13 @@ def _expl_text(atom: str) -> str:
     return f"{action} at step {step}"
 
 
-def _unexplainable(compiled: Compiled, scenario: Path, format: Format) -> None:
+def _unexplainable(compiled: Compiled, scenario: Path, format: Format,
+                   deadline: Optional[float] = None) -> None:
     from alc.explain import conflicts
 
     diagnostics = Diagnostics()
-    spans = conflicts(compiled)
+    with _clingo_errors(compiled, format):
+        spans = conflicts(compiled, deadline)
     start = compiled.lowered_scenario.current_step
     if not spans:
         diagnostics.report("inconsistent-history", None,
@@ -195,16 +226,18 @@ def explain_command(
     every: bool = typer.Option(False, "--all", help="every explanation, not only the minimal ones"),
     semantics: Semantics = SemanticsOption,
     format: Format = typer.Option(Format.text, "--format"),
+    time_limit: Optional[float] = TimeLimitOption,
 ) -> None:
     """Explain the unexpected: exogenous actions and CR rule applications that make
     the scenario's history consistent."""
     from alc.explain import explain
 
+    deadline = _deadline(time_limit)
     compiled = _compile(domain, scenario, format)
     with _clingo_errors(compiled, format):
-        result = explain(compiled, every, semantics.value)
+        result = explain(compiled, every, semantics.value, deadline)
     if result.status == "unexplainable":
-        _unexplainable(compiled, scenario, format)
+        _unexplainable(compiled, scenario, format, deadline)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
         return
@@ -243,6 +276,7 @@ def query_command(
     at: Optional[int] = typer.Option(None, "--at", min=0, help="the step (default: the current step)"),
     semantics: Semantics = SemanticsOption,
     format: Format = typer.Option(Format.text, "--format"),
+    time_limit: Optional[float] = TimeLimitOption,
 ) -> None:
     """Whether LITERAL holds in every answer set (true), in none (false), or in
     some (unknown), after explaining the history if it needs it."""
@@ -250,6 +284,7 @@ def query_command(
     from alc.explain import query
     from alc.parse import parse_literal
 
+    deadline = _deadline(time_limit)
     compiled = _compile(domain, scenario, format)
     diagnostics = Diagnostics()
     sources = dict(compiled.sources, **{"<query>": literal})
@@ -263,9 +298,9 @@ def query_command(
                            help="query a step of the history; `alc plan` looks ahead")
         _fail(diagnostics, sources, format)
     with _clingo_errors(compiled, format):
-        result = query(compiled, parsed, at, semantics.value)
+        result = query(compiled, parsed, at, semantics.value, deadline)
     if result is None:
-        _unexplainable(compiled, scenario, format)
+        _unexplainable(compiled, scenario, format, deadline)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
         return
@@ -337,12 +372,14 @@ def lint_command(
                                           help="the domain of the scenarios (default: the one beside each)"),
     config: Optional[Path] = typer.Option(None, "--config", exists=True, dir_okay=False,
                                           help="a pyproject.toml to read [tool.alc.lint] from"),
+    time_limit: Optional[float] = TimeLimitOption,
 ) -> None:
     """Lint domains and scenarios: the compiler's checks and the W rules of docs/lint.md."""
     from alc.lint.formats import run
 
+    deadline = _deadline(time_limit)
     raise typer.Exit(run(paths, format, select, ignore, max_steps, domain, config,
-                         echo=typer.echo, echo_err=lambda text: typer.echo(text, err=True)))
+                         echo=typer.echo, echo_err=lambda text: typer.echo(text, err=True), deadline=deadline))
 
 
 app.command("run")(run_command)

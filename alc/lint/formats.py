@@ -7,7 +7,8 @@
     github  one GitHub Actions workflow command per diagnostic
             (`::warning title=...,file=...,line=...::message`)
 
-Exit codes as ruff's: 0 clean, 1 diagnostics reported, 2 usage error.
+Exit codes as ruff's: 0 clean, 1 diagnostics reported, 2 usage error; 3 when
+the deadline (`--time-limit`) comes first.
 """
 
 from __future__ import annotations
@@ -54,10 +55,12 @@ def github(diagnostics: list[Diagnostic]) -> str:
 
 def run(paths: list[Path], format: str = "text", select: str | None = None, ignore: str | None = None,
         max_steps: int | None = None, domain: Path | None = None, config: Path | None = None,
-        echo=print, echo_err=print) -> int:
+        echo=print, echo_err=print, deadline: float | None = None) -> int:
     """`alc lint`: lint, print in ``format``, and return the exit code."""
     from alc.lint import ConfigError, Linter, load_config
     from alc.lint.project import files_under
+    from alc.solve import TimeLimit
+    from alc.stop import TIME_LIMIT, TIME_LIMIT_MESSAGE
 
     if format not in FORMATS:
         echo_err(f"alc lint: --format must be one of {', '.join(FORMATS)}, not `{format}`")
@@ -68,8 +71,12 @@ def run(paths: list[Path], format: str = "text", select: str | None = None, igno
     except ConfigError as error:
         echo_err(f"alc lint: {error}")
         return 2
-    linter = Linter(settings)
-    found = linter.lint_paths(paths, domain)
+    linter = Linter(settings, deadline=deadline)
+    try:
+        found = linter.lint_paths(paths, domain)
+    except TimeLimit:
+        echo_err(TIME_LIMIT_MESSAGE)
+        return TIME_LIMIT
     if format == "json":
         echo(dumps(found))
     elif format == "github":

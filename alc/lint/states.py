@@ -33,7 +33,6 @@ from __future__ import annotations
 import multiprocessing
 import os
 import sys
-import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -51,6 +50,7 @@ from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, framing, indexed_
                        vocabulary)
 from alc.partition import Partition
 from alc.signature import BASIC, EXOGENOUS, Signature
+from alc import stop
 from alc.solve import MESSAGE_LIMIT, ClingoMessages, TimeLimit, ground_within, solve_within
 
 from alc.lint.shape import Conflict, report_conflict
@@ -356,11 +356,11 @@ def workers(tasks: int) -> int:
     """How many processes probe ``tasks`` parts: one per core this process may
     run on, at most one per part; one (no worker at all) where there is one part,
     where processes cannot be forked safely (only Linux is assumed to, and only
-    from a process with one thread: a lock another thread holds would stay held
-    in the child), or in a daemonic process, which may not have children (the
-    language server lints in one)."""
+    from a process with one thread, but for alc.stop's watcher: a lock another
+    thread holds would stay held in the child), or in a daemonic process, which
+    may not have children (the language server lints in one)."""
     if (tasks < 2 or not sys.platform.startswith("linux") or multiprocessing.current_process().daemon
-            or threading.active_count() > 1):
+            or not stop.alone()):
         return 1
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     return max(1, min(cores, tasks))
