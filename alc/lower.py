@@ -1003,7 +1003,9 @@ def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str]
             out.append(words.holds(condition, step))
         else:
             out.append(("-" if condition.negated else "") + term_text(condition.atom))
-    return out
+    # A literal written twice is one condition; gringo's work grew with the cube
+    # of the repetitions (15.5 s to ground `f(X)` 400 times in one body).
+    return list(dict.fromkeys(out)) if len(out) > 1 else out
 
 
 def _safe_guards(checked: Checked, body, absent: frozenset[str], sig, actions=()) -> tuple[Guard, ...]:
