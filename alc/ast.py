@@ -263,15 +263,30 @@ class Document:
 
 
 def variables(node) -> list[Variable]:
-    """Every variable occurrence below a term, atom, literal or comparison, in order."""
-    if isinstance(node, Variable):
-        return [node]
-    if isinstance(node, BinaryOp):
-        return variables(node.left) + variables(node.right)
-    if isinstance(node, Atom):
-        return [v for arg in node.args for v in variables(arg)]
-    if isinstance(node, Literal):
-        return variables(node.atom)
-    if isinstance(node, Comparison):
-        return variables(node.left) + variables(node.right)
-    return []
+    """Every variable occurrence below a term, atom, literal or comparison, in order
+    (with a stack of its own: a sum of 1,000 terms is 1,000 operations deep)."""
+    found: list[Variable] = []
+    waiting = [node]
+    while waiting:
+        node = waiting.pop()
+        if isinstance(node, Variable):
+            found.append(node)
+        elif isinstance(node, (BinaryOp, Comparison)):
+            waiting += (node.right, node.left)
+        elif isinstance(node, Atom):
+            waiting.extend(reversed(node.args))
+        elif isinstance(node, Literal):
+            waiting.append(node.atom)
+    return found
+
+
+def depth(term) -> int:
+    """How deep the operations of a term nest: 0 for a variable, a constant or an
+    integer, 1 for `X+1`."""
+    deepest, waiting = 0, [(term, 1)]
+    while waiting:
+        node, level = waiting.pop()
+        if isinstance(node, BinaryOp):
+            deepest = max(deepest, level)
+            waiting += ((node.left, level + 1), (node.right, level + 1))
+    return deepest

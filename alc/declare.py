@@ -148,23 +148,31 @@ class Declarations:
                 del sig.constants[name]
 
     def _break_cycles(self) -> None:
+        """C130 for each cycle of the sort hierarchy, broken where it closes. A
+        depth-first search with its own stack: a chain of 1,000 subsorts overflowed
+        Python's."""
         sig = self.signature
         state: dict[str, int] = {}
-
-        def visit(name: str, path: list[str]) -> None:
-            state[name] = 1
-            sort = sig.sorts[name]
-            for parent in sort.parents:
+        for root in sorted(sig.sorts):
+            if state.get(root) is not None:
+                continue
+            state[root] = 1
+            stack = [(root, sig.sorts[root], 0)]   # a sort, as at its visit, and its next parent
+            while stack:
+                name, sort, index = stack[-1]
+                if index == len(sort.parents):
+                    state[name] = 2
+                    stack.pop()
+                    continue
+                stack[-1] = (name, sort, index + 1)
+                parent = sort.parents[index]
                 if state.get(parent) == 1:
+                    path = [entry[0] for entry in stack[:-1]]
                     cycle = path[path.index(parent):] + [name, parent] if parent in path else [name, parent]
                     self.diagnostics.report("sort-cycle", sort.span,
                                             "the sort hierarchy has a cycle: " + " :: ".join(cycle))
                     sig.sorts[name] = Sort(sort.name, tuple(p for p in sort.parents if p != parent),
                                            sort.span, sort.range)
                 elif state.get(parent) is None:
-                    visit(parent, path + [name])
-            state[name] = 2
-
-        for name in sorted(sig.sorts):
-            if state.get(name) is None:
-                visit(name, [])
+                    state[parent] = 1
+                    stack.append((parent, sig.sorts[parent], 0))

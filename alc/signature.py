@@ -92,20 +92,21 @@ class Signature:
 
     @cached_property
     def _descendants(self) -> dict[str, frozenset[str]]:
+        # A search from each sort, with no recursion: a chain of 1,000 subsorts
+        # overflowed Python's stack. (A cycle, C130, is reported elsewhere; here
+        # each sort of it reaches the others.)
         result: dict[str, frozenset[str]] = {}
-
-        def visit(name: str, seen: frozenset[str]) -> frozenset[str]:
-            if name in result:
-                return result[name]
-            found = {name}
-            for child in self.children.get(name, ()):
-                if child not in seen:
-                    found |= visit(child, seen | {child})
-            result[name] = frozenset(found)
-            return result[name]
-
+        children = self.children
         for name in self.sorts:
-            visit(name, frozenset({name}))
+            found, waiting = {name}, [name]
+            while waiting:
+                for child in children.get(waiting.pop(), ()):
+                    if child in result:
+                        found |= result[child]
+                    elif child not in found:
+                        found.add(child)
+                        waiting.append(child)
+            result[name] = frozenset(found)
         return result
 
     def descendants(self, sort: str) -> frozenset[str]:
