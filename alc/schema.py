@@ -25,12 +25,12 @@ p(observed | false). The defaults below are overridden by a calibration file
 from __future__ import annotations
 
 import hashlib
-import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from alc import ast
 from alc.check import Model
+from alc.datafile import decode, toml_module
 from alc.diagnostics import Diagnostics, suggest
 from alc.lower import term_text
 from alc.relevance import CHANGED, PART, RELEVANT_FLUENT, RELEVANT_OBJECT, lifted_relevance
@@ -105,23 +105,18 @@ def read_calibration(path: str | Path, model: Model,
 
 
 def _decode(path: str, text: str, diagnostics: Diagnostics):
-    if path.endswith(".toml"):
+    toml = path.endswith(".toml")
+    if toml:
         try:
-            import tomllib
+            toml_module()
         except ImportError:
             diagnostics.report("invalid-calibration", ast.Span(path, 1, 1, 1, 2),
                                "reading TOML needs Python 3.11 or later", help="write the calibration as JSON")
             return None
-        try:
-            return tomllib.loads(text)
-        except tomllib.TOMLDecodeError as error:
-            diagnostics.report("invalid-calibration", ast.Span(path, 1, 1, 1, 2), f"not valid TOML: {error}")
-            return None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        span = ast.Span(path, error.lineno, error.colno, error.lineno, error.colno + 1)
-        diagnostics.report("invalid-calibration", span, f"not valid JSON: {error.msg}")
+    data, problem = decode(text, toml)
+    if problem is not None:
+        span = ast.Span(path, problem.line, problem.column, problem.line, problem.column + 1)
+        diagnostics.report("invalid-calibration", span, problem.message)
         return None
     if not isinstance(data, dict):
         diagnostics.report("invalid-calibration", ast.Span(path, 1, 1, 1, 2),

@@ -11,22 +11,46 @@ that has that table, overridden by the command line.
 Prefixes work as ruff's: `W2` is every W2xx code, `ALL` every code. An ignored
 prefix wins over a selected one. Syntax errors (S codes) are always reported.
 Reading the file needs Python 3.11's tomllib (or the `tomli` package on 3.10).
+A pyproject.toml that cannot be used is L101, at its line and column where it has
+one (nested too deeply, `tool` not a table, max-steps beyond MAX_STEPS).
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 from fnmatch import fnmatch
 from pathlib import Path, PurePosixPath
 
-from alc.diagnostics import CODES, Diagnostic
+from alc import ast
+from alc.check import MAX_STEPS
+from alc.datafile import decode, toml_module
+from alc.diagnostics import CODES, Diagnostic, Diagnostics
 
 DEFAULT_MAX_STEPS = 12
 KEYS = frozenset({"select", "ignore", "per-file-ignores", "max-steps"})
 
 
 class ConfigError(Exception):
-    """A configuration or option that cannot be used: a usage error (exit 2)."""
+    """A configuration or option that cannot be used: a usage error (exit 2). In
+    a file, ``span`` says where (``diagnostic`` is then L101)."""
+
+    def __init__(self, message: str, span: ast.Span | None = None):
+        super().__init__(message)
+        self.span = span
+
+    @property
+    def diagnostic(self) -> Diagnostic:
+        return Diagnostics().report("invalid-configuration", self.span, str(self))
+
+
+def _located(path: Path, text: str, key: str, message: str) -> ConfigError:
+    """A ConfigError at the first line that sets ``key`` (else at line 1)."""
+    found = re.search(rf"(?m)^[ \t]*\"?{re.escape(key)}\"?[ \t]*=", text)
+    line = text.count("\n", 0, found.start()) + 1 if found else 1
+    column = found.start() - (text.rfind("\n", 0, found.start()) + 1) + 1 if found else 1
+    column += len(found[0]) - len(found[0].lstrip()) if found else 0
+    return ConfigError(message, ast.Span(str(path), line, column, line, column + len(key)))
 
 
 @dataclass(frozen=True)
@@ -108,26 +132,29 @@ def find_pyproject(start: Path) -> Path | None:
     for candidate in (folder, *folder.parents):
         path = candidate / "pyproject.toml"
         if path.is_file():
-            tool = _read_toml(path).get("tool", {})
+            data, text = _read_toml(path)
+            tool = data.get("tool", {})
+            if not isinstance(tool, dict):
+                raise _located(path, text, "tool", "`tool` must be a table")
             if isinstance(tool.get("alc"), dict) and "lint" in tool["alc"]:
                 return path
     return None
 
 
-def _read_toml(path: Path) -> dict:
+def _read_toml(path: Path) -> tuple[dict, str]:
+    """The file's data and its text."""
     try:
-        import tomllib
-    except ImportError:  # Python 3.10
-        try:
-            import tomli as tomllib
-        except ImportError:
-            raise ConfigError("reading [tool.alc.lint] needs Python 3.11 (tomllib) or the tomli package") from None
+        toml_module()
+    except ImportError:  # Python 3.10 without tomli
+        raise ConfigError("reading [tool.alc.lint] needs Python 3.11 (tomllib) or the tomli package") from None
     try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
         raise ConfigError(f"{path}: cannot read it: {error}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise ConfigError(f"{path}: not valid TOML: {error}") from None
+    data, problem = decode(text, toml=True)
+    if problem is not None:
+        raise ConfigError(problem.message, ast.Span(str(path), problem.line, problem.column, problem.line, problem.column + 1))
+    return data, text
 
 
 def load_config(start: Path | None = None, path: Path | None = None) -> LintConfig:
@@ -136,9 +163,14 @@ def load_config(start: Path | None = None, path: Path | None = None) -> LintConf
     path = path or find_pyproject(start or Path.cwd())
     if path is None:
         return LintConfig()
-    table = _read_toml(path).get("tool", {}).get("alc", {}).get("lint", {})
+    data, text = _read_toml(path)
+    tool = data.get("tool", {})
+    if not isinstance(tool, dict):
+        raise _located(path, text, "tool", "`tool` must be a table")
+    alc = tool.get("alc", {})
+    table = alc.get("lint", {}) if isinstance(alc, dict) else None
     if not isinstance(table, dict):
-        raise ConfigError(f"{path}: [tool.alc.lint] must be a table")
+        raise _located(path, text, "lint", "[tool.alc.lint] must be a table")
     unknown = sorted(set(table) - KEYS)
     if unknown:
         raise ConfigError(f"{path}: unknown key(s) in [tool.alc.lint]: {', '.join(unknown)}"
@@ -149,7 +181,11 @@ def load_config(start: Path | None = None, path: Path | None = None) -> LintConf
         raise ConfigError(f"{where}: per-file-ignores must be a table of glob = [codes]")
     max_steps = table.get("max-steps", DEFAULT_MAX_STEPS)
     if not isinstance(max_steps, int) or isinstance(max_steps, bool) or max_steps < 0:
-        raise ConfigError(f"{where}: max-steps must be a whole number >= 0")
+        raise _located(path, text, "max-steps", "[tool.alc.lint] max-steps must be a whole number >= 0")
+    if max_steps > MAX_STEPS:
+        # Each step is grounded: a million took lint over 100 s.
+        raise _located(path, text, "max-steps", f"[tool.alc.lint] max-steps is {max_steps}, but alc plans "
+                       f"at most {MAX_STEPS} steps")
     return LintConfig(
         select=prefixes(table.get("select", ["ALL"]), f"{where} select"),
         ignore=prefixes(table.get("ignore", []), f"{where} ignore"),

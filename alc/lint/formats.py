@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from alc.diagnostics import ERROR, Diagnostic, dumps, render_all
+from alc.diagnostics import ERROR, Diagnostic, dumps, render, render_all
 
 FORMATS = ("text", "json", "github")
 
@@ -69,7 +69,10 @@ def run(paths: list[Path], format: str = "text", select: str | None = None, igno
         start = Path(paths[0]) if paths else None
         settings = load_config(start, config).with_options(select, ignore, max_steps)
     except ConfigError as error:
-        echo_err(f"alc lint: {error}")
+        if error.span is None:
+            echo_err(f"alc lint: {error}")
+        else:
+            echo_err(render(error.diagnostic, _text_of(error.span.path)))
         return 2
     linter = Linter(settings, deadline=deadline)
     try:
@@ -85,3 +88,10 @@ def run(paths: list[Path], format: str = "text", select: str | None = None, igno
     else:
         echo(text(found, linter.sources, len(files_under(paths))))
     return 1 if found else 0
+
+
+def _text_of(path: str) -> dict[str, str]:
+    try:
+        return {path: Path(path).read_text(encoding="utf-8")}
+    except (OSError, UnicodeDecodeError):
+        return {}
