@@ -17,6 +17,13 @@ from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, INTEGERS, STATIC, Pr
 
 __all__ = ["Checked", "Guard", "Model", "check", "check_query", "RESERVED_NAMES", "RESERVED_PREFIX"]
 
+# The most steps a history may run to (H103), and a plan may take (`--max-steps`,
+# lint's max-steps): every step is grounded, and an observation at step
+# 1,000,000,000 ran out of memory, one at step 1,000 took over 120 s to explain.
+MAX_STEPS = 1000
+# The deepest nesting of operations in a term (C138): the stages after the checks
+# walk terms by recursion, a few of Python's frames a level.
+MAX_TERM_DEPTH = 100
 BEYOND_INTEGERS = f"beyond clingo's integers, which run from {INTEGERS.start} to {INTEGERS.stop - 1}"
 
 
@@ -266,16 +273,23 @@ class _Checker(Declarations):
             self._atom(item.literal.atom, "fluent", scope, binding=True)
             model.initial.append(self._finish(item, "initial", scope))
 
+    def _step(self, item) -> None:
+        if self._integer(item.step, item.span, "the step") and item.step > MAX_STEPS:
+            self.diagnostics.report("step-limit", item.span,
+                                    f"step {item.step} is beyond the {MAX_STEPS} steps a history may run to",
+                                    help="every step up to it is grounded: record the history from a later "
+                                         "initial state instead")
+
     def _observation(self, item: ast.Observation, model: Model) -> None:
         scope = _Scope()
-        self._integer(item.step, item.span, "the step")
+        self._step(item)
         if self._ground(item.atom, "an observation"):
             self._atom(item.atom, "fluent", scope, binding=True)
             model.observations.append(self._finish(item, "observation", scope))
 
     def _happening(self, item: ast.Happening, model: Model) -> None:
         scope = _Scope()
-        self._integer(item.step, item.span, "the step")
+        self._step(item)
         if self._ground(item.atom, "a happening"):
             self._atom(item.atom, "action", scope, binding=True)
             model.happenings.append(self._finish(item, "happening", scope))
@@ -403,6 +417,14 @@ class _Checker(Declarations):
                 self.diagnostics.report("wrong-sort", term.span,
                                         f"{term.value} is not a `{sort}`")
         elif isinstance(term, ast.BinaryOp):
+            if ast.depth(term) > MAX_TERM_DEPTH:
+                # Each later stage walks a term by recursion: bounded here, once.
+                self.diagnostics.report("deep-term", term.span,
+                                        f"this term nests its operations more than {MAX_TERM_DEPTH} deep",
+                                        help="split it, with a static or a defined fluent for a part of it")
+                scope.seen_all(term)
+                return
+            scope.terms.append(term)
             if sort is not None and not sig.is_integer_sort(sort):
                 self.diagnostics.report("arithmetic-on-symbols", term.span,
                                         f"arithmetic gives an integer, but this argument is a `{sort}`")
@@ -465,7 +487,67 @@ class _Checker(Declarations):
                 self.diagnostics.report("arithmetic-on-symbols", variable.span,
                                         f"`{variable.name}` is a `{'/'.join(sorts[variable.name])}`; arithmetic needs integers")
         guards.extend(scope.compound)
+        if scope.terms:
+            self._overflow(scope.terms, sorts)
         return Checked(item, role, tuple(sorted(sorts.items())), tuple(guards))
+
+    def _overflow(self, terms: list[ast.BinaryOp], sorts: dict[str, tuple[str, ...]]) -> None:
+        """C139 at each operation whose value can leave clingo's 32-bit integers,
+        which wrap silently: interval arithmetic over the bounds of the variables'
+        range sorts (a variable of no integer sort, reported elsewhere, bounds
+        nothing)."""
+        bounds = {name: self._bounds(found) for name, found in sorts.items()}
+        for term in terms:
+            values: dict[int, tuple[int, int] | None] = {}
+            waiting = [(term, False)]
+            while waiting:   # in post-order, with a stack: terms may nest 100 deep (C138)
+                node, ready = waiting.pop()
+                if isinstance(node, ast.BinaryOp) and not ready:
+                    waiting += ((node, True), (node.right, False), (node.left, False))
+                    continue
+                if isinstance(node, ast.Integer):   # one beyond them is C136 already
+                    values[id(node)] = (node.value, node.value) if node.value in INTEGERS else None
+                elif isinstance(node, ast.Variable):
+                    values[id(node)] = bounds.get(node.name)
+                elif isinstance(node, ast.BinaryOp):
+                    left, right = values[id(node.left)], values[id(node.right)]
+                    values[id(node)] = None if left is None or right is None else _apply(node.op, left, right)
+                    found = values[id(node)]
+                    if found is not None and (found[0] not in INTEGERS or found[1] not in INTEGERS):
+                        low, high = found
+                        self.diagnostics.report(
+                            "integer-overflow", node.span,
+                            f"this operation can reach {high if high not in INTEGERS else low}, {BEYOND_INTEGERS}: "
+                            "clingo would wrap it around without a word",
+                            help="narrow the range sorts of its variables, or change the arithmetic")
+                        break
+                else:
+                    values[id(node)] = None
+
+    def _bounds(self, found: tuple[str, ...]) -> tuple[int, int] | None:
+        """The least and greatest integers a variable of these sorts may be."""
+        sig = self.signature
+        low, high = None, None
+        for sort in found:
+            ranges = [sig.sorts[s].range for s in sig.descendants(sort)
+                      if s in sig.sorts and sig.sorts[s].range is not None]
+            if not ranges or not sig.is_integer_sort(sort):
+                continue
+            this = (min(r[0] for r in ranges), max(r[1] for r in ranges))
+            # A variable of several sorts is in each: the narrowest bounds hold.
+            low = this[0] if low is None else max(low, this[0])
+            high = this[1] if high is None else min(high, this[1])
+        return None if low is None or low > high else (low, high)
+
+
+def _apply(op: str, left: tuple[int, int], right: tuple[int, int]) -> tuple[int, int]:
+    """The bounds of ``left op right`` for operands within their bounds."""
+    if op == "+":
+        return left[0] + right[0], left[1] + right[1]
+    if op == "-":
+        return left[0] - right[1], left[1] - right[0]
+    products = [a * b for a in left for b in right]
+    return min(products), max(products)
 
 
 class _Scope:
@@ -477,11 +559,18 @@ class _Scope:
         self.uses: dict[str, list[tuple[str, bool, ast.Variable]]] = {}
         self.arithmetic: list[ast.Variable] = []
         self.compound: list[Guard] = []
+        self.terms: list[ast.BinaryOp] = []   # arithmetic, outermost operations
         self.excused: set[str] = set()
 
     def excuse(self, atom: ast.Atom) -> None:
         """The variables of an atom already reported (undeclared, wrong arity)."""
         self.excused.update(v.name for v in ast.variables(atom))
+
+    def seen_all(self, term: ast.Term) -> None:
+        """The variables of a term reported already, none to report again."""
+        for variable in ast.variables(term):
+            self.seen(variable)
+        self.excused.update(v.name for v in ast.variables(term))
 
     def seen(self, variable: ast.Variable) -> None:
         if variable.name not in self.first:

@@ -19,6 +19,7 @@ from typing import Optional
 
 import typer
 
+from alc.check import MAX_STEPS
 from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
 from alc.parse import collector_paused
 from alc.pipeline import Compiled, compile_files
@@ -159,7 +160,7 @@ SemanticsOption = typer.Option(Semantics.cardinality, "--cr-semantics",
 def plan_command(
     domain: Path = ExistingFile,
     scenario: Path = ExistingFile,
-    max_steps: int = typer.Option(20, "--max-steps", min=0, help="the longest plan to look for"),
+    max_steps: int = typer.Option(20, "--max-steps", min=0, max=MAX_STEPS, help="the longest plan to look for"),
     all_plans: bool = typer.Option(False, "--all", help="list every distinct shortest plan"),
     concurrent: bool = typer.Option(False, "--concurrent",
                                     help="let several agent actions happen at one step"),
@@ -366,7 +367,7 @@ def lint_command(
     format: str = typer.Option("text", "--format", help="text, json or github"),
     select: Optional[str] = typer.Option(None, "--select", help="code prefixes to apply, e.g. W2,W301"),
     ignore: Optional[str] = typer.Option(None, "--ignore", help="code prefixes to leave out, e.g. W201"),
-    max_steps: Optional[int] = typer.Option(None, "--max-steps", min=0,
+    max_steps: Optional[int] = typer.Option(None, "--max-steps", min=0, max=MAX_STEPS,
                                             help="the longest plan W501 looks for (default 12)"),
     domain: Optional[Path] = typer.Option(None, "--domain", exists=True, dir_okay=False,
                                           help="the domain of the scenarios (default: the one beside each)"),

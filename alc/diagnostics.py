@@ -7,6 +7,7 @@ kebab-case name; a retired code is never reused.
     S  syntax (the parser)        C  checks on names, sorts and laws
     H  scenarios and histories    P  planning and solving
     W  lint warnings              R  belief schemas, calibration and the runtime
+    L  lint's configuration (pyproject.toml)
 """
 
 from __future__ import annotations
@@ -62,13 +63,17 @@ _RULES = [
     Rule("C135", "non-ground", ERROR, "a variable where only constants may stand"),
     Rule("C136", "integer-out-of-range", ERROR, "an integer beyond clingo's, which are 32-bit"),
     Rule("C137", "large-range", ERROR, "an integer range sort of more than 1,000,000 values"),
+    Rule("C138", "deep-term", ERROR, "an arithmetic term whose operations nest more than 100 deep"),
+    Rule("C139", "integer-overflow", ERROR, "arithmetic that can leave clingo's 32-bit integers"),
     Rule("C140", "invalid-default-head", ERROR, "a default whose head is not a static or an initial basic fluent"),
     Rule("C141", "invalid-cr-head", ERROR, "a CR rule whose head is not a static or an initial basic fluent"),
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),
     Rule("H102", "step-beyond-history", ERROR, "a step after the history's current step"),
+    Rule("H103", "step-limit", ERROR, "a step beyond the 1,000 a history may run to"),
     Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
     Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),
+    Rule("L101", "invalid-configuration", ERROR, "a pyproject.toml whose [tool.alc.lint] alc cannot use"),
     Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
     Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),
     Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),

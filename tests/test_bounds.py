@@ -163,3 +163,156 @@ def test_ctrl_c_during_start_up_prints_no_traceback(after):
         pytest.skip("the plan ended before the signal")
     assert done.returncode == 130, done.stderr
     assert "Traceback" not in done.stderr and "KeyboardInterrupt" not in done.stderr
+
+
+# --- 9. inputs that explode ----------------------------------------------------------------
+
+COUNTER = """\
+sorts
+  num = 0..4.
+  thing.
+objects
+  a : thing.
+fluents
+  basic g(num).
+actions
+  agent act(thing, num).
+laws
+"""
+
+
+def _codes(domain: str, scenario: str | None = None):
+    from tests.helpers import check_text, located
+
+    return located(check_text(domain, scenario)[1])
+
+
+def test_a_step_beyond_the_bound_is_located():
+    scenario = "history\n  obs(g(1), true, 3).\n  hpd(act(a, 1), 1000000000).\n  obs(g(2), true, 1001).\n"
+    from alc.check import MAX_STEPS
+    from tests.helpers import at
+
+    assert MAX_STEPS == 1000
+    assert _codes(COUNTER + "  act(X, M) causes g(M).\n", scenario) == [
+        ("H103", "scenario.al", *at(scenario, "hpd(act(a, 1), 1000000000)")),
+        ("H103", "scenario.al", *at(scenario, "obs(g(2), true, 1001)"))]
+
+
+def _limit_memory() -> None:
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_AS, (2 ** 31, 2 ** 31))
+
+
+def test_a_step_of_a_billion_ends_at_once(tmp_path):
+    # In a process of its own, with 2 GB of memory: it once ran until the machine's ran out.
+    (tmp_path / "far.al").write_text("initially\n  -is_open(d2).\nhistory\n  obs(is_open(d2), false, 1000000000).\n")
+    result = subprocess.run([sys.executable, "-m", "alc", "explain", str(RESTAURANT), str(tmp_path / "far.al"),
+                             "--time-limit", "20"], capture_output=True, text=True, cwd=ROOT, timeout=60,
+                            preexec_fn=_limit_memory)
+    assert result.returncode == 1 and "far.al:4:3: H103" in result.stderr, result.stderr
+
+
+def test_max_steps_is_bounded_on_the_command_line():
+    for command in (["plan", str(RESTAURANT), str(RETURN_DISH)], ["lint", str(RESTAURANT)]):
+        result = runner.invoke(app, command + ["--max-steps", "1000000"])
+        assert result.exit_code == 2 and "--max-steps" in result.output
+
+
+def test_max_steps_in_a_pyproject_is_bounded_and_located(tmp_path):
+    (tmp_path / "pyproject.toml").write_text('[tool.alc.lint]\nselect = ["W"]\nmax-steps = 1000000\n')
+    (tmp_path / "d.al").write_text(COUNTER + "  act(X, M) causes g(M).\n")
+    started = time.monotonic()
+    result = runner.invoke(app, ["lint", str(tmp_path / "d.al")])
+    assert result.exit_code == 2 and "pyproject.toml:3:1: L101" in result.output, result.output
+    assert time.monotonic() - started < 10
+
+
+def test_a_literal_written_twice_in_a_body_is_one_condition():
+    from alc.pipeline import build
+
+    body = ", ".join(["-g(M)"] * 400)
+    from tests.helpers import check_text
+
+    model, diagnostics = check_text(COUNTER + f"  act(X, M) causes g(M) if {body}.\n")
+    assert not diagnostics.items
+    text = build(model, {"domain.al": COUNTER}).domain.text
+    [rule] = [line for line in text.splitlines() if "alc_occurs_act(" in line and ":-" in line
+              and line.startswith("alc_holds_g(")]
+    assert rule.count("-alc_holds_g(") + rule.count("not alc_holds_g(") == 1, rule
+
+
+# --- 10. integer overflow -------------------------------------------------------------------
+
+def test_arithmetic_that_can_leave_32_bits_is_located():
+    laws = ("  act(X, M) causes g(N) if N = M*1073741824+1.\n"      # 4 * 2^30 = 2^32
+            "  act(X, M) causes g(N) if N = M*536870911+1.\n"       # within: 2147483644 + 1
+            "  act(X, M) causes g(N) if N = 0 - M*1073741824 - 1.\n"  # -2^32 - 1
+            "  act(X, M) causes g(N) if N = M + 2147483644.\n")     # 2147483648
+    domain = COUNTER + laws
+    from tests.helpers import at
+
+    # At the first operation that leaves the range, once a term.
+    assert _codes(domain) == [("C139", "domain.al", *at(domain, "M*1073741824+1")),
+                              ("C139", "domain.al", *at(domain, "M*1073741824 - 1")),
+                              ("C139", "domain.al", *at(domain, "M + 2147483644"))]
+
+
+def test_the_overflowing_plan_is_refused(tmp_path):
+    (tmp_path / "d.al").write_text(COUNTER + "  act(X, M) causes g(N) if N = M*1073741824+1.\n")
+    (tmp_path / "s.al").write_text("initially\n  -g(1).\ngoal\n  g(1).\n")
+    result = runner.invoke(app, ["plan", str(tmp_path / "d.al"), str(tmp_path / "s.al"), "--all"])
+    assert result.exit_code == 1 and "d.al:11:32: C139" in result.output and "act(a,4)" not in result.output
+
+
+# --- 11. nesting too deep to recurse on ----------------------------------------------------
+
+def test_a_sum_of_a_thousand_terms_is_located(tmp_path):
+    sum_ = "+".join(["M"] * 1000)
+    domain = COUNTER + f"  act(X, M) causes g(N) if N = {sum_}.\n"
+    from tests.helpers import at
+
+    assert _codes(domain) == [("C138", "domain.al", *at(domain, sum_))]
+    (tmp_path / "d.al").write_text(domain)
+    result = runner.invoke(app, ["lint", str(tmp_path / "d.al")])
+    assert result.exit_code == 1 and "d.al:11:32: C138" in result.output, result.output
+
+
+def test_a_chain_of_a_thousand_sorts_compiles(tmp_path):
+    chain = "".join(f"  s{i + 1} :: s{i}.\n" for i in range(1000))
+    domain = ("sorts\n  s0.\n" + chain + "objects\n  a : s1000.\nfluents\n  basic f(s0).\n"
+              "actions\n  agent act(s0).\nlaws\n  act(X) causes f(X).\n")
+    (tmp_path / "d.al").write_text(domain)
+    result = runner.invoke(app, ["compile", str(tmp_path / "d.al"), "-o", str(tmp_path / "out")])
+    assert result.exit_code == 0, result.output
+    cycle = domain.replace("  s0.\n", "  s0 :: s1000.\n")
+    (tmp_path / "c.al").write_text(cycle)
+    result = runner.invoke(app, ["compile", str(tmp_path / "c.al"), "-o", str(tmp_path / "out")])
+    assert result.exit_code == 1 and "C130" in result.output and "internal error" not in result.output
+
+
+@pytest.mark.parametrize("name, text, where", [
+    ("deep.json", '{"commit_threshold": ' + "[" * 3000 + "]" * 3000 + "}", "1:85"),
+    ("digits.json", '{"commit_threshold": ' + "9" * 5000 + "}", "1:22"),
+    ("deep.toml", "commit_threshold = 0.9\nx = " + "[" * 3000 + "]" * 3000 + "\n", "2:69"),
+    ("digits.toml", "commit_threshold = " + "9" * 5000 + "\n", "1:20"),
+])
+def test_a_calibration_too_deep_or_too_long_is_located(tmp_path, name, text, where):
+    (tmp_path / name).write_text(text)
+    result = runner.invoke(app, ["schema", str(RESTAURANT), "--calibration", str(tmp_path / name)])
+    assert result.exit_code == 1 and f"{name}:{where}: R101" in result.output, result.output
+
+
+@pytest.mark.parametrize("text, where", [
+    ("tool = 5\n", "1:1"),
+    ("[project]\nname = 'x'\nx = " + "[" * 3000 + "]" * 3000 + "\n", "3:69"),
+    ("[tool.alc.lint]\nmax-steps = " + "9" * 5000 + "\n", "2:13"),
+])
+def test_a_pyproject_above_a_clean_folder_is_located(tmp_path, text, where):
+    (tmp_path / "pyproject.toml").write_text(text)
+    folder = tmp_path / "domains"
+    folder.mkdir()
+    (folder / "d.al").write_text(COUNTER + "  act(X, M) causes g(M).\n")
+    result = runner.invoke(app, ["lint", str(folder)])
+    assert result.exit_code == 2, result.output
+    assert f"pyproject.toml:{where}: L101" in result.output and "internal error" not in result.output
