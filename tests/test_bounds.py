@@ -154,15 +154,41 @@ def test_ctrl_c_while_solving_ends_at_once(large_blocks):
     assert "Traceback" not in done.stderr and done.stderr.strip().count("\n") == 0
 
 
-@pytest.mark.parametrize("after", [0.2, 0.3, 0.4, 0.5])
+def _watching(pid: int, limit: float = 10.0) -> bool:
+    """Whether the process has started alc's watcher thread (a second task), which
+    it does first, before it imports typer and Lark."""
+    ends = time.monotonic() + limit
+    while time.monotonic() < ends:
+        try:
+            if len(list(Path(f"/proc/{pid}/task").iterdir())) >= 2:
+                return True
+        except FileNotFoundError:
+            return False
+        time.sleep(0.005)
+    return False
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").is_dir(), reason="reads /proc")
+@pytest.mark.parametrize("after", [0.0, 0.1, 0.2, 0.3])
 def test_ctrl_c_during_start_up_prints_no_traceback(after):
-    """From 0.2 s on (Python itself starts before alc can hear the signal), while
-    typer and Lark are imported, the domain compiled, and the plan found."""
-    done, waited, running = _interrupt(["plan", str(RESTAURANT), str(RETURN_DISH)], after)
+    """From the moment alc can hear the signal (Python itself starts before), while
+    typer and Lark are imported (about 0.6 s), the domain compiled, and the plan found."""
+    process = subprocess.Popen([sys.executable, "-m", "alc", "plan", str(RESTAURANT), str(RETURN_DISH)],
+                               cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    watching = _watching(process.pid)
+    time.sleep(after)
+    running = process.poll() is None
+    process.send_signal(signal.SIGINT)
+    try:
+        _, err = process.communicate(timeout=20)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        _, err = process.communicate()
+    assert watching, "alc started no watcher"
     if not running:
         pytest.skip("the plan ended before the signal")
-    assert done.returncode == 130, done.stderr
-    assert "Traceback" not in done.stderr and "KeyboardInterrupt" not in done.stderr
+    assert process.returncode == 130, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err
 
 
 # --- 9. inputs that explode ----------------------------------------------------------------
