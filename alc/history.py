@@ -43,7 +43,7 @@ def plan_problem(problem: Problem, max_steps: int, all_plans: bool = False, sequ
     that fails, or if the domain has no exogenous action to explain it with."""
     mode = Mode(sequential, semantics, None, problem.restoring)
     return plan(list(problem.programs), problem.now, problem.agent_actions, max_steps, all_plans, mode=mode,
-                fallback=MINIMAL if problem.exogenous else None, **_deadline(deadline))
+                fallback=MINIMAL if problem.exogenous else None, deadline=deadline)
 
 
 def history_session(problem: Problem, semantics: str = CARDINALITY, horizon: int | None = None,
@@ -63,7 +63,7 @@ def history_session(problem: Problem, semantics: str = CARDINALITY, horizon: int
     mode = Mode(True, semantics, fallback if problem.exogenous else None, problem.restoring,
                 interface=interface)
     session = Session(list(problem.programs), mode, every_model=bool(extra), extra=extra, project=bool(extra),
-                      only_mode=True, **_deadline(deadline))
+                      only_mode=True, deadline=deadline)
     session.as_recorded = problem.exogenous
     session.grow(max(problem.now, horizon or 0))
     attempt = session.models
@@ -89,7 +89,7 @@ def follows(problem: Problem, actions: list[str], semantics: str = CARDINALITY,
     the actions must happen and the goal hold after the last."""
     end = problem.now + len(actions)
     mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
-    session = Session(list(problem.programs), mode, only_mode=True, **_deadline(deadline))
+    session = Session(list(problem.programs), mode, only_mode=True, deadline=deadline)
     session.grow(problem.now)
     if not session.settle():
         return False
@@ -127,8 +127,3 @@ def diagnose(problem: Problem, every: bool = False, semantics: str = CARDINALITY
                                 and a.arguments[0].name != EXOGENOUS_APPLICATION), key=str))
         read.append((tuple(exogenous), applied))
     return Diagnosis(session.explaining, tuple(dict.fromkeys(read)))
-
-
-def _deadline(deadline: float | None) -> dict:
-    """The keyword for alc.solve, where a deadline is set (alc.solve takes one)."""
-    return {} if deadline is None else {"deadline": deadline}

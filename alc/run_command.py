@@ -89,10 +89,6 @@ def run_command(
         fail("invalid-journal", resume or journal, str(error))
     except runtime.ManifestError as error:
         fail("invalid-artifact", artifact, str(error))
-    except KeyboardInterrupt:
-        typer.echo("alc: interrupted; the journal holds every event up to here" if journal or resume
-                   else "alc: interrupted", err=True)
-        raise typer.Exit(130)
     if format is Format.text:
         typer.echo(f"  {time.perf_counter() - started:.2f} s of wall time")
     if trace.outcome == TIME_LIMIT:

@@ -41,6 +41,7 @@ from alc.runtime.interface import Looked, World
 from alc.runtime.manifest import Manifest, ManifestError
 from alc.runtime.transition import SolveError as TransitionError
 from alc.runtime.transition import from_history
+from alc.solve import TimeLimit
 
 MIXED, ASP, GREEDY = "mixed", "asp", "prob"
 POLICIES = (MIXED, ASP, GREEDY)
@@ -173,16 +174,14 @@ class Agent:
                        self.artifact.has_exogenous, bool(self.artifact.restoring))
 
     def _deadline(self) -> dict:
-        return {} if self.time_limit is None else {"deadline": time.monotonic() + self.time_limit}
+        return {"deadline": None if self.time_limit is None else time.monotonic() + self.time_limit}
 
     def _timed(self, bucket: str, call):
         started = time.perf_counter()
         try:
             return call()
-        except Exception as error:   # clingo's time limit, under its own name where alc.solve has one
-            if type(error).__name__ in ("TimeLimit", "TimeLimitReached"):
-                raise TimeLimitReached(str(error)) from None
-            raise
+        except TimeLimit as error:
+            raise TimeLimitReached(str(error)) from None
         finally:
             setattr(self.metrics, bucket, getattr(self.metrics, bucket) + time.perf_counter() - started)
 

@@ -306,3 +306,9 @@ def test_the_greedy_agent_finds_a_guest_who_walked_away(tmp_path):
     world = SimulatedWorld.from_file(artifact, WORLDS / "seat_moved.toml", seed=1)
     trace = runtime.run(runtime.make_agent(artifact, "prob"), world)
     assert trace.outcome == "reached" and trace.goal_in_world is True
+
+
+def test_a_time_limit_ends_the_run_with_its_own_code(return_dish):
+    result = CliRunner().invoke(app, ["run", str(return_dish), "--time-limit", "0.001", "--format", "json"])
+    assert result.exit_code == 3, result.output
+    assert events_of(result.output)[-1]["outcome"] == "time-limit"
