@@ -91,8 +91,7 @@ def compile_command(
 ) -> None:
     """Compile DOMAIN (and SCENARIO) to DIR/<name>.lp and the manifest DIR/<name>.json."""
     compiled = _compile(domain, scenario, format, calibration)
-    folder = output or Path("build") / compiled.name
-    written = _write(compiled, folder)
+    written = _write(compiled, output, format)
     if format is Format.json:
         typer.echo(json.dumps({"written": [str(p) for p in written]}, indent=2))
     else:
@@ -100,23 +99,29 @@ def compile_command(
             typer.echo(f"wrote {path}")
 
 
-def _write(compiled: Compiled, folder: Path) -> list[Path]:
+def _write(compiled: Compiled, folder: Path | None, format: Format) -> list[Path]:
+    """Write the programs, then the manifest, each atomically (alc/output.py)."""
+    from alc.output import check_names, write_files
+
     if compiled.scenario is not None and compiled.scenario_name == compiled.name:
         typer.echo(f"alc: the scenario's program would overwrite the domain's {compiled.name}.lp: "
                    "give the scenario a file name of its own", err=True)
         raise typer.Exit(2)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        files = [(folder / f"{compiled.name}.lp", compiled.domain.text)]
-        if compiled.scenario is not None:
-            files.append((folder / f"{compiled.scenario_name}.lp", compiled.scenario.text))
-        files.append((folder / f"{compiled.name}.json", compiled.manifest_text()))
-        for path, text in files:
-            path.write_text(text, encoding="utf-8")
-    except OSError as error:
-        typer.echo(f"alc: cannot write to {folder}: {error.strerror or error}", err=True)
-        raise typer.Exit(2)
-    return [path for path, _ in files]
+    diagnostics = Diagnostics()
+    names = [(compiled.name, compiled.model.domain.path)]
+    if compiled.scenario is not None:
+        names.append((compiled.scenario_name, compiled.model.documents[-1].path))
+    if not check_names(names, diagnostics):
+        _fail(diagnostics, compiled.sources, format)
+    folder = folder or Path("build") / compiled.name
+    files = [(f"{compiled.name}.lp", compiled.domain.text)]
+    if compiled.scenario is not None:
+        files.append((f"{compiled.scenario_name}.lp", compiled.scenario.text))
+    files.append((f"{compiled.name}.json", compiled.manifest_text()))
+    written = write_files(folder, files, diagnostics)
+    if written is None:
+        _fail(diagnostics, compiled.sources, format)
+    return written
 
 
 class Semantics(str, Enum):

@@ -7,6 +7,7 @@ kebab-case name; a retired code is never reused.
     S  syntax (the parser)        C  checks on names, sorts and laws
     H  scenarios and histories    P  planning and solving
     W  lint warnings              R  belief schemas, calibration and the runtime
+    O  writing the output files
 """
 
 from __future__ import annotations
@@ -69,6 +70,9 @@ _RULES = [
     Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
     Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),
+    Rule("O101", "unsafe-output-name", ERROR, "an output file name that is empty, `.`, `..` or holds a path separator"),
+    Rule("O102", "output-not-a-file", ERROR, "a symlink, folder or other non-regular file where an output file goes"),
+    Rule("O103", "unwritable-output", ERROR, "an output file that cannot be written"),
     Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
     Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),
     Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),

@@ -347,7 +347,7 @@ def test_diagnostics_table_lists_the_registry():
     body = section[1].split("\n## ", 1)[0]
     rows = re.findall(r"^\| ([A-Z]\d{3}) \| `([a-z0-9-]+)` \|", body, re.M)
     listed = sorted(rows)
-    registry = sorted((rule.code, rule.name) for rule in CODES.values() if rule.code[0] in "CSHP")
+    registry = sorted((rule.code, rule.name) for rule in CODES.values() if rule.code[0] in "CSHPO")
     assert len(set(listed)) == len(listed), "a code is listed twice"
     assert listed == registry
 
