@@ -1,9 +1,11 @@
 """The pygls side of `alc lsp`: documents in, diagnostics and answers out.
 
-Open documents are held as ``Source``s and re-checked on every change. A scenario
+Open documents are held as ``Source``s and re-checked on every change, in a
+worker thread, so that requests are answered while a large file is checked. A scenario
 (a file that declares no sorts, statics, fluents or actions) is checked with its
 domain: the one .al file beside it that does declare them, read from the editor
-if it is open there and from disk otherwise. Lint warnings, when ``alc.lint`` is
+if it is open there and from disk otherwise (a regular file only: a FIFO would
+block the read for good). Lint warnings, when ``alc.lint`` is
 installed, follow the compiler's diagnostics once the text has been quiet for a
 moment: as it changes, the rules that need no solving; on save, all of them. Lint
 runs in a worker process, forked before the server starts its threads, so that
@@ -16,14 +18,19 @@ offers another encoding); alc counts characters. ``_Positions`` converts.
 from __future__ import annotations
 
 import asyncio
+import copy
 import inspect
 import logging
 import multiprocessing
 import os
+import stat
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from lsprotocol import types
+from pygls.exceptions import JsonRpcException
 from pygls.lsp.server import LanguageServer
+from pygls.protocol import LanguageServerProtocol
 from pygls.uris import from_fs_path, to_fs_path
 
 from alc import __version__, ast
@@ -101,50 +108,104 @@ class Linter:
             self.pool = None
 
 
+class _Protocol(LanguageServerProtocol):
+    """pygls's protocol, answering a request whose parameters it cannot read (a
+    negative position, a missing field) with an error response: pygls itself only
+    logs it, and the client waits for an answer that never comes."""
+
+    def structure_message(self, data):
+        try:
+            return super().structure_message(data)
+        except JsonRpcException as error:
+            if isinstance(data, dict) and "method" in data and data.get("id") is not None:
+                self._send_response(data["id"], None, error.to_response_error())
+            raise
+
+
 class AlcServer(LanguageServer):
+    """Documents are checked one at a time in a worker thread, which alone updates
+    the open ``Source``s (``open``); requests are answered on the event loop from
+    a copy of each taken when its last check ended (``views``), so a document that
+    takes seconds to check delays no hover or completion."""
+
     def __init__(self, linter: Linter | None = None):
-        super().__init__("alc", __version__,
+        super().__init__("alc", __version__, protocol_cls=_Protocol,
                          text_document_sync_kind=types.TextDocumentSyncKind.Incremental)
         self.linter = linter
         self._lint_wanted: dict[str, tuple] = {}   # uri -> the latest lint asked for
         self._linting = False
-        self.open: dict[str, Source] = {}          # by path
+        self.open: dict[str, Source] = {}          # by path; the checker's
+        self.views: dict[str, Source] = {}         # by path; the requests'
         self.uris: dict[str, str] = {}             # path -> uri
         self.versions: dict[str, int | None] = {}  # uri -> the version last checked
         self._disk: dict[tuple[str, bool], tuple[tuple, Source | bool]] = {}
         self._checked_against: dict[str, tuple] = {}  # scenario path -> (domain path, version)
+        self._check_wanted: dict[str, bool] = {}   # uri -> whether lint should solve too
+        self._checking = False
+        self._checker = ThreadPoolExecutor(1, thread_name_prefix="alc-check")
 
     # --- documents ---------------------------------------------------------
 
-    def refresh(self, uri: str) -> None:
-        """Take an open document's new text, re-check it and publish; re-check the
-        open scenarios of a domain whose declarations changed."""
-        document = self.workspace.get_text_document(uri)
-        path = to_fs_path(uri) or uri
-        source = self.open.get(path)
-        if source is None:
-            source = self.open[path] = Source(path)
-            self.uris[path] = uri
-        source.update(document.source)
-        self.publish(path, document.version)
+    def refresh(self, uri: str, semantic: bool = False) -> None:
+        """Ask for an open document's latest text to be checked and published."""
+        self._check_wanted[uri] = self._check_wanted.get(uri, False) or semantic
+        if not self._checking:
+            self._checking = True
+            asyncio.get_running_loop().create_task(self._check_all())
+
+    async def _check_all(self) -> None:
+        """Check the latest text of each document asked for, one at a time, in the
+        worker; publish each result from the loop."""
+        loop = asyncio.get_running_loop()
+        try:
+            while self._check_wanted:
+                uri, semantic = self._check_wanted.popitem()
+                document = self.workspace.text_documents.get(uri)
+                if document is None:   # closed meanwhile
+                    continue
+                path = to_fs_path(uri) or uri
+                self.uris[path] = uri
+                source = self.open.setdefault(path, Source(path))
+                try:
+                    results = await loop.run_in_executor(
+                        self._checker, self._check, source, document.source, document.version, semantic)
+                except Exception:
+                    logger.exception("checking %s failed", path)
+                    continue
+                for result in results:
+                    self._publish(*result)
+        finally:
+            self._checking = False
+
+    def _check(self, source: Source, text: str, version, semantic: bool) -> list[tuple]:
+        """In the worker: take the new text, check it and the open scenarios of a
+        domain whose declarations changed; what to publish for each."""
+        source.update(text)
+        results = [self.check(source.path, version, semantic)]
         if source.is_domain:
+            path = source.path
             for other, scenario in list(self.open.items()):
                 if other != path and not scenario.is_domain and \
                         Path(other).parent == Path(path).parent and \
                         self._checked_against.get(other) != (path, source.version):
-                    self.publish(other, self.versions.get(self.uris[other]))
+                    results.append(self.check(other, self.versions.get(self.uris[other]), False))
+        return results
 
     def close(self, uri: str) -> None:
         """Forget a closed document, and clear its diagnostics."""
         path = to_fs_path(uri) or uri
         self.open.pop(path, None)
+        self.views.pop(path, None)
         self.versions.pop(uri, None)
+        self._check_wanted.pop(uri, None)
         self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(uri, []))
 
-    def domain_of(self, source: Source) -> Source | None:
-        """The domain a scenario is checked with: the one declaring file beside it."""
+    def domain_of(self, source: Source, sources: dict[str, Source] | None = None) -> Source | None:
+        """The domain a scenario is checked with: the one declaring file beside it,
+        among ``sources`` (default: the checker's) if open there, else on disk."""
         if source.is_domain:
             return None
+        sources = self.open if sources is None else sources
         folder = Path(source.path).parent
         try:
             names = sorted(n for n in os.listdir(folder) if n.endswith(".al"))
@@ -155,27 +216,30 @@ class AlcServer(LanguageServer):
             path = str(folder / name)
             if path == source.path:
                 continue
-            if path in self.open:
-                if self.open[path].is_domain:
-                    found.append(self.open[path])
+            if path in sources:
+                if sources[path].is_domain:
+                    found.append(sources[path])
             elif self._on_disk(path, parse=False):
                 found.append(self._on_disk(path, parse=True))
         return found[0] if len(found) == 1 and found[0] is not None else None
 
     def _on_disk(self, path: str, parse: bool):
         """Whether a closed file is a domain, or (``parse``) its ``Source``; cached
-        while its size and modification time stay the same."""
+        while its size and modification time stay the same. Only a regular file is
+        read: opening a FIFO would wait for a writer for good, and a device or a
+        folder holds no AL."""
         try:
-            stat = os.stat(path)
+            status = os.stat(path)
         except OSError:
             return None
-        key = (stat.st_mtime_ns, stat.st_size, parse)
+        if not stat.S_ISREG(status.st_mode):
+            return None
+        key = (status.st_mtime_ns, status.st_size, parse)
         cached = self._disk.get((path, parse))
         if cached is not None and cached[0] == key:
             return cached[1]
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError):
+        text = _read_regular(path)
+        if text is None:
             return None
         if parse:
             value = Source(path)
@@ -185,10 +249,9 @@ class AlcServer(LanguageServer):
         self._disk[(path, parse)] = (key, value)
         return value
 
-    def publish(self, path: str, version: int | None, semantic: bool = False) -> None:
-        """Check an open document and publish its diagnostics; ask for its lint."""
-        source, uri = self.open[path], self.uris[path]
-        self.versions[uri] = version
+    def check(self, path: str, version: int | None, semantic: bool) -> tuple:
+        """In the worker: check an open document; what ``_publish`` takes."""
+        source = self.open[path]
         domain = self.domain_of(source)
         notes = []
         if source.is_domain:
@@ -203,10 +266,26 @@ class AlcServer(LanguageServer):
                 "no domain found for this scenario: put exactly one .al file that declares "
                 "sorts, fluents and actions in the same folder; only the syntax is checked",
                 severity=types.DiagnosticSeverity.Information, source="alc"))
-        converted = [self.diagnostic(d, source) for d in found] + notes
+        # A shallow copy holds still: update and check give the Source new lists
+        # and dicts rather than change the ones it has.
+        view = copy.copy(source)
+        domain_view = copy.copy(domain) if domain is not None else None
+        return source, view, domain_view, version, found, notes, semantic
+
+    def _publish(self, source: Source, view: Source, domain: Source | None, version,
+                 found: list[Diagnostic], notes: list, semantic: bool) -> None:
+        """On the loop: publish a document's diagnostics, let requests see the text
+        they were found in, and ask for its lint."""
+        path = source.path
+        if self.open.get(path) is not source:   # closed (or closed and opened again) meanwhile
+            return
+        uri = self.uris[path]
+        self.views[path] = view
+        self.versions[uri] = version
+        converted = [self.diagnostic(d, view) for d in found] + notes
         self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(uri, converted, version))
         if self.linter is not None:
-            self._lint_wanted[uri] = (source, source.text, domain, version, found, notes, semantic)
+            self._lint_wanted[uri] = (view, view.text, domain, version, found, notes, semantic)
             asyncio.get_running_loop().create_task(self._lint_when_quiet(uri, version))
 
     async def _lint_when_quiet(self, uri: str, version) -> None:
@@ -229,7 +308,7 @@ class AlcServer(LanguageServer):
                 except Exception:
                     logger.exception("alc.lint failed on %s", source.path)
                     continue
-                if self.versions.get(uri) != version or source.text is not text:
+                if self.versions.get(uri) != version or self.views.get(source.path) is not source:
                     continue
                 seen = {(d.code, d.span) for d in found}  # lint_source repeats the compiler's
                 mine = str(Path(source.path))
@@ -260,7 +339,7 @@ class AlcServer(LanguageServer):
     def located(self, params) -> tuple[Source, int, int] | None:
         """The open document and the alc position (line, column) a request is about."""
         path = to_fs_path(params.text_document.uri) or params.text_document.uri
-        source = self.open.get(path)
+        source = self.views.get(path)
         if source is None:
             return None
         line, column = self.positions(source).from_client(params.position)
@@ -268,7 +347,24 @@ class AlcServer(LanguageServer):
 
     def source_for(self, path: str, fallback: Source) -> Source:
         """The file at ``path``, open or on disk, to convert positions in it."""
-        return self.open.get(path) or self._on_disk(path, parse=True) or fallback
+        return self.views.get(path) or self._on_disk(path, parse=True) or fallback
+
+
+def _read_regular(path: str) -> str | None:
+    """A regular file's UTF-8 text, or None. O_NONBLOCK keeps the open from waiting
+    should the file have become a FIFO since it was looked at; fstat checks what
+    was opened."""
+    try:
+        descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except OSError:
+        return None
+    try:
+        with os.fdopen(descriptor, "rb") as stream:
+            if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
+                return None
+            return stream.read().decode("utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
 
 
 class _Positions:
@@ -313,6 +409,7 @@ def make_server(linter: Linter | None = None) -> AlcServer:
 
     @server.feature(types.SHUTDOWN)
     def shutdown(ls: AlcServer, params):
+        ls._checker.shutdown(wait=False, cancel_futures=True)
         if ls.linter is not None:
             ls.linter.close()
             ls.linter = None
@@ -329,7 +426,7 @@ def make_server(linter: Linter | None = None) -> AlcServer:
     def did_save(ls: AlcServer, params: types.DidSaveTextDocumentParams):
         path = to_fs_path(params.text_document.uri) or params.text_document.uri
         if path in ls.open:
-            ls.publish(path, ls.versions.get(params.text_document.uri), semantic=True)
+            ls.refresh(params.text_document.uri, semantic=True)
 
     @server.feature(types.TEXT_DOCUMENT_DID_CLOSE)
     def did_close(ls: AlcServer, params: types.DidCloseTextDocumentParams):
@@ -351,7 +448,7 @@ def make_server(linter: Linter | None = None) -> AlcServer:
         source, name = found
         sorts = None
         if name.kind == "variable":
-            model = source.model_of(name.item, ls.domain_of(source))
+            model = source.model_of(name.item, ls.domain_of(source, ls.views))
             sorts = next((dict(c.sorts) for c in _checked(model) if c.node == name.item), None)
         text = features.hover_text(name, source.signature, sorts)
         if text is None:
@@ -365,7 +462,7 @@ def make_server(linter: Linter | None = None) -> AlcServer:
         if found is None:
             return None
         source, name = found
-        domain = ls.domain_of(source)
+        domain = ls.domain_of(source, ls.views)
         span = features.declaration(name, source.signature, [source] + ([domain] if domain else []))
         if span is None:
             return None
@@ -386,7 +483,7 @@ def make_server(linter: Linter | None = None) -> AlcServer:
     @server.feature(types.TEXT_DOCUMENT_DOCUMENT_SYMBOL)
     def document_symbol(ls: AlcServer, params: types.DocumentSymbolParams):
         path = to_fs_path(params.text_document.uri) or params.text_document.uri
-        source = ls.open.get(path)
+        source = ls.views.get(path)
         if source is None:
             return None
         positions = ls.positions(source)

@@ -265,9 +265,10 @@ class Source:
     def real(self, entry: Entry, line: int) -> tuple:
         """A chunk's items in the file's coordinates."""
         delta = line - entry.origin
-        if entry.shifted is None or entry.shifted[0] != delta:
-            entry.shifted = (delta, shift(entry.items, delta))
-        return entry.shifted[1]
+        shifted = entry.shifted   # once: the checker's thread may set it meanwhile
+        if shifted is None or shifted[0] != delta:
+            shifted = entry.shifted = (delta, shift(entry.items, delta))
+        return shifted[1]
 
     def core_items(self) -> list:
         """The declarations, defaults, CR rules and preferences, in file coordinates."""
