@@ -8,16 +8,23 @@ from __future__ import annotations
 import asyncio
 import concurrent.futures
 import os
+import re
 import shutil
 import time
 import uuid
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 from lsprotocol import types
 from pygls.exceptions import JsonRpcException
 
-from helpers import RESTAURANT
+from alc.lsp import Source
+from alc.lsp.source import mask
+from alc.parse import KEYWORDS
+
+from helpers import BLOCKS, RESTAURANT, TEXTBOOK
 from test_lsp import Session, where
 
 RETURN_DISH = RESTAURANT.parent / "return_dish.al"
@@ -137,3 +144,79 @@ def test_requests_are_answered_while_a_large_document_is_checked(session, tmp_pa
     assert not any(p.version == version for p in checked), \
         f"the hover waited for the check ({answered:.2f} s; opening took {opened:.2f} s)"
     session.wait(uri, lambda p: p.version == version, timeout=60)
+
+
+# --- the server's incremental check against the compiler's, on random edits ------
+
+# ALC_LSP_EXAMPLES=2000 pytest tests/test_lsp_robust.py -k edits  runs a longer search.
+EXAMPLES = int(os.environ.get("ALC_LSP_EXAMPLES", "25"))
+PUNCTUATION = [".", ",", ":", "::", "(", ")", "=", "..", "-", "!=", ":-", ":+", "%", "%*", "*%",
+               "\n", " "]
+EDIT_TOKENS = sorted(KEYWORDS) + PUNCTUATION + ["a", "X", "0", "rob1", "door", "is_open", "on"]
+PAIRS = [(RESTAURANT, None), (RESTAURANT, RETURN_DISH), (RESTAURANT, RESTAURANT.parent / "locked_door.al"),
+         (BLOCKS, None), (BLOCKS, BLOCKS.parent / "sussman.al"),
+         (TEXTBOOK / "circuit.al", None), (TEXTBOOK / "circuit.al", TEXTBOOK / "dark_bulb.al")]
+_WORD = re.compile(r"[A-Za-z0-9_]+|[^\sA-Za-z0-9_]+")
+# A keyword glued to a name at the start of a statement (`basicn.`) lexes as the
+# keyword and the name where a section begins, and as one name after another
+# statement: alc.parse's contextual lexer, not the server, tells them apart, so a
+# chunk that starts with one parses where the whole file does not. Left out here
+# (a defect of the lexer; see docs/security.md).
+_GLUED = re.compile(r"(?m)^[ \t]*(?:" + "|".join(sorted(KEYWORDS)) + r")[A-Za-z0-9_]")
+
+edits = st.lists(st.tuples(st.sampled_from(["char", "token", "cut", "cut token"]),
+                           st.floats(0, 1), st.sampled_from(EDIT_TOKENS + list("aX0_(.")),
+                           st.integers(1, 12), st.booleans()),
+                 min_size=1, max_size=6)
+
+
+def _edit(text: str, edit) -> str:
+    kind, where, token, length, _ = edit
+    at = int(where * len(text))
+    if kind == "char":
+        return text[:at] + token[0] + text[at:]
+    if kind == "token":
+        return text[:at] + token + text[at:]
+    if kind == "cut":
+        return text[:at] + text[at + length:]
+    words = list(_WORD.finditer(text))
+    if not words:
+        return text
+    word = words[min(int(where * len(words)), len(words) - 1)]
+    return text[:word.start()] + text[word.end():]
+
+
+def _located(diagnostics) -> list[tuple]:
+    return [(d.code, d.span) for d in diagnostics]
+
+
+@settings(max_examples=EXAMPLES, deadline=None, derandomize="ALC_LSP_EXAMPLES" not in os.environ,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(pair=st.sampled_from(PAIRS), changes=edits)
+def test_random_edits_are_checked_as_the_compiler_checks(pair, changes):
+    # As the server holds them: one Source per file, updated edit after edit, the
+    # scenario checked with its domain; each state against a whole-file parse and
+    # check of the same texts.
+    from test_lsp import whole
+
+    domain_path, scenario_path = pair
+    texts = {domain_path: domain_path.read_text(encoding="utf-8")}
+    if scenario_path is not None:
+        texts[scenario_path] = scenario_path.read_text(encoding="utf-8")
+    sources = {path: Source(str(path)) for path in texts}
+    for path, text in texts.items():
+        sources[path].update(text)
+    sources[domain_path].check()
+    for change in changes:
+        target = scenario_path if scenario_path is not None and change[4] else domain_path
+        texts[target] = _edit(texts[target], change)
+        assume(not any(_GLUED.search(mask(text)) for text in texts.values()))
+        domain = sources[domain_path]
+        domain.update(texts[domain_path])
+        assert _located(domain.check()) == _located(whole(texts[domain_path], str(domain_path)))
+        if scenario_path is not None:
+            scenario = sources[scenario_path]
+            scenario.update(texts[scenario_path])
+            if not scenario.is_domain and domain.is_domain:
+                assert _located(scenario.check(domain)) == _located(
+                    whole(texts[domain_path], str(domain_path), texts[scenario_path], str(scenario_path)))

@@ -15,8 +15,15 @@ change, in the file's real coordinates. Every other law is checked once, and its
 diagnostics kept, until its text changes or the part of the signature it reads
 does (the sorts and objects, and the statics, fluents and actions it names).
 
-``Source.check`` gives what a whole-file ``parse`` then ``check`` gives, except
-that the parser's cap of 50 syntax errors applies to each chunk, not to the file.
+``Source.check`` gives what a whole-file ``parse`` then ``check`` gives. Where a
+chunk has a syntax error, the file is parsed and checked whole, as the compiler
+does: the parser's recovery from an error blanks text up to the next period or
+section keyword, wherever it stands, and reports at most 50 errors a file, so
+chunk by chunk it would report other errors, and other statements would survive
+to be checked (a random edit of the shipped domains left 127 of 1,200 states
+reported differently). A file of more than ``WHOLE_PARSE`` characters is still
+checked chunk by chunk then, to keep each check within a second or so; its
+syntax errors can differ from the compiler's until they are mended.
 """
 
 from __future__ import annotations
@@ -42,6 +49,7 @@ CORE = (ast.SortDecl, ast.RangeSort, ast.ObjectDecl, ast.SignatureDecl,
         ast.CrRule, ast.Default, ast.Preference)
 GROUP = 200  # chunks parsed in one call of the parser, while they parse cleanly
 FREEZE = 2000  # chunks parsed at once past which their objects leave the collector's care
+WHOLE_PARSE = 200_000  # characters up to which a file with a syntax error is checked whole
 
 
 def mask(text: str) -> str:
@@ -154,6 +162,7 @@ class Source:
         self.version = 0               # counts the changes of the core
         self._core_key: tuple | None = None
         self._dependencies: _Dependencies | None = None
+        self._whole: tuple | None = None  # (text, document, syntax) of a whole-file parse
 
     # --- parsing -----------------------------------------------------------
 
@@ -284,13 +293,45 @@ class Source:
         """Every diagnostic of parse and check for this file: as a domain, or as a
         scenario of ``domain``."""
         found = self.syntax()
+        if found and len(self.text) <= WHOLE_PARSE:
+            return self._check_whole(domain)
         found += self._check_domain() if domain is None else self._check_scenario(domain)
         return sorted(dict.fromkeys(found), key=Diagnostic.sort_key)
+
+    def _parsed_whole(self) -> tuple[ast.Document, tuple]:
+        if self._whole is None or self._whole[0] is not self.text:
+            collector = Diagnostics()
+            document = parse(self.text, self.path, collector)
+            self._whole = (self.text, document, tuple(collector.items))
+        return self._whole[1], self._whole[2]
+
+    def _check_whole(self, domain: "Source | None") -> list[Diagnostic]:
+        """Parse and check the whole text, as the compiler does."""
+        document, syntax = self._parsed_whole()
+        collector = Diagnostics(list(syntax))
+        if domain is None:
+            model = check(document, None, collector)
+            # The core may have changed unseen: the next check starts it afresh,
+            # and the scenarios of this domain are checked again.
+            self.version += 1
+            self._core_key = None
+        else:
+            model = check(ast.Document(domain.path, "", tuple(domain.declarations())), document, collector)
+        self.signature = model.signature
+        found = [d for d in collector.items if d.span is None or d.span.path == self.path]
+        return sorted(dict.fromkeys(found), key=Diagnostic.sort_key)
+
+    def declarations(self) -> list:
+        """The core items that a check of the file as a whole would see: the
+        whole-file parse's where a chunk has a syntax error (see ``check``)."""
+        if len(self.text) <= WHOLE_PARSE and any(entry.syntax for entry, _ in self.chunks):
+            return [item for item in self._parsed_whole()[0].items if isinstance(item, CORE)]
+        return self.core_items()
 
     def _check_scenario(self, domain: "Source") -> list[Diagnostic]:
         items = [item for entry, line in self.chunks for item in self.real(entry, line)]
         collector = Diagnostics()
-        model = check(ast.Document(domain.path, "", tuple(domain.core_items())),
+        model = check(ast.Document(domain.path, "", tuple(domain.declarations())),
                       ast.Document(self.path, "", tuple(items)), collector)
         self.signature = model.signature
         return [d for d in collector.items if d.span is None or d.span.path == self.path]
