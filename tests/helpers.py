@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import textwrap
 from pathlib import Path
 
@@ -114,3 +115,32 @@ def literals_naming_a_fluent(text: str, skip=("relevance", "state"), predicates=
 
     ast.parse_string(text, statement)
     return found
+
+
+# Random edits of AL text, for the property and fuzz tests: a character or a token
+# put in, a few characters or a word cut out, at a place given as a fraction.
+EDIT_PUNCTUATION = [".", ",", ":", "::", "(", ")", "=", "..", "-", "!=", ":-", ":+", "%", "%*",
+                    "*%", "\n", " "]
+EDIT_KINDS = ["char", "token", "cut", "cut token"]
+_WORD = re.compile(r"[A-Za-z0-9_]+|[^\sA-Za-z0-9_]+")
+
+
+def edit_tokens() -> list[str]:
+    from alc.parse import KEYWORDS
+    return sorted(KEYWORDS) + EDIT_PUNCTUATION + ["a", "X", "0", "rob1", "door", "is_open", "on"]
+
+
+def mutate(text: str, kind: str, where: float, token: str, length: int) -> str:
+    """``text`` with one edit of ``kind`` (EDIT_KINDS) at ``where`` (0 to 1)."""
+    at = int(where * len(text))
+    if kind == "char":
+        return text[:at] + token[0] + text[at:]
+    if kind == "token":
+        return text[:at] + token + text[at:]
+    if kind == "cut":
+        return text[:at] + text[at + length:]
+    words = list(_WORD.finditer(text))
+    if not words:
+        return text
+    word = words[min(int(where * len(words)), len(words) - 1)]
+    return text[:word.start()] + text[word.end():]

@@ -24,7 +24,7 @@ from alc.lsp import Source
 from alc.lsp.source import mask
 from alc.parse import KEYWORDS
 
-from helpers import BLOCKS, RESTAURANT, TEXTBOOK
+from helpers import BLOCKS, EDIT_KINDS, RESTAURANT, TEXTBOOK, edit_tokens, mutate
 from test_lsp import Session, where
 
 RETURN_DISH = RESTAURANT.parent / "return_dish.al"
@@ -150,13 +150,9 @@ def test_requests_are_answered_while_a_large_document_is_checked(session, tmp_pa
 
 # ALC_LSP_EXAMPLES=2000 pytest tests/test_lsp_robust.py -k edits  runs a longer search.
 EXAMPLES = int(os.environ.get("ALC_LSP_EXAMPLES", "25"))
-PUNCTUATION = [".", ",", ":", "::", "(", ")", "=", "..", "-", "!=", ":-", ":+", "%", "%*", "*%",
-               "\n", " "]
-EDIT_TOKENS = sorted(KEYWORDS) + PUNCTUATION + ["a", "X", "0", "rob1", "door", "is_open", "on"]
 PAIRS = [(RESTAURANT, None), (RESTAURANT, RETURN_DISH), (RESTAURANT, RESTAURANT.parent / "locked_door.al"),
          (BLOCKS, None), (BLOCKS, BLOCKS.parent / "sussman.al"),
          (TEXTBOOK / "circuit.al", None), (TEXTBOOK / "circuit.al", TEXTBOOK / "dark_bulb.al")]
-_WORD = re.compile(r"[A-Za-z0-9_]+|[^\sA-Za-z0-9_]+")
 # A keyword glued to a name at the start of a statement (`basicn.`) lexes as the
 # keyword and the name where a section begins, and as one name after another
 # statement: alc.parse's contextual lexer, not the server, tells them apart, so a
@@ -164,26 +160,10 @@ _WORD = re.compile(r"[A-Za-z0-9_]+|[^\sA-Za-z0-9_]+")
 # (a defect of the lexer; see docs/security.md).
 _GLUED = re.compile(r"(?m)^[ \t]*(?:" + "|".join(sorted(KEYWORDS)) + r")[A-Za-z0-9_]")
 
-edits = st.lists(st.tuples(st.sampled_from(["char", "token", "cut", "cut token"]),
-                           st.floats(0, 1), st.sampled_from(EDIT_TOKENS + list("aX0_(.")),
-                           st.integers(1, 12), st.booleans()),
+edits = st.lists(st.tuples(st.sampled_from(EDIT_KINDS), st.floats(0, 1),
+                           st.sampled_from(edit_tokens() + list("aX0_(.")), st.integers(1, 12),
+                           st.booleans()),
                  min_size=1, max_size=6)
-
-
-def _edit(text: str, edit) -> str:
-    kind, where, token, length, _ = edit
-    at = int(where * len(text))
-    if kind == "char":
-        return text[:at] + token[0] + text[at:]
-    if kind == "token":
-        return text[:at] + token + text[at:]
-    if kind == "cut":
-        return text[:at] + text[at + length:]
-    words = list(_WORD.finditer(text))
-    if not words:
-        return text
-    word = words[min(int(where * len(words)), len(words) - 1)]
-    return text[:word.start()] + text[word.end():]
 
 
 def _located(diagnostics) -> list[tuple]:
@@ -209,7 +189,7 @@ def test_random_edits_are_checked_as_the_compiler_checks(pair, changes):
     sources[domain_path].check()
     for change in changes:
         target = scenario_path if scenario_path is not None and change[4] else domain_path
-        texts[target] = _edit(texts[target], change)
+        texts[target] = mutate(texts[target], *change[:4])
         assume(not any(_GLUED.search(mask(text)) for text in texts.values()))
         domain = sources[domain_path]
         domain.update(texts[domain_path])
