@@ -181,14 +181,14 @@ class AlcServer(LanguageServer):
         """In the worker: take the new text, check it and the open scenarios of a
         domain whose declarations changed; what to publish for each."""
         source.update(text)
-        results = [self.check(source.path, version, semantic)]
+        results = [self.check(source, version, semantic)]
         if source.is_domain:
             path = source.path
             for other, scenario in list(self.open.items()):
                 if other != path and not scenario.is_domain and \
                         Path(other).parent == Path(path).parent and \
                         self._checked_against.get(other) != (path, source.version):
-                    results.append(self.check(other, self.versions.get(self.uris[other]), False))
+                    results.append(self.check(scenario, self.versions.get(self.uris[other]), False))
         return results
 
     def close(self, uri: str) -> None:
@@ -249,9 +249,10 @@ class AlcServer(LanguageServer):
         self._disk[(path, parse)] = (key, value)
         return value
 
-    def check(self, path: str, version: int | None, semantic: bool) -> tuple:
-        """In the worker: check an open document; what ``_publish`` takes."""
-        source = self.open[path]
+    def check(self, source: Source, version: int | None, semantic: bool) -> tuple:
+        """In the worker: check an open document (held, though the loop may close it
+        meanwhile); what ``_publish`` takes."""
+        path = source.path
         domain = self.domain_of(source)
         notes = []
         if source.is_domain:
