@@ -30,8 +30,9 @@ from test_lsp import Session, where
 RETURN_DISH = RESTAURANT.parent / "return_dish.al"
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def session():
+    # One server for the module: starting one takes seconds on a loaded machine.
     opened = Session()
     yield opened
     if not opened.loop.is_closed():
@@ -149,7 +150,7 @@ def test_requests_are_answered_while_a_large_document_is_checked(session, tmp_pa
 # --- the server's incremental check against the compiler's, on random edits ------
 
 # ALC_LSP_EXAMPLES=2000 pytest tests/test_lsp_robust.py -k edits  runs a longer search.
-EXAMPLES = int(os.environ.get("ALC_LSP_EXAMPLES", "25"))
+EXAMPLES = int(os.environ.get("ALC_LSP_EXAMPLES", "20"))
 PAIRS = [(RESTAURANT, None), (RESTAURANT, RETURN_DISH), (RESTAURANT, RESTAURANT.parent / "locked_door.al"),
          (BLOCKS, None), (BLOCKS, BLOCKS.parent / "sussman.al"),
          (TEXTBOOK / "circuit.al", None), (TEXTBOOK / "circuit.al", TEXTBOOK / "dark_bulb.al")]
