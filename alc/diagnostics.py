@@ -8,6 +8,7 @@ kebab-case name; a retired code is never reused.
     H  scenarios and histories    P  planning and solving
     W  lint warnings              R  belief schemas, calibration and the runtime
     L  lint's configuration (pyproject.toml)
+    O  writing the output files
 """
 
 from __future__ import annotations
@@ -74,6 +75,9 @@ _RULES = [
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
     Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),
     Rule("L101", "invalid-configuration", ERROR, "a pyproject.toml whose [tool.alc.lint] alc cannot use"),
+    Rule("O101", "unsafe-output-name", ERROR, "an output file name that is empty, `.`, `..` or holds a path separator"),
+    Rule("O102", "output-not-a-file", ERROR, "a symlink, folder or other non-regular file where an output file goes"),
+    Rule("O103", "unwritable-output", ERROR, "an output file that cannot be written"),
     Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
     Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),
     Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),
