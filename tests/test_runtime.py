@@ -363,3 +363,72 @@ def test_docs_python_blocks_run(tmp_path, monkeypatch):
     for block in blocks:
         exec(compile(block, "docs/runtime.md", "exec"), namespace)
     assert namespace["trace"].outcome == "reached" and namespace["trace"].goal_in_world is True
+
+
+# --- the runtime trusts no artifact (issue 14, item 5) ---------------------------------------
+
+def _tampered(artifact: Path, tmp_path: Path, change) -> Path:
+    """A copy of the artifact's folder with its manifest changed by ``change``."""
+    folder = tmp_path / "copy"
+    folder.mkdir(exist_ok=True)
+    for path in artifact.parent.iterdir():
+        (folder / path.name).write_bytes(path.read_bytes())
+    data = json.loads(artifact.read_text())
+    change(data)
+    (folder / artifact.name).write_text(json.dumps(data))
+    return folder / artifact.name
+
+
+def _set(path: list, value):
+    def change(data):
+        node = data
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+    return change
+
+
+@pytest.mark.parametrize("path,value", [
+    (["version"], "1." + "9" * 5000),
+    (["schemas"], []),
+    (["schemas"], None),
+    (["calibration", "commit_threshold"], float("nan")),
+    (["calibration", "commit_threshold"], 2),
+    (["program", "path"], "/etc/hostname"),
+    (["program", "path"], "../restaurant.lp"),
+    (["program", "sha256"], "0" * 63),
+    (["relevance", "fluent"], "x). #script (python) "),
+    (["signature", "sorts"], None),
+    (["reasoning", "restoring"], "yes"),
+])
+def test_a_malformed_manifest_is_one_clear_error(artifact, tmp_path, path, value):
+    tampered = _tampered(artifact, tmp_path, _set(path, value))
+    with pytest.raises(ManifestError) as raised:
+        runtime.load(tampered).programs()
+    assert len(str(raised.value)) < 400
+
+
+@pytest.mark.parametrize("probability", [1, 0, 2, -1, float("nan")])
+def test_a_probability_outside_zero_and_one_is_refused(artifact, tmp_path, probability):
+    def change(data):
+        data["schemas"]["move"]["variables"][0]["observation"]["p_observed_if_true"] = probability
+    with pytest.raises(ManifestError, match="p_observed_if_true"):
+        runtime.load(_tampered(artifact, tmp_path, change))
+
+
+def test_a_program_changed_after_compiling_is_refused_when_read(artifact, tmp_path):
+    tampered = _tampered(artifact, tmp_path, lambda data: None)
+    manifest = runtime.load(tampered)
+    with open(tampered.parent / "restaurant.lp", "a") as program:
+        program.write("goal(0).\n")
+    with pytest.raises(ManifestError, match="sha256"):
+        manifest.program_text()
+
+
+def test_a_link_out_of_the_folder_is_refused(artifact, tmp_path):
+    outside = tmp_path / "elsewhere.lp"
+    outside.write_text("% not alc's\n")
+    tampered = _tampered(artifact, tmp_path, _set(["program", "path"], "linked.lp"))
+    (tampered.parent / "linked.lp").symlink_to(outside)
+    with pytest.raises(ManifestError, match="out of the manifest's folder"):
+        runtime.load(tampered)
