@@ -10,6 +10,7 @@ so one run reports every broken statement.
 from __future__ import annotations
 
 import gc
+import hashlib
 import os
 import re
 import threading
@@ -19,9 +20,10 @@ from functools import lru_cache
 from importlib import resources
 
 from lark import Lark, Token
+from lark import __version__ as lark_version
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from alc import ast
+from alc import ast, tables
 from alc.diagnostics import Diagnostics
 
 SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
@@ -54,32 +56,43 @@ def parser() -> Lark:
     """Lark's LALR parser with ``_Builder``'s callbacks: it returns the AST, and
     builds no tree and propagates no positions on the way, which halves the time
     that a tree, ``propagate_positions`` and a Transformer over the tree took.
-    Lark keeps its analysis of the grammar in a file (``_cache_file``), which a
-    later process loads in 6 ms instead of building it in 50 ms."""
-    return Lark(grammar(), transformer=_BUILDER, cache=_cache_file(), **LARK_OPTIONS)
+    Lark's analysis of the grammar is kept in a JSON file (``tables``), which a
+    later process loads in a fraction of the time it takes to build."""
+    path = _cache_file()
+    key = _tables_key()
+    lark = tables.load(path, key, _BUILDER) if path else None
+    if lark is None:
+        lark = Lark(grammar(), transformer=_BUILDER, **LARK_OPTIONS)
+        if path:
+            tables.save(lark, path, key)
+    return lark
 
 
-def _cache_file() -> str | bool:
-    """Where Lark keeps its analysis of the grammar: alc's folder of the user's
-    cache (``$XDG_CACHE_HOME`` if it is an absolute path, as the XDG base
-    directory specification asks, else ``~/.cache``), not the shared temporary
-    directory Lark would choose, whose files another user could have written
-    (the file is unpickled). Lark stores a hash of the grammar, its options and
-    its version in the file, and builds the parser anew, overwriting the file,
-    when the hash differs or the file cannot be read. No cache (False) where the
-    folder cannot be made, or where there is no home to put it in (``~`` left as
-    it is, which would make a folder named `~` wherever alc runs)."""
+def _tables_key() -> str:
+    """What the kept tables were built from: the grammar, alc's options for it,
+    Lark's version, and the format of the file."""
+    options = sorted((name, repr(value)) for name, value in LARK_OPTIONS.items())
+    return hashlib.sha256(repr((tables.FORMAT, lark_version, options, grammar())).encode()).hexdigest()
+
+
+def _cache_file() -> str | None:
+    """Where the parser's tables are kept: alc's folder of the user's cache
+    (``$XDG_CACHE_HOME`` if it is an absolute path, as the XDG base directory
+    specification asks, else ``~/.cache``). None (no file) where the folder cannot
+    be made, or where there is no home to put it in (``~`` left as it is, which
+    would make a folder named `~` wherever alc runs). Whether a file there may be
+    trusted is for ``tables.load`` to decide."""
     root = os.environ.get("XDG_CACHE_HOME", "")
     if not os.path.isabs(root):
         root = os.path.join(os.path.expanduser("~"), ".cache")
     if not os.path.isabs(root):
-        return False
+        return None
     folder = os.path.join(root, "alc")
     try:
-        os.makedirs(folder, exist_ok=True)
+        os.makedirs(folder, mode=0o700, exist_ok=True)
     except OSError:
-        return False
-    return os.path.join(folder, "parser.lark")
+        return None
+    return os.path.join(folder, "parser.json")
 
 
 def _run(text: str, start: str, path: str):
@@ -126,7 +139,7 @@ def _tokens(lark: Lark):
 
     The lexers are those of ``lark``, whose parse table numbers the states they
     are kept by, and the tokens go to the same ``lark``: two builds of the parser
-    (a new process, or one loaded from Lark's cache file) may number the states
+    (a new process, or one loaded from the kept tables) may number the states
     differently.
 
     None where this Lark is not built as this expects (its lexers are Lark's

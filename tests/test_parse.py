@@ -518,7 +518,7 @@ def test_the_parser_is_kept_in_the_users_cache_and_rebuilt_from_a_bad_file(tmp_p
     text = "sorts\n  room :: location.\n\nfluents\n  basic at(room).\n"
     expected = items(text)
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    cache = tmp_path / "alc" / "parser.lark"
+    cache = tmp_path / "alc" / "parser.json"
     try:
         module.parser.cache_clear()
         assert items(text) == expected and cache.stat().st_size > 0
@@ -532,7 +532,7 @@ def test_the_parser_is_kept_in_the_users_cache_and_rebuilt_from_a_bad_file(tmp_p
         assert items(text) == expected
         monkeypatch.setenv("XDG_CACHE_HOME", "relative")    # ignored, as the XDG specification asks
         monkeypatch.setenv("HOME", str(tmp_path / "home"))
-        assert module._cache_file() == str(tmp_path / "home" / ".cache" / "alc" / "parser.lark")
+        assert module._cache_file() == str(tmp_path / "home" / ".cache" / "alc" / "parser.json")
     finally:
         module.parser.cache_clear()
 
