@@ -32,6 +32,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Union
@@ -51,13 +52,36 @@ class Span:
         return f"{self.path}:{self.line}:{self.column}"
 
 
+# Where a line ends, for the parser, the diagnostics and the language server alike:
+# as the Language Server Protocol counts lines, not as str.splitlines, which also
+# ends one at \f, \v, \x1c-\x1e, U+0085, U+2028 and U+2029 (which AL's comments
+# may hold, and which Lark does not count).
+LINE_END = re.compile(r"\r\n|\r|\n")
+_LONE_CR = re.compile(r"\r(?!\n)")
+BOM = "\ufeff"
+
+
 @lru_cache(maxsize=8)
 def source_lines(text: str) -> tuple[str, ...]:
     """A source's lines, split once per text: lowering quotes every statement and
     printing quotes every diagnostic's line, and splitting the file for each made
     both quadratic in its size (printing 600 diagnostics of a large file took half
-    a second)."""
-    return tuple(text.splitlines())
+    a second). A line ends at \n, \r\n or a lone \r (``LINE_END``)."""
+    lines = LINE_END.split(text)
+    if lines[-1] == "":
+        lines.pop()
+    return tuple(lines)
+
+
+def lexable(text: str) -> str:
+    """The text as the parser reads it: each lone \r a \n (so that a file with
+    old Mac line ends, or a comment with a \r in it, has its lines where an editor
+    shows them, which the lexer, counting \n, then agrees with) and a byte order
+    mark at the start a space. Each is one character for one, so that every offset,
+    line and column stays that of ``text``."""
+    if text.startswith(BOM):
+        text = " " + text[1:]
+    return _LONE_CR.sub("\n", text) if "\r" in text else text
 
 
 def file_name(path: str) -> str:

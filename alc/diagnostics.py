@@ -39,6 +39,7 @@ _RULES = [
     Rule("S105", "unexpected-end", ERROR, "the file ends in the middle of a statement"),
     Rule("S106", "reserved-word", ERROR, "a keyword used as a name"),
     Rule("S107", "unreadable-file", ERROR, "a file that cannot be read as UTF-8 text"),
+    Rule("S108", "forbidden-character", ERROR, "a NUL or a lone surrogate, which no program may hold"),
     Rule("C101", "undeclared-sort", ERROR, "a sort that is not declared"),
     Rule("C102", "undeclared-action", ERROR, "an action that is not declared"),
     Rule("C103", "undeclared-fluent", ERROR, "a fluent that is not declared"),

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import gc
 import hashlib
+import itertools
 import os
 import re
 import threading
@@ -222,17 +223,19 @@ def collector_paused():
 
 def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
     """Parse one file. Syntax errors go to ``diagnostics``; the returned document
-    holds every statement that did parse."""
-    items = _run_fast(text, path)
+    holds every statement that did parse. Lines end where ``ast.LINE_END`` says,
+    and a byte order mark at the start is skipped (``ast.lexable``)."""
+    lexed = _without_forbidden(ast.lexable(text), path, diagnostics)
+    items = _run_fast(lexed, path)
     if items is not None:
         return ast.Document(path, text, tuple(items))
-    masked = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)
-    attempt = text
+    masked = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), lexed)
+    attempt = lexed
     for _ in range(MAX_SYNTAX_ERRORS):
         try:
             items = _run(attempt, "start", path)
         except UnexpectedInput as error:
-            offset, anchor, resume = _report(error, text, attempt, path, diagnostics)
+            offset, anchor, resume = _report(error, lexed, attempt, path, diagnostics)
             blanked = _blank_statement(attempt, masked, offset, anchor, resume)
             if blanked == attempt:  # no progress: stop rather than report it again
                 break
@@ -240,6 +243,28 @@ def parse(text: str, path: str, diagnostics: Diagnostics) -> ast.Document:
             continue
         return ast.Document(path, text, tuple(items))
     return ast.Document(path, text, ())
+
+
+_FORBIDDEN = re.compile("[\x00\ud800-\udfff]")
+
+
+def _without_forbidden(text: str, path: str, diagnostics: Diagnostics) -> str:
+    """``text`` with each character that no program may hold reported (S108) and
+    blanked, so that the parse goes on: a NUL, since clingo reads a program as a C
+    string, to its first NUL (a NUL in a comment that the quote of a statement
+    carries into the program cut the program short there), and a lone surrogate,
+    which is no character of Unicode text and cannot be written as UTF-8 (an
+    editor may send one; a file read as UTF-8 holds none)."""
+    if "\x00" not in text and text.isascii():
+        return text
+    found = list(itertools.islice(_FORBIDDEN.finditer(text), MAX_SYNTAX_ERRORS))
+    for match in found:
+        char = match.group()
+        what = "a NUL character" if char == "\x00" else f"the lone surrogate U+{ord(char):04X}"
+        diagnostics.report("forbidden-character", _span_at(path, text, match.start()),
+                           f"{what}, which no AL file may hold",
+                           help="delete it: clingo, which alc compiles to, cannot read it")
+    return _FORBIDDEN.sub(" ", text) if found else text
 
 
 def parse_literal(text: str, path: str, diagnostics: Diagnostics) -> ast.Literal | None:

@@ -8,6 +8,7 @@
 
 from __future__ import annotations
 
+import codecs
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -54,7 +55,10 @@ class Compiled:
 
 
 def read(path: str | Path, diagnostics: Diagnostics) -> str | None:
-    """A source file's text, or a diagnostic saying why it cannot be read."""
+    """A source file's text, or a diagnostic saying why it cannot be read. A byte
+    order mark at the start, which editors on Windows write, is dropped, so that
+    columns are counted as the editor shows them; ``parse`` reports what no AL
+    file may hold (S108)."""
     path = str(path)
     try:
         data = Path(path).read_bytes()
@@ -62,6 +66,8 @@ def read(path: str | Path, diagnostics: Diagnostics) -> str | None:
         diagnostics.report("unreadable-file", ast.Span(path, 1, 1, 1, 1),
                            f"cannot read the file: {error.strerror or error}")
         return None
+    if data.startswith(codecs.BOM_UTF8):
+        data = data[len(codecs.BOM_UTF8):]
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as error:

@@ -67,3 +67,118 @@ def test_tables_that_another_user_could_have_written_are_rebuilt(tmp_path, monke
         assert kept.read_text(encoding="utf-8") != forged and kept.stat().st_mode & 0o077 == 0
     finally:
         module.parser.cache_clear()
+
+
+# --- 3. a NUL cuts no program short --------------------------------------------
+
+def _cli(*args):
+    from typer.testing import CliRunner
+
+    from alc.cli import app
+
+    result = CliRunner().invoke(app, [str(a) for a in args])
+    assert "Traceback" not in result.output
+    return result
+
+
+def _scenario_with(tmp_path: Path, old: str, new: str, name: str = "scene.al") -> tuple[Path, Path]:
+    """restaurant.al and a copy of one of its scenarios with ``old`` replaced."""
+    domain = tmp_path / "restaurant.al"
+    domain.write_text(RESTAURANT.read_text(encoding="utf-8"), encoding="utf-8")
+    source = (RESTAURANT.parent / "return_dish.al").read_text(encoding="utf-8")
+    assert old in source
+    scenario = tmp_path / name
+    scenario.write_text(source.replace(old, new), encoding="utf-8", newline="")
+    return domain, scenario
+
+
+GOAL = "goal\n  has_location(ds1, a3), -in_hand(rob1, ds1)."
+NUL_GOAL = "goal\n  has_location(ds1, a3), % \x00\n  -in_hand(rob1, ds1)."
+
+
+def _located(stdout: str) -> list[tuple]:
+    return [(d["code"], d["location"]["row"], d["location"]["column"]) for d in json.loads(stdout)]
+
+
+@pytest.mark.parametrize("command", ["plan", "explain"])
+def test_a_nul_in_a_comment_is_reported_where_it_stands(tmp_path, command):
+    # The comment is inside the goal's statement, whose quote the program carries.
+    domain, scenario = _scenario_with(tmp_path, GOAL, NUL_GOAL)
+    result = _cli(command, domain, scenario, "--format", "json")
+    assert result.exit_code == 1
+    assert _located(result.stdout) == [("S108", 17, 28)]
+
+
+def test_lint_reports_a_nul_and_does_not_say_all_clean(tmp_path):
+    _scenario_with(tmp_path, GOAL, NUL_GOAL)
+    result = _cli("lint", tmp_path, "--format", "json")
+    assert result.exit_code == 1
+    assert ("S108", 17, 28) in _located(result.stdout)
+
+
+def test_a_lone_surrogate_from_an_editor_is_reported(tmp_path):
+    from alc.diagnostics import Diagnostics
+    from alc.parse import parse
+
+    diagnostics = Diagnostics()
+    parse("sorts\n  room. % \udcff\n", "a.al", diagnostics)
+    assert [(d.code, d.span.line, d.span.column) for d in diagnostics] == [("S108", 2, 11)]
+
+
+# --- 13. lines end where the parser and the editor end them ------------------------
+
+TYPO = ("has_location(t2, a4).", "has_locaton(t2, a4).")
+
+
+def _quoted(stderr: str) -> tuple[str, str]:
+    """The location and the quoted source line of the first rendered diagnostic."""
+    lines = stderr.splitlines()
+    return lines[0].split(": ")[0], lines[2].split(" | ", 1)[1]
+
+
+@pytest.mark.parametrize("separator", ["\x0c", "\u2028", "\x85", "\x0b", "\x1c"])
+def test_a_comment_with_a_line_separator_of_pythons_quotes_the_right_line(tmp_path, separator):
+    old = "% as the robot knows"
+    domain, scenario = _scenario_with(tmp_path, old, f"% as the{separator} robot knows")
+    text = scenario.read_text(encoding="utf-8").replace(*TYPO)
+    scenario.write_text(text, encoding="utf-8")
+    result = _cli("plan", domain, scenario)
+    assert result.exit_code == 1
+    assert _quoted(result.stderr) == (f"{scenario}:12:3", "  has_locaton(t2, a4).")
+
+
+def test_a_file_with_lone_cr_line_ends_has_its_lines(tmp_path):
+    domain, scenario = _scenario_with(tmp_path, *TYPO)
+    scenario.write_bytes(scenario.read_bytes().replace(b"\n", b"\r"))
+    result = _cli("plan", domain, scenario)
+    assert result.exit_code == 1
+    assert _quoted(result.stderr) == (f"{scenario}:12:3", "  has_locaton(t2, a4).")
+    scenario.write_bytes(scenario.read_bytes().replace(b"\r", b"\r\n"))
+    assert _quoted(_cli("plan", domain, scenario).stderr) == (f"{scenario}:12:3", "  has_locaton(t2, a4).")
+    # A lone \r in a comment ends the comment, as an editor shows it.
+    domain, scenario = _scenario_with(tmp_path, "  -locked(d2).\n", "  -locked(d2). % x\r  has_locaton(t2, a4).\n")
+    result = _cli("plan", domain, scenario)
+    assert result.exit_code == 1
+    assert _quoted(result.stderr) == (f"{scenario}:11:3", "  has_locaton(t2, a4).")
+
+
+def test_a_byte_order_mark_is_skipped_and_columns_stay(tmp_path):
+    domain, scenario = _scenario_with(tmp_path, GOAL, GOAL)
+    scenario.write_bytes(b"\xef\xbb\xbf" + scenario.read_bytes())
+    assert _cli("plan", domain, scenario).exit_code == 0
+    scenario.write_bytes(b"\xef\xbb\xbfinitially :- x.\n")
+    result = _cli("plan", domain, scenario, "--format", "json")
+    assert result.exit_code == 1 and _located(result.stdout)[0] == ("S103", 1, 11)
+
+
+def test_the_language_server_counts_lines_as_the_protocol_does():
+    from alc.lsp.source import Source
+
+    source = Source("a.al")
+    source.update("sorts\r  room.\r  Room.\r")
+    assert [(d.code, d.span.line, d.span.column) for d in source.check()] == [("S101", 3, 3)]
+    assert source.line_text(3) == "  Room."
+    source.update("\ufeffsorts\n  Room.\n")   # an editor that sends the mark counts it
+    assert [(d.code, d.span.line, d.span.column) for d in source.check()] == [("S101", 2, 3)]
+    source.update("\ufeffsorts Room.\n")
+    assert [(d.code, d.span.line, d.span.column) for d in source.check()] == [("S101", 1, 8)]

@@ -174,7 +174,7 @@ class AlcServer(LanguageServer):
         if cached is not None and cached[0] == key:
             return cached[1]
         try:
-            text = Path(path).read_text(encoding="utf-8")
+            text = Path(path).read_text(encoding="utf-8-sig")   # as an editor shows it, no BOM
         except (OSError, UnicodeDecodeError):
             return None
         if parse:

@@ -158,7 +158,10 @@ class Source:
     # --- parsing -----------------------------------------------------------
 
     def update(self, text: str) -> None:
-        """Take the file's new text; parse only the chunks whose text is new."""
+        """Take the file's new text; parse only the chunks whose text is new. Lines
+        end where the protocol ends them, at \n, \r\n or \r, and a byte order mark
+        is a space: ``ast.lexable``, which keeps every position."""
+        text = ast.lexable(text)
         self.text, self.ascii = text, text.isascii()
         masked = mask(text)
         found = headers(masked)
