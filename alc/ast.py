@@ -58,6 +58,8 @@ class Span:
 # may hold, and which Lark does not count).
 LINE_END = re.compile(r"\r\n|\r|\n")
 _LONE_CR = re.compile(r"\r(?!\n)")
+# The comments of grammar/al.lark, in a text whose line ends are \n (``lexable``).
+COMMENT = re.compile(r"%\*(?:.|\n)*?\*%|%[^\n]*")
 BOM = "\ufeff"
 
 

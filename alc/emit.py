@@ -6,6 +6,7 @@ from __future__ import annotations
 import hashlib
 import json
 import re
+import unicodedata
 from dataclasses import dataclass, fields
 
 import jinja2
@@ -51,8 +52,38 @@ def _environment() -> jinja2.Environment:
     )
 
 
+def comment_text(text: str) -> str:
+    """``text`` fit to stand in an ASP comment: each character that could end the
+    comment or hide what follows it escaped as Python escapes it (``\\n``,
+    ``\\x00``, ``\\u2028``): control characters (clingo ends a comment at \\n
+    and reads a program only up to its first NUL; \\r and the others end lines for
+    editors and for str.splitlines), line and paragraph separators, format
+    characters (which reorder or hide text on screen) and lone surrogates (which
+    cannot be written). A name from the command line, a file's name, is the
+    text an attacker chooses most freely. Printable text is left as it is, so
+    ordinary names are written as they were."""
+    if text.isprintable():
+        return text
+    return "".join(_escaped(char) if unicodedata.category(char) in _ESCAPED else char
+                   for char in text)
+
+
+_ESCAPED = frozenset({"Cc", "Cf", "Cs", "Zl", "Zp"})
+
+
+def _escaped(char: str) -> str:
+    code = ord(char)
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000 else f"\\U{code:08x}"
+
+
+def _comment_name(path: str) -> str:
+    """How the program's comments name a source file: its last component, escaped."""
+    return comment_text(file_name(path))
+
+
 _ENV = _environment()
-_ENV.filters["basename"] = file_name
+_ENV.filters["basename"] = _comment_name
+_ENV.filters["comment"] = comment_text
 
 
 @dataclass(frozen=True)
@@ -79,7 +110,7 @@ def domain_text(model: Model, lowered: Lowered, relevance=None) -> str:
     and not written (lint's probes): the map reads every statement of the files."""
     document = model.domain
     text = _ENV.get_template("domain.lp.j2").render(
-        version=__version__, source=file_name(document.path), sha256=sha256(document.text),
+        version=__version__, source=_comment_name(document.path), sha256=sha256(document.text),
         **_parts(lowered))
     if relevance is not None:
         text += _ENV.get_template("relevance.lp.j2").render(rules=relevance)
@@ -89,8 +120,8 @@ def domain_text(model: Model, lowered: Lowered, relevance=None) -> str:
 def render_scenario(model: Model, lowered: Lowered) -> Program:
     document = model.documents[-1]
     text = _ENV.get_template("scenario.lp.j2").render(
-        version=__version__, source=file_name(document.path), sha256=sha256(document.text),
-        domain=file_name(model.domain.path), **_parts(lowered))
+        version=__version__, source=_comment_name(document.path), sha256=sha256(document.text),
+        domain=_comment_name(model.domain.path), **_parts(lowered))
     return Program(text, source_map(text, model))
 
 
@@ -104,13 +135,13 @@ def source_map(text: str, model: Model) -> list[dict]:
     spans = {}
     for document in model.documents:
         for item in document.items:
-            spans[(file_name(item.span.path), item.span.line, item.span.column)] = item.span
+            spans[(_comment_name(item.span.path), item.span.line, item.span.column)] = item.span
         for name in ("sorts", "constants", "predicates"):
             for entry in getattr(model.signature, name).values():
-                spans.setdefault((file_name(entry.span.path), entry.span.line, entry.span.column), entry.span)
+                spans.setdefault((_comment_name(entry.span.path), entry.span.line, entry.span.column), entry.span)
     entries: list[dict] = []
     current = None   # the JSON of the span of the rules under the last origin comment
-    for number, line in enumerate(text.splitlines(), start=1):
+    for number, line in enumerate(text.split("\n"), start=1):   # lines as clingo counts them
         match = _ORIGIN.match(line)
         if match:
             span = spans.get((match["path"], int(match["line"]), int(match["column"])))

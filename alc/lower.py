@@ -809,7 +809,9 @@ def _block(checked: Checked, text: str, rule: str) -> Block:
 
 
 def quote(text: str, span: ast.Span) -> str:
-    """The statement's own text on one line, for the comment above its rules."""
+    """The statement's own text on one line, for the comment above its rules:
+    its tokens, without the comments in it (whose text would reach the program,
+    where a NUL or a newline in it would end the comment early)."""
     chunk = list(ast.source_lines(text)[span.line - 1:span.end_line])
     if not chunk:
         return ""
@@ -818,7 +820,10 @@ def quote(text: str, span: ast.Span) -> str:
     else:
         chunk[0] = chunk[0][span.column - 1:]
         chunk[-1] = chunk[-1][:span.end_column - 1]
-    return " ".join(" ".join(chunk).split())
+    statement = "\n".join(chunk)
+    if "%" in statement:
+        statement = ast.COMMENT.sub(" ", statement)
+    return " ".join(statement.split())
 
 
 def _rule(head: str, body: list[str], guards: tuple[Guard, ...]) -> str:

@@ -35,7 +35,7 @@ KEYWORDS = frozenset(SECTION_KEYWORDS + (
 ))
 MAX_SYNTAX_ERRORS = 50
 
-_COMMENT = re.compile(r"%\*(?:.|\n)*?\*%|%[^\n]*")
+_COMMENT = ast.COMMENT
 _SECTION = re.compile(r"\b(?:" + "|".join(SECTION_KEYWORDS) + r")\b")
 _PERIOD = re.compile(r"(?<!\.)\.(?!\.)")
 _LAST_WORD = re.compile(r"(?<![A-Za-z0-9_])[a-z][A-Za-z0-9_]*\Z")

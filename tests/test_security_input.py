@@ -182,3 +182,66 @@ def test_the_language_server_counts_lines_as_the_protocol_does():
     assert [(d.code, d.span.line, d.span.column) for d in source.check()] == [("S101", 2, 3)]
     source.update("\ufeffsorts Room.\n")
     assert [(d.code, d.span.line, d.span.column) for d in source.check()] == [("S101", 1, 8)]
+
+
+# --- 2. a file's name is no part of the program ------------------------------------
+
+INJECTED = "r\n#program step(t).\ngoal(t).\n%.al"
+SCRIPT = "s\n#script (python)\nimport os\nos.system('touch ran')\n#end.\n%.al"
+
+
+def _named(tmp_path: Path, name: str) -> Path:
+    path = tmp_path / name
+    path.write_text(RESTAURANT.read_text(encoding="utf-8"), encoding="utf-8")
+    return path
+
+
+def test_a_domain_named_to_end_the_comment_plans_as_any_other(tmp_path):
+    domain = _named(tmp_path, INJECTED)
+    result = _cli("plan", domain, RESTAURANT.parent / "return_dish.al", "--format", "json")
+    assert result.exit_code == 0
+    assert len(json.loads(result.stdout)["plans"][0]) == 5
+
+
+def test_lint_of_a_domain_named_to_end_the_comment_warns_as_of_any_other(tmp_path):
+    # The name adds a constraint that no state meets: lint warned of unreachable laws.
+    for folder, name in (("plain", "restaurant.al"), ("odd", "r\n#program step(t).\n:- step(t).\n%.al")):
+        (tmp_path / folder).mkdir()
+        _named(tmp_path / folder, name)
+        (tmp_path / folder / "return_dish.al").write_text(
+            (RESTAURANT.parent / "return_dish.al").read_text(encoding="utf-8"), encoding="utf-8")
+    plain = _cli("lint", tmp_path / "plain", "--format", "json")
+    odd = _cli("lint", tmp_path / "odd", "--format", "json")
+    assert odd.exit_code == plain.exit_code
+    assert _located(odd.stdout) == _located(plain.stdout)
+
+
+@pytest.mark.parametrize("name", [INJECTED, SCRIPT, "n\r\u2028\x85\u202e.al"])
+def test_the_program_holds_only_what_alc_writes_whatever_the_names(tmp_path, name):
+    import clingo.ast
+
+    from alc.pipeline import compile_files
+
+    domain = _named(tmp_path, name)
+    scenario = tmp_path / f"{name}-scene.al"
+    scenario.write_text((RESTAURANT.parent / "return_dish.al").read_text(encoding="utf-8"), encoding="utf-8")
+    compiled = compile_files(domain, scenario)
+    plain = compile_files(RESTAURANT, RESTAURANT.parent / "return_dish.al")
+    for program, expected in zip(compiled.programs(), plain.programs()):
+        kinds = []
+        clingo.ast.parse_string(program, lambda s: kinds.append(s.ast_type))
+        expected_kinds = []
+        clingo.ast.parse_string(expected, lambda s: expected_kinds.append(s.ast_type))
+        assert kinds == expected_kinds
+        assert len(program.split("\n")) == len(expected.split("\n"))
+        assert all(char == "\n" or char.isprintable() for char in program)
+    assert [e["lines"] for e in compiled.domain.source_map] == [e["lines"] for e in plain.domain.source_map]
+
+
+def test_a_comment_inside_a_statement_stays_out_of_the_program(tmp_path):
+    domain, scenario = _scenario_with(tmp_path, GOAL, "goal\n  has_location(ds1, a3), % #script\n  -in_hand(rob1, ds1).")
+    from alc.pipeline import compile_files
+
+    program = compile_files(domain, scenario).scenario.text
+    assert "#script" not in program
+    assert "% scene.al:17:3: has_location(ds1, a3), -in_hand(rob1, ds1).\n" in program
