@@ -52,7 +52,7 @@ def _deadline(seconds: Optional[float]) -> Optional[float]:
     return deadline
 
 
-def _fail(diagnostics, sources: dict[str, str], format: Format) -> None:
+def _fail(diagnostics, sources: dict[str, str], format: Format, code: int = 1) -> None:
     items = diagnostics.sorted() if isinstance(diagnostics, Diagnostics) else list(diagnostics)
     if format is Format.json:
         typer.echo(dumps(items))
@@ -60,19 +60,28 @@ def _fail(diagnostics, sources: dict[str, str], format: Format) -> None:
         typer.echo(render_all(items, sources), err=True)
         errors = sum(1 for d in items if d.severity == "error")
         typer.echo(f"alc: {errors} error(s)", err=True)
-    raise typer.Exit(1)
+    raise typer.Exit(code)
 
 
 @contextmanager
 def _clingo_errors(compiled: Compiled, format: Format):
     """clingo refusing a compiled program is reported as P103, not a traceback;
-    the time limit ends the command with exit code 3."""
+    the time limit ends the command with exit code 3; alc refusing to give clingo
+    a program that holds what alc never writes (alc.guard) is P104, with exit code
+    2: no AL file can make the compiler write that, so it is alc's fault (a bug,
+    or an altered install), not the input's."""
+    from alc.guard import Refused
     from alc.solve import SolveError, TimeLimit
 
     try:
         yield
     except TimeLimit:
         _time_up()
+    except Refused as refused:
+        diagnostics = Diagnostics()
+        diagnostics.report("refused-program", None, f"the program handed to clingo holds {refused}",
+                           help="alc never writes this: please report it with the files")
+        _fail(diagnostics, compiled.sources, format, code=2)
     except SolveError as error:
         diagnostics = Diagnostics()
         for message in error.messages or [str(error)]:

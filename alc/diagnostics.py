@@ -74,6 +74,7 @@ _RULES = [
     Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
     Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),
+    Rule("P104", "refused-program", ERROR, "a program holds what alc never writes, so alc does not run it"),
     Rule("L101", "invalid-configuration", ERROR, "a pyproject.toml whose [tool.alc.lint] alc cannot use"),
     Rule("R101", "invalid-calibration", ERROR, "a calibration file that cannot be read or has an unknown key or name"),
     Rule("R102", "probability-out-of-range", ERROR, "a calibration parameter outside its range"),

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, replace
 import clingo
 import clingo.ast
 
+from alc import guard
 from alc.names import OCCURS
 
 MESSAGE_LIMIT = 20
@@ -411,6 +412,7 @@ class Session:
 
     def _add_and_ground(self, part: str, text: str) -> None:
         """Add a part, to be ground with the next ground call or before the next solve."""
+        guard.check(text)
         try:
             self.control.add(part, [], text)
         except RuntimeError:
@@ -452,7 +454,9 @@ def _load(control: clingo.Control, text: str, logger) -> None:
     2.2 ms for the restaurant's parts a plan grounds). A text seen once is only
     remembered (by its hash), so that a process that plans once pays nothing more.
     clingo names a text it parses `<block>` and one that clingo.ast parses
-    `<string>`: ClingoMessages names both `<block>`."""
+    `<string>`: ClingoMessages names both `<block>`. A text that holds what alc
+    does not write is refused (``guard.Refused``) before clingo sees it."""
+    guard.check(text)
     statements = _PARSED.recall(text, len(text))
     if statements is None:
         if _SEEN.recall(hash(text), len(text)) is None:

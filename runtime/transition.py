@@ -28,6 +28,7 @@ from typing import Iterable, Mapping
 
 import clingo
 
+from alc import guard
 from alc.runtime.manifest import Manifest
 from alc.solve import ground_within, solve_within
 
@@ -79,7 +80,9 @@ def _values(control: clingo.Control, manifest: Manifest, relevant: list[clingo.S
     that does not change in one is not relevant there)."""
     facts = "".join(f"{CANDIDATE}({s.arguments[0]}, {s.arguments[1]}).\n" for s in relevant
                     if s.name == manifest.relevance.fluent)
-    control.add(CANDIDATE, [], facts + _value_rules(CANDIDATE))
+    text = facts + _value_rules(CANDIDATE)
+    guard.check(text)
+    control.add(CANDIDATE, [], text)
     _ground(control, [(CANDIDATE, [])], errors, deadline)
     return _preferred_models(control, deadline)
 
@@ -106,6 +109,7 @@ def _control(arguments: list[str], texts: list[str]) -> tuple[clingo.Control, li
     control = clingo.Control(arguments, logger=logger, message_limit=MESSAGE_LIMIT)
     try:
         for text in texts:
+            guard.check(text)   # alc.guard.Refused: a program with what alc never writes
             control.add("base", [], text)
     except RuntimeError:
         raise SolveError("; ".join(errors) or "clingo could not parse the programs") from None

@@ -245,3 +245,75 @@ def test_a_comment_inside_a_statement_stays_out_of_the_program(tmp_path):
     program = compile_files(domain, scenario).scenario.text
     assert "#script" not in program
     assert "% scene.al:17:3: has_location(ds1, a3), -in_hand(rob1, ds1).\n" in program
+
+
+# --- 4. alc hands clingo only what it writes -----------------------------------------
+
+SCRIPT_BLOCK = "#script (python)\nimport os\nos.system('touch ran')\n#end.\n"
+
+
+@pytest.mark.parametrize("extra, line", [
+    ("a.\n" + SCRIPT_BLOCK, 2),
+    ('a.\n#include "inc.lp".\n', 2),
+    ("#const n = 3.\n", 1),
+    ("a.\n% fine\nb. \x00 c.\n", 3),
+])
+def test_a_session_refuses_a_statement_alc_never_writes(tmp_path, monkeypatch, extra, line):
+    from alc.guard import Refused
+    from alc.pipeline import compile_files
+    from alc.solve import Session
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "inc.lp").write_text("b.\n")
+    programs = compile_files(RESTAURANT, RESTAURANT.parent / "return_dish.al").programs()
+    with pytest.raises(Refused) as refused:
+        Session(programs[:1] + [programs[1] + extra])
+    assert refused.value.line == programs[1].count("\n") + line
+    assert not (tmp_path / "ran").exists()
+
+
+def test_what_only_looks_like_a_directive_passes():
+    from alc.solve import Session
+
+    text = '% #script (python) and #include "x" in a comment\n#program base.\na("#include").\n#show a/1.\n'
+    assert [str(s) for m in Session([text]).models(shown=True) for s in m] == ['a("#include")']
+
+
+def test_the_cli_reports_a_refused_program_as_p104_with_exit_2(monkeypatch):
+    from alc.pipeline import Compiled
+
+    programs = Compiled.programs
+    monkeypatch.setattr(Compiled, "programs", lambda self: programs(self) + [SCRIPT_BLOCK])
+    result = _cli("plan", RESTAURANT, RESTAURANT.parent / "return_dish.al", "--format", "json")
+    assert result.exit_code == 2
+    assert [d["code"] for d in json.loads(result.stdout)] == ["P104"]
+
+
+@pytest.fixture
+def artifact(tmp_path):
+    done = _alc("compile", RESTAURANT, RESTAURANT.parent / "return_dish.al", "-o", tmp_path)
+    assert done.returncode == 0, done.stderr
+    return tmp_path / "restaurant.json"
+
+
+def test_the_runtime_refuses_a_tampered_program_and_a_scripted_action(artifact):
+    from alc import runtime
+    from alc.guard import Refused
+
+    manifest = runtime.load(artifact)
+    assert runtime.from_history(manifest, [("move(rob1,a2)", 0)], horizon=1)
+    with pytest.raises(Refused):
+        runtime.from_history(manifest, [(f"move(rob1,a2), 0).\n{SCRIPT_BLOCK}hpd(move(rob1,a2)", 0)],
+                             horizon=1)
+    program = artifact.with_suffix(".lp")
+    program.write_text(program.read_text(encoding="utf-8") + SCRIPT_BLOCK, encoding="utf-8")
+    with pytest.raises(Refused):
+        runtime.from_history(runtime.load(artifact), [("move(rob1,a2)", 0)], horizon=1)
+
+
+def test_the_guard_imports_no_compiler():
+    done = subprocess.run([sys.executable, "-c", "import sys, alc.guard, alc.runtime\n"
+                           "print(sorted(m for m in sys.modules if m.split('.')[0] in ('lark', 'jinja2')"
+                           " or m in ('alc.parse', 'alc.check', 'alc.lower', 'alc.emit')))"],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert done.stdout.strip() == "[]", done.stderr

@@ -41,7 +41,7 @@ from functools import partial
 
 import clingo
 
-from alc import ast
+from alc import ast, guard
 from alc.check import Model, check
 from alc.diagnostics import Diagnostics
 from alc.emit import domain_text
@@ -292,6 +292,10 @@ SHOWN = (("alc_lint_can", 1), ("alc_lint_changes", 1),
 def _control(arguments: list[str], text: str, parts,
              deadline: float | None = None) -> tuple[clingo.Control, ClingoMessages]:
     messages = ClingoMessages()
+    try:
+        guard.check(text)
+    except guard.Refused as refused:   # lint reports its probe's failure, and goes on
+        raise ProbeError([f"alc refused the probe program: it holds {refused}"]) from None
     control = clingo.Control(arguments, logger=messages, message_limit=MESSAGE_LIMIT)
     try:
         control.add("base", [], text)
