@@ -317,3 +317,11 @@ def test_the_guard_imports_no_compiler():
                            " or m in ('alc.parse', 'alc.check', 'alc.lower', 'alc.emit')))"],
                           capture_output=True, text=True, cwd=ROOT)
     assert done.stdout.strip() == "[]", done.stderr
+
+
+def test_docs_security_names_tests_that_exist():
+    import re
+
+    text = (ROOT / "docs" / "security.md").read_text(encoding="utf-8")
+    named = set(re.findall(r"::(test_\w+)", text))
+    assert named and named <= set(globals())
