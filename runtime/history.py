@@ -18,6 +18,7 @@ from typing import Iterable
 import clingo
 import clingo.ast
 
+from alc import guard
 from alc.names import NOW
 from alc.runtime.manifest import Manifest, ManifestError
 
@@ -143,6 +144,7 @@ def _without_now(text: str) -> str:
             return
         kept.append(str(statement))
 
+    guard.check(text)   # before clingo's parser, which would read an #include's file
     try:
         clingo.ast.parse_string(text, keep)
     except RuntimeError:

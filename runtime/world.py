@@ -31,6 +31,7 @@ import clingo
 import clingo.ast
 import numpy as np
 
+from alc import guard
 from alc.diagnostics import Diagnostics
 from alc.runtime.interface import Executed, Looked
 from alc.runtime.manifest import Manifest, load
@@ -73,6 +74,7 @@ class _Messages:
 def _statements(text: str) -> tuple:
     """A program's statements, parsed once per text in a process: the worlds of
     many trials over one artifact share them."""
+    guard.check(text)   # before clingo's parser, which would read an #include's file
     out: list = []
     clingo.ast.parse_string(text, out.append, message_limit=MESSAGE_LIMIT)
     return tuple(s for s in out if s.ast_type != clingo.ast.ASTType.Comment)

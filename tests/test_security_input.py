@@ -3,6 +3,7 @@ attacker could, and checks that alc neither runs it nor is misled by it."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import pickle
@@ -305,10 +306,28 @@ def test_the_runtime_refuses_a_tampered_program_and_a_scripted_action(artifact):
     with pytest.raises(Refused):
         runtime.from_history(manifest, [(f"move(rob1,a2), 0).\n{SCRIPT_BLOCK}hpd(move(rob1,a2)", 0)],
                              horizon=1)
+    # Program and manifest both altered, so that the manifest's hash of the program fits.
     program = artifact.with_suffix(".lp")
-    program.write_text(program.read_text(encoding="utf-8") + SCRIPT_BLOCK, encoding="utf-8")
+    text = program.read_text(encoding="utf-8") + SCRIPT_BLOCK
+    program.write_text(text, encoding="utf-8")
+    data = json.loads(artifact.read_text(encoding="utf-8"))
+    data["program"]["sha256"] = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    artifact.write_text(json.dumps(data), encoding="utf-8")
     with pytest.raises(Refused):
         runtime.from_history(runtime.load(artifact), [("move(rob1,a2)", 0)], horizon=1)
+
+
+def test_the_runtime_does_not_parse_a_scenario_program_that_includes_a_file(artifact, tmp_path):
+    from alc import runtime
+    from alc.guard import Refused
+    from alc.runtime.world import scenario_observations
+
+    included = tmp_path / "included.lp"
+    included.write_text("alc_now(7).\n")
+    program = artifact.with_name("return_dish.lp")
+    program.write_text(program.read_text(encoding="utf-8") + f'#include "{included}".\n', encoding="utf-8")
+    with pytest.raises(Refused):
+        scenario_observations(runtime.load(artifact))
 
 
 def test_the_guard_imports_no_compiler():
