@@ -117,6 +117,14 @@ def test_lint_reports_a_nul_and_does_not_say_all_clean(tmp_path):
     assert ("S108", 17, 28) in _located(result.stdout)
 
 
+def test_the_language_server_reports_a_nul_in_an_open_file():
+    from alc.lsp.source import Source
+
+    source = Source("a.al")
+    source.update("sorts\n  room.\n\nfluents\n  basic f. % \x00\n")
+    assert [(d.code, d.span.line, d.span.column) for d in source.check()] == [("S108", 5, 14)]
+
+
 def test_a_lone_surrogate_from_an_editor_is_reported(tmp_path):
     from alc.diagnostics import Diagnostics
     from alc.parse import parse
