@@ -41,7 +41,7 @@ def check_result(text: str, document, diagnostics: Diagnostics) -> None:
     assert document.path == PATH
     assert document.text == text
     assert isinstance(document.items, tuple)
-    lines = text.split("\n")
+    lines = ast.LINE_END.split(text)   # \n, \r\n or a lone \r, as the parser counts lines
     assert len(diagnostics) <= MAX_SYNTAX_ERRORS
     seen = set()
     for diagnostic in diagnostics:
