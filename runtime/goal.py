@@ -8,6 +8,7 @@ from typing import Iterable
 
 import clingo
 
+from alc import guard
 from alc.names import HOLDS
 from alc.runtime.history import History
 from alc.runtime.manifest import Manifest
@@ -29,6 +30,7 @@ def goal_holds(manifest: Manifest, true_atoms: Iterable[str], statics: Iterable[
     # Only the goal's rules are wanted of step(0): the domain's state constraints
     # at step 0 would only derive what the given state already holds.
     for text in [manifest.program_text(), history.programs()[1], "\n".join(facts) + "\n"]:
+        guard.check(text)   # alc.guard.Refused: a program with what alc never writes
         control.add("base", [], text)
     control.ground([("base", []), ("step", [clingo.Number(0)])])
     found: list[bool] = []

@@ -323,6 +323,10 @@ def test_the_runtime_refuses_a_tampered_program_and_a_scripted_action(artifact):
     artifact.write_text(json.dumps(data), encoding="utf-8")
     with pytest.raises(Refused):
         runtime.from_history(runtime.load(artifact), [("move(rob1,a2)", 0)], horizon=1)
+    from alc.runtime.goal import goal_holds
+
+    with pytest.raises(Refused):
+        goal_holds(runtime.load(artifact), [])
 
 
 def test_the_runtime_does_not_parse_a_scenario_program_that_includes_a_file(artifact, tmp_path):
