@@ -53,6 +53,7 @@ from itertools import product
 import clingo
 import clingo.ast
 
+from alc import guard
 from alc.names import HOLDS
 from alc.runtime.agent import GREEDY, NO_PLAN, REACHED, Agent, Decision, Emit
 from alc.runtime.goal import goal_holds
@@ -276,6 +277,7 @@ def _goal_rules(scenario: str) -> list[list[_Literal]]:
             literals.append(_Literal(symbol.name[len(HOLDS):], args, item.sign == clingo.ast.Sign.NoSign))
         rules.append(literals)
 
+    guard.check(scenario)   # before clingo's parser, which would read an #include's file
     clingo.ast.parse_string(scenario, read)
     return rules
 
