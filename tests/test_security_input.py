@@ -337,7 +337,11 @@ def test_the_runtime_does_not_parse_a_scenario_program_that_includes_a_file(arti
     included = tmp_path / "included.lp"
     included.write_text("alc_now(7).\n")
     program = artifact.with_name("return_dish.lp")
-    program.write_text(program.read_text(encoding="utf-8") + f'#include "{included}".\n', encoding="utf-8")
+    text = program.read_text(encoding="utf-8") + f'#include "{included}".\n'
+    program.write_text(text, encoding="utf-8")
+    data = json.loads(artifact.read_text(encoding="utf-8"))   # so that its hash of the program fits
+    data["scenario"]["program"]["sha256"] = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    artifact.write_text(json.dumps(data), encoding="utf-8")
     with pytest.raises(Refused):
         scenario_observations(runtime.load(artifact))
 
