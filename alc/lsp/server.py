@@ -363,7 +363,7 @@ def _read_regular(path: str) -> str | None:
         with os.fdopen(descriptor, "rb") as stream:
             if not stat.S_ISREG(os.fstat(stream.fileno()).st_mode):
                 return None
-            return stream.read().decode("utf-8")
+            return stream.read().decode("utf-8-sig")   # as an editor shows it, no BOM
     except (OSError, UnicodeDecodeError):
         return None
 
