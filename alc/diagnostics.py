@@ -70,6 +70,7 @@ _RULES = [
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),
     Rule("H102", "step-beyond-history", ERROR, "a step after the history's current step"),
     Rule("H103", "step-limit", ERROR, "a step beyond the 1,000 a history may run to"),
+    Rule("H104", "domain-has-errors", ERROR, "a scenario whose domain has errors (the language server)"),
     Rule("P101", "no-goal", ERROR, "planning asked of a scenario with no goal"),
     Rule("P102", "inconsistent-history", ERROR, "the history contradicts the domain"),
     Rule("P103", "clingo-message", ERROR, "clingo refused the compiled program"),

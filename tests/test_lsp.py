@@ -240,6 +240,27 @@ def test_scenario_is_checked_with_its_domain(lsp, tmp_path):
     assert "object ds2 : dish" in lsp.hover(scenario, 6, 16).contents.value
 
 
+def test_scenario_of_a_broken_domain_says_where_the_domain_is_broken(lsp, tmp_path):
+    domain = tmp_path / "restaurant.al"
+    text = RESTAURANT.read_text(encoding="utf-8")
+    broken = text.replace("causes has_location(R, L).", "causes has_locaton(R, L).", 1)
+    assert broken != text
+    domain.write_text(broken, encoding="utf-8")
+    line, column = where(domain, "has_locaton")
+    scenario = tmp_path / "scene.al"
+    found = lsp.open(scenario, "initially\n  has_location(rob1, a1).\n")
+    assert [(d.code, d.range.start.line, d.range.start.character) for d in found] == [("H104", 0, 0)]
+    assert f"restaurant.al:{line + 1}:{column + 1}: C103" in found[0].message
+    related = found[0].related_information[0].location
+    assert related.uri == domain.resolve().as_uri() and related.range.start.line == line
+    # Mended in the editor, the domain takes the note away from the scenario.
+    lsp.open(domain)
+    start = (line, column)
+    lsp.change(domain, start, (line, column + len("has_locaton")), "has_location")
+    uri = scenario.resolve().as_uri()
+    assert lsp.wait(uri, lambda p: len(p.diagnostics) == 0) == []
+
+
 def test_scenario_without_a_domain_is_checked_for_syntax_only(lsp, tmp_path):
     found = lsp.open(tmp_path / "lonely.al", "initially\n  at(rob1, a1)\n")
     assert [d.code for d in found if d.code] == ["S102"]

@@ -27,7 +27,7 @@ from pygls.lsp.server import LanguageServer
 from pygls.uris import from_fs_path, to_fs_path
 
 from alc import __version__, ast
-from alc.diagnostics import ERROR, WARNING, Diagnostic
+from alc.diagnostics import ERROR, RULES, WARNING, Diagnostic
 from alc.lsp import features
 from alc.lsp.source import Source, declares_signature
 
@@ -112,7 +112,8 @@ class AlcServer(LanguageServer):
         self.uris: dict[str, str] = {}             # path -> uri
         self.versions: dict[str, int | None] = {}  # uri -> the version last checked
         self._disk: dict[tuple[str, bool], tuple[tuple, Source | bool]] = {}
-        self._checked_against: dict[str, tuple] = {}  # scenario path -> (domain path, version)
+        self._checked_against: dict[str, tuple] = {}  # scenario path -> (domain path, version, H104 message)
+        self._domain_errors: dict[str, tuple[str, list[Diagnostic]]] = {}  # path -> (text, errors)
 
     # --- documents ---------------------------------------------------------
 
@@ -131,7 +132,8 @@ class AlcServer(LanguageServer):
             for other, scenario in list(self.open.items()):
                 if other != path and not scenario.is_domain and \
                         Path(other).parent == Path(path).parent and \
-                        self._checked_against.get(other) != (path, source.version):
+                        self._checked_against.get(other) != \
+                        (path, source.version, self._broken_domain_message(source)):
                     self.publish(other, self.versions.get(self.uris[other]))
 
     def close(self, uri: str) -> None:
@@ -193,9 +195,13 @@ class AlcServer(LanguageServer):
         notes = []
         if source.is_domain:
             found = source.check()
+            self._domain_errors[path] = (source.text, [d for d in found if d.severity == ERROR])
         elif domain is not None:
             found = source.check(domain)
-            self._checked_against[path] = (domain.path, domain.version)
+            message = self._broken_domain_message(domain)
+            if message is not None:
+                notes.append(self._broken_domain_note(domain, message))
+            self._checked_against[path] = (domain.path, domain.version, message)
         else:
             found = source.syntax()
             notes.append(types.Diagnostic(
@@ -208,6 +214,40 @@ class AlcServer(LanguageServer):
         if self.linter is not None:
             self._lint_wanted[uri] = (source, source.text, domain, version, found, notes, semantic)
             asyncio.get_running_loop().create_task(self._lint_when_quiet(uri, version))
+
+    def _errors_of(self, domain: Source) -> list[Diagnostic]:
+        """A domain's errors, found once for each text it has."""
+        cached = self._domain_errors.get(domain.path)
+        if cached is None or cached[0] is not domain.text:
+            cached = (domain.text, [d for d in domain.check() if d.severity == ERROR])
+            self._domain_errors[domain.path] = cached
+        return cached[1]
+
+    def _broken_domain_message(self, domain: Source) -> str | None:
+        errors = self._errors_of(domain)
+        if not errors:
+            return None
+        name, first = Path(domain.path).name, errors[0]
+        where = name if first.span is None else f"{name}:{first.span.line}:{first.span.column}"
+        count = "1 error" if len(errors) == 1 else f"{len(errors)} errors, the first"
+        return f"the domain {name} has {count} at {where}: {first.code} {first.name}: {first.message}"
+
+    def _broken_domain_note(self, domain: Source, message: str) -> types.Diagnostic:
+        """H104 at the top of a scenario whose domain has errors, which it would
+        otherwise not show: the scenario is checked only against what of the domain
+        parses, and no command accepts it until the domain is mended."""
+        first = self._errors_of(domain)[0]
+        related = None
+        if first.span is not None:
+            uri = self.uris.get(domain.path) or from_fs_path(domain.path)
+            related = [types.DiagnosticRelatedInformation(
+                types.Location(uri, self.positions(domain).range(first.span)), first.message)]
+        top = types.Range(types.Position(0, 0), types.Position(0, 0))
+        return types.Diagnostic(
+            top, message + f"\nhelp: mend {Path(domain.path).name}; until then this scenario is "
+            "checked against the part of it that parses, and alc refuses to compile it",
+            code=RULES["domain-has-errors"].code, source="alc", severity=types.DiagnosticSeverity.Error,
+            related_information=related)
 
     async def _lint_when_quiet(self, uri: str, version) -> None:
         await asyncio.sleep(LINT_DELAY)
