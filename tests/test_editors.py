@@ -1,7 +1,7 @@
-"""The editor support under editors/: the TextMate grammar, tokenized by
-vscode-textmate as VS Code does when node and npm are installed. Every keyword
-of grammar/al.lark must be covered, so that the grammar cannot drift from the
-parser.
+"""The editor support under editors/: the TextMate grammar (tokenized by
+vscode-textmate, as VS Code does, when node and npm are installed) and the VS
+Code extension's manifest. Every keyword of grammar/al.lark must be covered by
+the grammar, so that it cannot drift from the parser.
 """
 
 from __future__ import annotations
@@ -65,6 +65,23 @@ def test_textmate_grammar_names_every_keyword():
     collect(grammar)
     for word in sorted(lark_keywords()):
         assert any(p.fullmatch(word) for p in patterns), f"no pattern of the grammar names `{word}`"
+
+
+def test_extension_manifest_points_at_its_files():
+    manifest = json.loads((VSCODE / "package.json").read_text(encoding="utf-8"))
+    contributes = manifest["contributes"]
+    assert [lang["id"] for lang in contributes["languages"]] == ["al-action"]
+    language = contributes["languages"][0]
+    assert language["extensions"] == [".al"]
+    configuration = json.loads((VSCODE / language["configuration"]).read_text(encoding="utf-8"))
+    assert configuration["comments"] == {"lineComment": "%", "blockComment": ["%*", "*%"]}
+    [grammar] = contributes["grammars"]
+    assert (VSCODE / grammar["path"]).resolve() == GRAMMAR
+    assert json.loads(GRAMMAR.read_text(encoding="utf-8"))["scopeName"] == grammar["scopeName"]
+    assert (VSCODE / manifest["main"]).is_file()
+    assert contributes["configuration"]["properties"]["alc.command"]["default"] == "alc"
+    ignored = (ROOT / ".gitignore").read_text(encoding="utf-8").split()
+    assert "node_modules/" in ignored and "*.vsix" in ignored
 
 
 def _npm_ready() -> None:
