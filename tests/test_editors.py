@@ -110,6 +110,17 @@ def test_textmate_grammar_tokenizes_the_shipped_domains():
     assert summary["failures"] == 0
 
 
+def test_extension_starts_and_restarts_the_server():
+    """extension.js against stand-ins for VS Code and the language client, as
+    VS Code itself does not run here."""
+    if shutil.which("node") is None:
+        pytest.skip("node is not installed: the extension's activation is not run")
+    done = subprocess.run(["node", "test/activate.js"], cwd=VSCODE, capture_output=True,
+                          text=True, timeout=60)
+    assert done.returncode == 0, f"editors/vscode/test/activate.js:\n{done.stderr}"
+    assert json.loads(done.stdout)["activated"]
+
+
 # --- Vim and Neovim ------------------------------------------------------------
 
 def vim_keywords() -> set[str]:
