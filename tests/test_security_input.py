@@ -358,5 +358,7 @@ def test_docs_security_names_tests_that_exist():
     import re
 
     text = (ROOT / "docs" / "security.md").read_text(encoding="utf-8")
-    named = set(re.findall(r"::(test_\w+)", text))
-    assert named and named <= set(globals())
+    named = set(re.findall(r"(test_\w+)\.py::(test_\w+)", text))
+    defined = {(path.stem, name) for path in (ROOT / "tests").glob("test_*.py")
+               for name in re.findall(r"(?m)^def (test_\w+)", path.read_text(encoding="utf-8"))}
+    assert named and named <= defined, sorted(named - defined)
