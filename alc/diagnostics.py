@@ -86,6 +86,7 @@ _RULES = [
     Rule("R103", "unknown-schema-action", ERROR, "`alc schema --action` names no action of the domain"),
     Rule("R104", "invalid-artifact", ERROR, "a compiled artifact that cannot be run: malformed, tampered or of another version"),
     Rule("R105", "invalid-journal", ERROR, "a journal that cannot be resumed: malformed, ended, or of another run"),
+    Rule("R106", "history-in-simulation", ERROR, "`alc run` in the simulated world of a scenario that has a history"),
     Rule("R201", "invalid-world-file", ERROR, "a world file that cannot be read, is not TOML, or uses TOML the reader refuses"),
     Rule("R202", "unknown-world-key", ERROR, "a key or table a world file does not have"),
     Rule("R203", "unknown-world-name", ERROR, "a name that is no fluent, static or action of the kind the key needs"),

@@ -99,6 +99,24 @@ def follows(problem: Problem, actions: list[str], semantics: str = CARDINALITY,
     return bool(session.models(query=end))
 
 
+def certain(problem: Problem, semantics: str = CARDINALITY, deadline: float | None = None) -> bool:
+    """Whether the goal holds at the current step in every answer set of the history
+    (settled as ``plan`` settles it): a shortest plan of no steps says only that it
+    holds in some."""
+    mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
+    session = Session(list(problem.programs), mode, only_mode=True, deadline=deadline)
+    session.grow(problem.now)
+    if not session.settle():
+        return False
+    session.add_part("alc_doubt", f":- goal({problem.now}).\n")
+    return not session.models()
+
+
+# A program that rules out the answer sets in which the goal holds now: a plan
+# from what the history leaves possible but not certain.
+DOUBT = "#program step(t).\n:- goal(t), alc_now(t).\n"
+
+
 @dataclass(frozen=True)
 class Diagnosis:
     """The answer sets of a history that explain it: ``explaining`` is true when

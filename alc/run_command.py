@@ -35,7 +35,9 @@ def run_command(
     artifact: Path = typer.Argument(..., help="the manifest (.json) that `alc compile` wrote, with a scenario"),
     world: Optional[Path] = typer.Option(None, "--world", help="a world file (TOML); default: the scenario "
                                          "as the true state, with the calibration's noise"),
-    seed: int = typer.Option(0, "--seed", min=0, help="the seed of everything random in the world"),
+    seed: Optional[int] = typer.Option(None, "--seed", min=0,
+                                       help="the seed of everything random in the world (default: the "
+                                            "world file's, else 0)"),
     policy: Policy = typer.Option(Policy.mixed, "--policy", help="mixed (the paper's), asp (ASP only) or prob (greedy probabilistic)"),
     max_steps: int = typer.Option(60, "--max-steps", min=0, max=100_000, help="the most actions to execute"),
     looks: int = typer.Option(8, "--looks", min=1, max=1000, help="looks per attempt of an action"),
@@ -54,6 +56,7 @@ def run_command(
     from alc.runtime.agent import REACHED, TIME_LIMIT, make_agent
     from alc.runtime.report import describe
     from alc.runtime.run import JournalError
+    from alc.runtime.worldfile import WorldError
 
     def fail(name: str, path: Path, message: str) -> None:
         diagnostics = Diagnostics()
@@ -68,7 +71,7 @@ def run_command(
         manifest = runtime.load(artifact)
         agent = make_agent(manifest, policy.value, looks=looks, attempts=attempts, horizon=horizon,
                            time_limit=time_limit)
-        simulated = _world(manifest, world, seed, format)
+        simulated, seed = _world(manifest, world, seed, format)
     except runtime.ManifestError as error:
         fail("invalid-artifact", artifact, str(error))
 
@@ -80,13 +83,17 @@ def run_command(
             if line is not None:
                 typer.echo(line)
 
-    header = {"artifact": manifest.name, "world": world.name if world else None, "seed": seed}
+    header = {"artifact": manifest.name, "scenario": manifest.scenario_program.name if manifest.scenario_program
+              else None, "program": manifest.program_sha256, "world": str(world) if world else None,
+              "seed": seed}
     started = time.perf_counter()
     try:
         trace = runtime.run(agent, simulated, max_steps=max_steps, on_event=show, journal=journal,
                             resume=resume, header=header)
     except JournalError as error:
         fail("invalid-journal", resume or journal, str(error))
+    except WorldError as error:   # an action or atom the world does not know
+        fail("invalid-world-file", world or artifact, str(error))
     except runtime.ManifestError as error:
         fail("invalid-artifact", artifact, str(error))
     if format is Format.text:
@@ -102,20 +109,37 @@ def _world(manifest, path: Optional[Path], seed: int, format: Format):
     mistakes are diagnostics with their lines and columns."""
     from alc.runtime.world import SimulatedWorld, WorldError
 
+    if manifest.current_step > 0:
+        diagnostics = Diagnostics()
+        diagnostics.report("history-in-simulation", None,
+                           f"{manifest.scenario_program.name}: its history runs to step {manifest.current_step}, "
+                           "and the simulated world starts from the scenario's initial state",
+                           help="run a scenario with an initial state and a goal and no history")
+        _print(diagnostics.sorted(), {}, format)
+        raise typer.Exit(1)
     try:
         if path is None:
-            return SimulatedWorld(manifest, None, seed=seed)
-        return SimulatedWorld.from_file(manifest, path, seed=seed)
+            return SimulatedWorld(manifest, None, seed=seed or 0), seed or 0
+        world = SimulatedWorld.from_file(manifest, path, seed=seed)
+        return world, seed if seed is not None else world.config.seed if world.config.seed is not None else 0
     except WorldError as error:
         items = list(error.diagnostics)
+        if not items:
+            diagnostics = Diagnostics()
+            diagnostics.report("invalid-world-file", None, f"{path or manifest.path.name}: {error}")
+            items = diagnostics.sorted()
         sources = {}
         if path is not None:
             try:
                 sources[str(path)] = path.read_text(encoding="utf-8")
             except (OSError, UnicodeDecodeError):
                 pass
-        if format is Format.json:
-            typer.echo(dumps(items))
-        else:
-            typer.echo(render_all(items, sources), err=True)
+        _print(items, sources, format)
         raise typer.Exit(1)
+
+
+def _print(items, sources: dict, format: Format) -> None:
+    if format is Format.json:
+        typer.echo(dumps(items))
+    else:
+        typer.echo(render_all(items, sources), err=True)

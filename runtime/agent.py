@@ -28,12 +28,12 @@ from __future__ import annotations
 
 import re
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import clingo
 
-from alc.history import Diagnosis, Problem, diagnose, follows, plan_problem
+from alc.history import DOUBT, Diagnosis, Problem, certain, diagnose, follows, plan_problem
 from alc.runtime.belief import Belief, instantiate
 from alc.runtime.commit import commit
 from alc.runtime.history import History, Record
@@ -131,12 +131,13 @@ class Agent:
     explanation: list[str] | None = field(init=False, default=None)
     scene: dict[str, float] = field(init=False, default_factory=dict)
     committed_scene: dict[str, bool] = field(init=False, default_factory=dict)
+    readings: dict[str, int] = field(init=False, default_factory=dict)
     _undone: dict[int, int] = field(init=False, default_factory=dict)
 
     def __post_init__(self):
         if self.policy not in POLICIES:
             raise ValueError(f"unknown policy {self.policy!r}: one of {', '.join(POLICIES)}")
-        if self.artifact.restoring is None:
+        if self.artifact.restoring is None and self.policy != GREEDY:
             raise ManifestError(f"{self.artifact.path.name} (format {self.artifact.version}) does not say how its "
                                 "history is reasoned with (manifest 1.4 on): compile the domain again")
         if self.threshold is None:
@@ -149,7 +150,7 @@ class Agent:
         history = self.history
         return {"now": history.now, "records": [r.to_json() for r in history.records],
                 "assumed": [r.to_json() for r in history.assumed], "plan": self.plan,
-                "scene": self.scene, "committed_scene": self.committed_scene,
+                "scene": self.scene, "committed_scene": self.committed_scene, "readings": self.readings,
                 "explanation": self.explanation, "undone": {str(k): v for k, v in self._undone.items()},
                 "metrics": self.metrics.to_json()}
 
@@ -157,12 +158,22 @@ class Agent:
         """Take up the state ``to_json`` gave (KeyError, TypeError, ValueError if
         it is not one)."""
         history = self.history
-        history.now = int(state["now"])
+        now, plan = state["now"], state["plan"]
+        if isinstance(now, bool) or not isinstance(now, int) or not history.start <= now <= history.start + 100_000:
+            raise ValueError(f"not a step of this run: {now!r}")
+        if plan is not None and (not isinstance(plan, list) or not all(isinstance(a, str) for a in plan)):
+            raise ValueError(f"not a plan: {plan!r}")
         history.records = [Record.from_json(r) for r in state["records"]]
         history.assumed = [Record.from_json(r) for r in state["assumed"]]
-        self.plan = list(state["plan"]) if state["plan"] is not None else None
+        if sum(1 for r in history.records if r.value is None) != now - history.start:
+            raise ValueError(f"step {now} is not where the records' {len(history.records)} entries end")
+        history.now = now
+        self.plan = [Record.from_json([a, 0]).atom for a in plan] if plan is not None else None
+        if state["explanation"] is not None and not isinstance(state["explanation"], list):
+            raise ValueError(f"not a list of explanations: {state['explanation']!r}")
         self.scene = {str(k): float(v) for k, v in state["scene"].items()}
         self.committed_scene = {str(k): bool(v) for k, v in state["committed_scene"].items()}
+        self.readings = {str(k): int(v) for k, v in state["readings"].items()}
         self.explanation = state["explanation"]
         self._undone = {int(k): int(v) for k, v in state["undone"].items()}
         self.metrics = Metrics.from_json(state["metrics"])
@@ -220,8 +231,19 @@ class Agent:
         self.metrics.plans += 1
         actions = [a for step in result.plans[0] for a in step.actions]
         if not actions:
-            self.plan = []
-            return Decision(outcome=REACHED, message="the goal is believed to hold")
+            if self._timed("check_seconds", lambda: certain(self.problem(), **self._deadline())):
+                self.plan = []
+                return Decision(outcome=REACHED, message="the goal is believed to hold")
+            # The goal may hold, but the history does not say it does: plan from
+            # the answer sets in which it does not hold yet, and find out.
+            doubt = replace(self.problem(), programs=self.problem().programs + (DOUBT,))
+            result = self._timed("planning_seconds", lambda: plan_problem(doubt, self.horizon,
+                                                                          **self._deadline()))
+            actions = [a for step in result.plans[0] for a in step.actions] if result.status == "found" else []
+            if not actions:
+                return Decision(outcome=NO_PLAN, message="the goal may hold, but the history does not say so, "
+                                                         "and no plan makes it sure")
+            reason = "the goal may hold, but the history does not say so"
         replanned = self.plan is not None
         self.metrics.replans += replanned
         self.plan = actions
@@ -270,6 +292,7 @@ class Agent:
                 break
         self.history.assume(held + chosen)
         alternatives = self.explanations(found) if found is not None else []
+        self.explanation = alternatives
         emit("explanation", {"chosen": [f"{a} at step {i}" for a, i in chosen], "alternatives": alternatives})
         return result
 
@@ -360,20 +383,35 @@ class Agent:
         self.metrics.world_seconds += looked.seconds
         return looked
 
-    def perceive(self, looked: Looked, emit: Emit, truth=None) -> None:
-        """Update the belief about what the world showed unasked (a partial scene
-        description) and commit what crossed the threshold, about the current state."""
-        if not looked.seen:
+    def perceive(self, world: World, emit: Emit, truth=None) -> None:
+        """Read what the world shows unasked (a partial scene description) until
+        every atom in view is decided (after ``min_looks`` readings, at the
+        ``confidence``) or ``looks`` readings were made (one, for ``asp``), and
+        commit what is believed, about the current state."""
+        sure = max(self.threshold, self.confidence)
+        looked = Looked()
+        for reading in range(1, (1 if self.policy == ASP else self.looks) + 1):
+            looked = world.scene()
+            if not looked.seen:
+                break
+            self.metrics.world_seconds += looked.seconds
+            for atom, seen in sorted(looked.seen.items()):
+                hit, alarm = self.artifact.observation(atom.split("(", 1)[0])
+                prior = self.scene.get(atom, 0.5)
+                likelihood = (hit, alarm) if seen else (1 - hit, 1 - alarm)
+                self.scene[atom] = likelihood[0] * prior / (likelihood[0] * prior + likelihood[1] * (1 - prior))
+                self.readings[atom] = self.readings.get(atom, 0) + 1
+            if reading >= self.min_looks and all(max(self.scene[a], 1 - self.scene[a]) >= sure
+                                                 for a in looked.seen):
+                break
+        if not self.scene:
             return
-        self.metrics.world_seconds += looked.seconds
-        for atom, seen in sorted(looked.seen.items()):
-            hit, alarm = self.artifact.observation(atom.split("(", 1)[0])
-            prior = self.scene.get(atom, 0.5)
-            likelihood = (hit, alarm) if seen else (1 - hit, 1 - alarm)
-            self.scene[atom] = likelihood[0] * prior / (likelihood[0] * prior + likelihood[1] * (1 - prior))
         facts = []
         for atom, p in sorted(self.scene.items()):
-            value = True if p >= self.threshold else False if 1 - p >= self.threshold else None
+            # As for looks: at least min_looks readings, and the confidence, before
+            # the threshold commits (from a prior of 0.5 one sighting gives 0.9).
+            value = None if self.readings.get(atom, 0) < self.min_looks else \
+                True if p >= sure else False if 1 - p >= sure else None
             if self.policy == ASP:   # each reading taken as true at once
                 value = looked.seen.get(atom, self.committed_scene.get(atom))
             if value is not None and self.committed_scene.get(atom) != value:

@@ -237,7 +237,7 @@ class GreedyAgent(Agent):
 
     def to_json(self) -> dict:
         return {**super().to_json(), "most_likely": sorted(self.state), "belief": self.belief,
-                "visited": [sorted(v) for v in self.visited]}
+                "visited": sorted(sorted(v) for v in self.visited)}
 
     def from_json(self, state: dict) -> None:
         super().from_json(state)
@@ -245,8 +245,9 @@ class GreedyAgent(Agent):
         self.belief = {str(k): float(v) for k, v in state["belief"].items()}
         self.visited = {frozenset(v) for v in state["visited"]}
 
-    def perceive(self, looked, emit: Emit, truth=None) -> None:
-        """A scene is looked at like any other atoms: it updates the belief."""
+    def perceive(self, world: World, emit: Emit, truth=None) -> None:
+        """A scene is read like any other atoms: once, updating the belief."""
+        looked = world.scene()
         for atom, seen in looked.seen.items():
             if atom in self.belief:
                 hit, alarm = self.artifact.observation(atom.split("(", 1)[0])

@@ -132,18 +132,33 @@ def run(agent: Agent, world: World, max_steps: int = 60, on_event: Callable[[Eve
     state = None
     if resume is not None:
         state, kept = _read_journal(Path(resume), header)
+        if journal is not None and Path(journal) != Path(resume) and Path(journal).exists() \
+                and Path(journal).stat().st_size:
+            raise JournalError(f"{journal}: the journal to continue into holds a run already")
         journal = journal or resume
+    elif journal is not None and Path(journal).is_dir():
+        raise JournalError(f"{journal}: is a folder, not a journal file")
+    elif journal is not None and Path(journal).exists() and Path(journal).stat().st_size:
+        raise JournalError(f"{journal}: the journal holds a run already: resume it with --resume, "
+                           "or journal to a new file")
+    if state is not None:
+        # The agent takes up the checkpoint and the world answers its calls again
+        # before the journal loses what follows the checkpoint: a journal refused
+        # here is left as it was.
+        _restore(agent, world, state)
         _truncate(Path(journal), kept, Path(resume))
-    handle = open(journal, "a", encoding="utf-8") if journal is not None else None
+    try:
+        handle = open(journal, "a", encoding="utf-8") if journal is not None else None
+    except OSError as error:
+        raise JournalError(f"{journal}: cannot write the journal: {error.strerror or error}") from None
     try:
         recorder = _Recorder(agent, on_event, handle, started)
         truth = getattr(world, "holds", None)
         journaled = _Journaled(world, recorder)
         if state is None:
             recorder("start", {"format": JOURNAL_FORMAT, "version": JOURNAL_VERSION, **header})
-            agent.perceive(journaled.scene(), recorder, truth)
+            agent.perceive(journaled, recorder, truth)
         else:
-            _restore(agent, world, state)
             recorder("resume", {"from_step": agent.history.now})
         outcome, message = _loop(agent, journaled, recorder, max_steps, truth)
         goal = _goal_in_world(agent, world)
@@ -165,7 +180,7 @@ def _loop(agent: Agent, world: _Journaled, emit: _Recorder, max_steps: int, trut
             if agent.metrics.actions >= max_steps:
                 return STEP_LIMIT, f"{max_steps} actions executed and the goal is not believed to hold"
             agent.act(decision.action, world, emit, truth)
-            agent.perceive(world.scene(), emit, truth)
+            agent.perceive(world, emit, truth)
         except TimeLimitReached as error:
             return TIME_LIMIT, f"a solver call reached the time limit of {agent.time_limit:g} s ({error})"
         emit("checkpoint", {"state": agent.to_json()})
@@ -195,10 +210,14 @@ def _replay(world: World, calls: list[dict]) -> None:
     that differs means the journal is of another world or seed."""
     for call in calls:
         kind = call.get("event")
-        if kind == "execute":
-            world.execute(call["action"])
-            continue
-        looked = world.look(call["atoms"]) if kind == "look" else world.scene()
+        try:
+            if kind == "execute":
+                world.execute(call["action"])
+                continue
+            looked = world.look(call["atoms"]) if kind == "look" else world.scene()
+        except Exception as error:   # a tampered call: a key missing, an action the world does not know
+            raise JournalError(f"the journal's {kind} at step {call.get('step')} cannot be asked of the "
+                               f"world again: {error}") from None
         if _seen(looked) != call.get("seen"):
             raise JournalError(f"the world answers the journal's {kind} at step {call.get('step')} differently: "
                                "the journal is of another world, seed or artifact")
@@ -212,7 +231,7 @@ def _read_journal(path: Path, header: dict) -> tuple[dict | None, int]:
     except (OSError, UnicodeDecodeError) as error:
         raise JournalError(f"cannot read the journal {path}: {getattr(error, 'strerror', None) or error}") \
             from None
-    last, kept, calls = None, 0, []
+    last, kept, calls, started = None, 0, [], False
     for number, line in enumerate(lines, 1):
         try:
             event = json.loads(line)
@@ -233,15 +252,20 @@ def _read_journal(path: Path, header: dict) -> tuple[dict | None, int]:
             if differs:
                 raise JournalError(f"{path}:1:1: the journal is of another run: its "
                                    + ", ".join(f"{k} {event[k]!r} (now {header[k]!r})" for k in differs))
-            kept = 1
+            kept, started = 1, True
+        elif kind == "start":
+            raise JournalError(f"{path}:{number}:1: the journal holds a second run")
         elif kind == "stop":
             raise JournalError(f"{path}:{number}:1: the run in this journal has ended; nothing to resume")
         elif kind in ("execute", "look", "scene"):
             calls.append(event)
         elif kind == "checkpoint":
             last, kept = {"state": event.get("state"), "calls": list(calls)}, number
-    if not lines:
+    if not lines or not started:
         raise JournalError(f"{path}:1:1: the journal is empty")
+    if last is None:
+        raise JournalError(f"{path}:1:1: the journal has no checkpoint yet (the run was cut off before its "
+                           "first action was committed): run it again from the start")
     return last, kept
 
 

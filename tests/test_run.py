@@ -312,3 +312,73 @@ def test_a_time_limit_ends_the_run_with_its_own_code(return_dish):
     result = CliRunner().invoke(app, ["run", str(return_dish), "--time-limit", "0.001", "--format", "json"])
     assert result.exit_code == 3, result.output
     assert events_of(result.output)[-1]["outcome"] == "time-limit"
+
+
+# --- what a review found --------------------------------------------------------------------
+
+def test_a_refused_resume_leaves_the_journal_as_it_was(return_dish, tmp_path):
+    journal = tmp_path / "run.jsonl"
+    arguments = ["run", str(return_dish), "--world", str(WORLDS / "locked_door.toml"), "--seed", "7"]
+    assert CliRunner().invoke(app, arguments + ["--journal", str(journal)]).exit_code == 0
+    lines = journal.read_text().splitlines()
+    cut = [i for i, line in enumerate(lines) if '"checkpoint"' in line][1] + 3
+    journal.write_text("\n".join(lines[:cut]) + "\n")
+    before = journal.read_text()
+    noisy = ["run", str(return_dish), "--world", str(WORLDS / "noisy_delivery.toml"), "--seed", "7"]
+    refused = CliRunner().invoke(app, noisy + ["--resume", str(journal)])
+    assert refused.exit_code == 1 and "R105" in refused.output
+    assert journal.read_text() == before
+
+
+def test_a_journal_that_holds_a_run_is_not_appended_to(return_dish, tmp_path):
+    journal = tmp_path / "run.jsonl"
+    arguments = ["run", str(return_dish), "--world", str(WORLDS / "locked_door.toml"), "--seed", "7"]
+    assert CliRunner().invoke(app, arguments + ["--journal", str(journal)]).exit_code == 0
+    before = journal.read_text()
+    again = CliRunner().invoke(app, arguments + ["--journal", str(journal)])
+    assert again.exit_code == 1 and "R105" in again.output and journal.read_text() == before
+
+
+def test_a_goal_that_only_may_hold_is_not_taken_as_reached(tmp_path):
+    scenario = tmp_path / "unknown_guest.al"
+    scenario.write_text((RESTAURANT / "seat_guest.al").read_text().replace("  has_location(p1, a1).\n", ""))
+    artifact = runtime.load(compile_to(tmp_path / "out", str(scenario)))
+    world_file = tmp_path / "world.toml"
+    world_file.write_text('[initial]\ntrue = ["has_location(p1,a1)"]\n[motion]\ndefault = { p_fail = 0.0 }\n')
+    trace = runtime.run(runtime.Agent(artifact), SimulatedWorld.from_file(artifact, world_file, seed=1))
+    assert trace.metrics.actions > 0 and trace.outcome == "reached" and trace.goal_in_world is True
+
+
+def test_a_scene_reading_is_not_committed_alone(scene_delivery, tmp_path):
+    """A far view that shows, besides the truth, a colour and a size ob1 does not
+    have: each is seen one time in ten, and must not be committed on one sighting.
+    (On one sighting, 6 of 10 seeds committed a wrong reading; two sightings in a
+    row, one time in a hundred, still can.)"""
+    noisy = tmp_path / "scene_noise.toml"
+    noisy.write_text((WORLDS / "scene.toml").read_text().replace(
+        'atoms = ["has_size(ob1,medium)", "has_color(ob1,white)"]',
+        'atoms = ["has_size(ob1,medium)", "has_color(ob1,white)", "has_color(ob1,brown)", "has_size(ob1,small)"]'))
+    artifact = runtime.load(scene_delivery)
+    wrong = 0
+    for seed in range(1, 7):
+        trace = runtime.run(runtime.Agent(artifact), SimulatedWorld.from_file(artifact, noisy, seed=seed))
+        wrong += trace.metrics.wrong_commits
+    assert wrong <= 1
+
+
+def test_a_scenario_with_a_history_is_refused_in_the_simulator(tmp_path):
+    artifact = compile_to(tmp_path, "locked_door.al")
+    result = CliRunner().invoke(app, ["run", str(artifact)])
+    assert result.exit_code == 1 and "R106" in result.output
+
+
+def test_the_world_files_seed_is_used_without_seed(return_dish, tmp_path):
+    seeded = tmp_path / "seeded.toml"
+    seeded.write_text("seed = 5\n" + (WORLDS / "noisy_delivery.toml").read_text())
+    def events(*extra):
+        result = CliRunner().invoke(app, ["run", str(return_dish), "--world", str(seeded), "--format", "json",
+                                          *extra])
+        return without_timings(events_of(result.output))
+    plain, five = events(), events("--seed", "5")
+    assert plain[0]["seed"] == 5
+    assert [e for e in plain if e["event"] == "look"] == [e for e in five if e["event"] == "look"]
