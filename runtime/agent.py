@@ -239,7 +239,8 @@ class Agent:
             doubt = replace(self.problem(), programs=self.problem().programs + (DOUBT,))
             result = self._timed("planning_seconds", lambda: plan_problem(doubt, self.horizon,
                                                                           **self._deadline()))
-            actions = [a for step in result.plans[0] for a in step.actions] if result.status == "found" else []
+            actions = [a for step in result.plans[0] for a in step.actions] \
+                if result.status == "found" and not result.assumed else []
             if not actions:
                 return Decision(outcome=NO_PLAN, message="the goal may hold, but the history does not say so, "
                                                          "and no plan makes it sure")
@@ -283,13 +284,22 @@ class Agent:
         found = self._timed("diagnosis_seconds", lambda: diagnose(self.problem(), **self._deadline()))
         candidates = [list(exogenous) for exogenous, _ in found.models] if found is not None else []
         chosen, result = [_exogenous(atom) for atom in planned.assumed], planned
+        first = None
         for exogenous in candidates:
             self.history.assume(held + exogenous)
             trial = self._timed("planning_seconds", lambda: plan_problem(self.problem(), self.horizon,
                                                                          **self._deadline()))
-            if trial.status == "found" and not trial.assumed and trial.length:
-                chosen, result = exogenous, trial
-                break
+            if trial.status == "found" and not trial.assumed:
+                first = first or (exogenous, trial)
+                if trial.length:
+                    chosen, result = exogenous, trial
+                    break
+        else:
+            # Under every explanation the goal holds already (or none plans): the
+            # first one, of the recorded history as a whole, not the planner's,
+            # which explained only what the explanation held before did not.
+            if first is not None:
+                chosen, result = first
         self.history.assume(held + chosen)
         alternatives = self.explanations(found) if found is not None else []
         self.explanation = alternatives
