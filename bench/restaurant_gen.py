@@ -1,70 +1,25 @@
 """A scaled-up restaurant: the shipped domain's laws over a generated building.
 
 Areas a1..aN lie in a line, five to a room, with a door between neighbouring
-rooms; tables, dishes and people in proportion. ``domain(n)`` is the AL text;
+rooms; tables, dishes and people in proportion (the generator lives in
+alc/experiment/maps.py). ``domain(n)`` is the AL text;
 ``walk(n, steps)`` a history in which the robot walks down the line from a4, opening each
 door it meets, and finds at the end that the first door it opened is closed.
 """
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
+from alc.experiment.maps import ROOM, places as _places, rooms as _rooms  # noqa: F401  (moved there)
+from alc.experiment.maps import generate
+
 SHIPPED = Path(__file__).resolve().parent.parent / "domains" / "restaurant" / "restaurant.al"
-ROOM = 5
-
-
-def _places(areas: int) -> list[str]:
-    """The line of places: areas, with a door after every ROOM areas."""
-    line = []
-    for index in range(1, areas + 1):
-        line.append(f"a{index}")
-        if index % ROOM == 0 and index < areas:
-            line.append(f"d{index // ROOM}")
-    return line
-
-
-def _rooms(areas: int) -> list[str]:
-    """The first room is the dining room and the last the kitchen, as in the paper."""
-    count = (areas + ROOM - 1) // ROOM
-    return ["dining"] + [f"room{i}" for i in range(2, count)] + (["kitchen"] if count > 1 else [])
 
 
 def domain(areas: int) -> str:
-    text = SHIPPED.read_text(encoding="utf-8")
-    names = _rooms(areas)
-    rooms = len(names)
-    doors = rooms - 1
-    things = max(1, areas // ROOM)
-    objects = [
-        "objects",
-        "  rob1 : robot.",
-        f"  {', '.join(f'p{i}' for i in range(1, max(1, areas // 10) + 1))} : person.",
-        f"  {', '.join(names)} : room.",
-        "  f1 : floor.",
-        f"  {', '.join(f'a{i}' for i in range(1, areas + 1))} : area.",
-        f"  {', '.join(f'd{i}' for i in range(1, doors + 1))} : door." if doors else "",
-        f"  {', '.join(f't{i}' for i in range(1, things + 1))} : table.",
-        "  c1 : chair.",
-        f"  {', '.join(f'ds{i}' for i in range(1, things + 1))} : dish.",
-        "  table, chair, dish, furniture : class.",
-        "  white, brown : color.",
-        "  small, medium, large : size.",
-        "",
-    ]
-    text = re.sub(r"^objects\n(?:  .*\n)+", "\n".join(o for o in objects if o is not None) + "\n",
-                  text, count=1, flags=re.M)
-    line = _places(areas)
-    facts = [f"  connected({a}, {b})." for a, b in zip(line, line[1:])]
-    facts.append("  connected(X, Y) if connected(Y, X).")
-    facts += [f"  belongs(a{i}, {names[(i - 1) // ROOM]})." for i in range(1, areas + 1)]
-    facts += [f"  belongs({room}, f1)." for room in names]
-    facts.append("  belongs(X, Z) if belongs(X, Y), belongs(Y, Z).")
-    text = re.sub(r"  % --- the map\n(?:.*\n)*?\n", "  % --- the map\n" + "\n".join(facts) + "\n\n",
-                  text, count=1)
-    # The shipped defaults name area a2 and the kitchen, which are not here.
-    return text[:text.index("\ndefaults")] + "\n"
+    """The shipped restaurant scaled to ``areas`` areas (alc.experiment.maps.generate)."""
+    return generate(SHIPPED.read_text(encoding="utf-8"), areas)
 
 
 def walk(areas: int, steps: int) -> str:
