@@ -23,6 +23,7 @@ from alc.check import MAX_STEPS
 from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
 from alc.parse import collector_paused
 from alc.pipeline import Compiled, compile_files
+from alc.experiment.command import experiment_command
 from alc.run_command import run_command
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -398,6 +399,7 @@ def lint_command(
 
 
 app.command("run")(run_command)
+app.command("experiment")(experiment_command)
 
 
 @app.command("lsp")

@@ -97,6 +97,10 @@ _RULES = [
     Rule("R208", "negative-time", ERROR, "a duration or a step of a world file below 0"),
     Rule("R209", "world-wrong-type", ERROR, "a world file value of the wrong type"),
     Rule("R210", "inconsistent-initial-state", ERROR, "a world's initial literals that the domain refuses"),
+    Rule("R301", "invalid-task-file", ERROR, "a task file that cannot be read, is not TOML, or uses TOML the reader refuses"),
+    Rule("R302", "unknown-task-key", ERROR, "a key or table a task file does not have"),
+    Rule("R303", "task-wrong-type", ERROR, "a task file value of the wrong type"),
+    Rule("R304", "task-value-out-of-range", ERROR, "a task file value outside its range, or a name the map does not have"),
 ]
 
 RULES: dict[str, Rule] = {rule.name: rule for rule in _RULES}
