@@ -253,3 +253,27 @@ def _no_prob() -> bool:
     except Exception:
         return False
     return False
+
+
+def test_sweep_values_are_checked_like_the_file():
+    from alc.experiment.command import _sweep_values
+
+    assert _sweep_values("sensing.p_seen_if_true=0.95,0.9") == ("sensing.p_seen_if_true", [0.95, 0.9])
+    assert _sweep_values("threshold=0.7,0.85") == ("agent.threshold", [0.7, 0.85])
+    assert _sweep_values("maps=paper,100") == ("maps", ["paper", 100])
+    for bad in ("threshold=1.5", "colour=1,2", "maps=3", "looks=many"):
+        with pytest.raises(ValueError):
+            _sweep_values(bad)
+    result = CliRunner().invoke(app, ["experiment", str(RESTAURANT), "--tasks", str(TABLE1 / "table1.toml"),
+                                      "--sweep", "threshold=2", "-o", "unused"])
+    assert result.exit_code == 2 and "not a probability" in result.output
+
+
+def test_without_scipy_the_command_names_the_extra(ci_run, monkeypatch):
+    def missing():
+        raise stats.MissingExtra("scipy")
+
+    monkeypatch.setattr(stats, "scipy_stats", missing)
+    result = CliRunner().invoke(app, ["experiment", "--report", str(ci_run)])
+    assert result.exit_code == 2
+    assert "alc[experiment]" in result.output and "scipy" in result.output

@@ -4,7 +4,9 @@ Each row is written and flushed as its run finishes, so an interrupted
 experiment loses nothing, and a rerun into the same folder skips the
 (point, trial, system) runs that are there. config.json records what the rows
 are of (versions, the manifest's sha256, the task file, seeds, the command);
-a rerun with another task file, domain, seed or sweep is refused.
+a rerun with another task file, domain, seed or sweep is refused; one with more
+trials or another system adds its runs (trial i is drawn from the seed alone, so
+they pair with those there).
 """
 
 from __future__ import annotations
@@ -18,7 +20,8 @@ from alc.experiment.execute import COLUMNS, COUNTS
 
 RUNS, CONFIG = "runs.csv", "config.json"
 # what must agree for a rerun to add to the same folder
-SAME = ("task_sha256", "domain_sha256", "manifest_sha256", "seed", "points", "systems")
+# (more trials and more systems may be added: a trial's draw depends on the seed only)
+SAME = ("task_sha256", "domain_sha256", "manifest_sha256", "seed", "points")
 
 
 class StoreError(Exception):
@@ -98,6 +101,7 @@ def check_config(folder: Path, config: dict) -> None:
                              "use another -o folder")
         config = {**config, "first_started": old.get("first_started", old.get("started"))}
         config["trials"] = max(int(old.get("trials", 0)), int(config["trials"]))
+        config["systems"] = list(dict.fromkeys([*old.get("systems", []), *config["systems"]]))
     path.write_text(json.dumps(config, indent=2, sort_keys=True) + "\n", encoding="utf-8")
 
 
