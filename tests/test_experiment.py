@@ -238,21 +238,21 @@ def test_a_run_that_fails_is_a_row_with_its_message():
     from alc.experiment.execute import run_one
 
     config = tasks.parse(TINY, "tiny.toml")
-    row = run_one({"point": "", "trial": 0, "system": "prob" if _no_prob() else "nonsense", "map": "paper",
-                   "values": config.values, "domain": RESTAURANT.read_text(), "seed": 1, "task_path": "tiny.toml"})
-    assert row["outcome"] == "error" and row["message"] and row["success"] is False
+    row = run_one({"point": "", "trial": 0, "system": "mixed", "map": "paper", "values": config.values,
+                   "domain": RESTAURANT.read_text().replace("laws", "laws\n  nonsense(", 1), "seed": 1,
+                   "task_path": "tiny.toml"})
+    assert row["outcome"] == "error" and "CompileFailed: S" in row["message"] and row["success"] is False
 
 
-def _no_prob() -> bool:
-    from alc.experiment.agents import make_agent
+def test_prob_runs_paired_with_the_others():
+    from alc.experiment.execute import run_one
 
-    try:
-        make_agent(None, "prob")
-    except NotImplementedError:
-        return True
-    except Exception:
-        return False
-    return False
+    config = tasks.parse(TINY, "tiny.toml")
+    rows = [run_one({"point": "", "trial": 1, "system": system, "map": "paper", "values": config.values,
+                     "domain": RESTAURANT.read_text(), "seed": 3, "task_path": "tiny.toml"})
+            for system in ("prob", "asp")]
+    assert rows[0]["outcome"] != "error", rows[0]["message"]
+    assert rows[0]["initial"] == rows[1]["initial"] and rows[0]["schedule"] == rows[1]["schedule"]
 
 
 def test_sweep_values_are_checked_like_the_file():

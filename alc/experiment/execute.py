@@ -97,7 +97,7 @@ def _digest(items) -> str:
 def run_one(unit: dict) -> dict:
     """One system on one trial (see the module docstring): a row of runs.csv."""
     from alc import runtime
-    from alc.experiment.agents import make_agent
+    from alc.runtime import make_agent
     from alc.runtime.world import SimulatedWorld
 
     config = TaskConfig(unit["task_path"], "", (unit["map"],), unit["values"])
@@ -133,9 +133,11 @@ def run_one(unit: dict) -> dict:
                    wall_diagnosis=metrics.diagnosis_seconds, wall_belief=metrics.belief_seconds,
                    wall_check=metrics.check_seconds, **{k: getattr(metrics, k, 0) for k in COUNTS})
     except Exception as error:   # recorded, never dropped: the row says what went wrong
-        if hasattr(error, "diagnostics") and getattr(error.diagnostics, "items", None):
-            first = error.diagnostics.items[0]
-            error = type(error)(f"{first.code} {first.message}")
+        found = getattr(error, "diagnostics", None)
+        found = getattr(found, "items", found)
+        if found:       # a compile's or a world's diagnostics: the first says what is wrong
+            first = sorted(found, key=lambda d: d.sort_key())[0]
+            error = RuntimeError(f"{type(error).__name__}: {first.code} {first.message}")
         last = traceback.extract_tb(error.__traceback__)[-1:]
         where = f" ({Path(last[0].filename).name}:{last[0].lineno})" if last else ""
         row.update(outcome=ERROR, success=False, believed=False,
