@@ -107,12 +107,13 @@ def markdown(figures: dict, title: str = "") -> str:
              "Accuracy: the goal holds in the world at the end. Factors are of mixed's figure; time factors are "
              "the mean ± sd of the per-pair ratio over the pairs where both succeeded. [..]: bootstrap 95% "
              f"intervals. p: McNemar (accuracy) and Wilcoxon on log times, Holm-adjusted over "
-             f"{figures['comparisons']} comparisons.", ""]
+             f"{figures['comparisons']} comparisons. Absolute times: means over the runs that succeeded (mixed's row) "
+             "and over the pairs where both succeeded (the others' rows, mixed's beside).", ""]
     for entry in figures["points"]:
         if entry["point"]:
             lines += [f"## {entry['point']}", ""]
-        lines += ["| system | runs | accuracy | accuracy factor | p | sim. time factor | p | sim. time (s) "
-                  "| wall time factor | wall time (s) | outcomes |",
+        lines += ["| system | runs | accuracy | accuracy factor | p | sim. time factor | p "
+                  "| sim. time (s), vs mixed's | wall time factor | wall time (s), vs mixed's | outcomes |",
                   "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for system, f in entry["systems"].items():
             sim = f["world_seconds_mean"]
