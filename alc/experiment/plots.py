@@ -40,7 +40,7 @@ def write(folder: Path, figures: dict, sweep_keys: list[str]) -> list[Path]:
             ci = f["accuracy_ci"] or (f["accuracy"], f["accuracy"])
             low.append(f["accuracy"] - ci[0])
             high.append(ci[1] - f["accuracy"])
-        ax.bar(xs, ys, width, yerr=[low, high], capsize=3, label=system)
+        ax.bar(xs, ys, width, yerr=[low, high], capsize=3, label=system, color=f"C{k}")
     ax.set_xticks([i + width * (len(systems) - 1) / 2 for i in range(len(points))])
     ax.set_xticklabels([p["point"] or "all" for p in points], fontsize=7)
     ax.set_ylim(0, 1.05)
@@ -69,13 +69,14 @@ def write(folder: Path, figures: dict, sweep_keys: list[str]) -> list[Path]:
 
     if sweep_keys and len(points) > 1:
         fig, (left, right) = plt.subplots(1, 2, figsize=(8, 3.2))
-        for system in systems:
+        for k, system in enumerate(systems):     # one colour per system in both panels
             xs = [p["point"] for p in points if system in p["systems"]]
             left.plot(xs, [p["systems"][system]["accuracy"] for p in points if system in p["systems"]],
-                      marker="o", label=system)
+                      marker="o", label=system, color=f"C{k}")
             if system != "mixed":
                 right.plot(xs, [p["systems"][system]["world_time"]["ratio_mean"] or float("nan")
-                                for p in points if system in p["systems"]], marker="o", label=system)
+                                for p in points if system in p["systems"]], marker="o", label=system,
+                           color=f"C{k}")
         for ax, label in ((left, "accuracy"), (right, "sim. time factor")):
             ax.set_ylabel(label)
             ax.tick_params(axis="x", labelrotation=30, labelsize=6)
