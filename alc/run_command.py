@@ -61,10 +61,7 @@ def run_command(
     def fail(name: str, path: Path, message: str) -> None:
         diagnostics = Diagnostics()
         diagnostics.report(name, None, f"{path}: {message}")
-        if format is Format.json:
-            typer.echo(dumps(diagnostics.sorted()))
-        else:
-            typer.echo(render_all(diagnostics.sorted(), {}), err=True)
+        _print(diagnostics.sorted(), {}, format)
         raise typer.Exit(1)
 
     try:

@@ -34,7 +34,7 @@ from typing import Callable
 import clingo
 
 from alc.history import DOUBT, Diagnosis, Problem, certain, diagnose, follows, plan_problem
-from alc.runtime.belief import Belief, instantiate
+from alc.runtime.belief import Belief, bayes, instantiate
 from alc.runtime.commit import commit
 from alc.runtime.history import History, Record
 from alc.runtime.interface import Looked, World
@@ -406,10 +406,8 @@ class Agent:
                 break
             self.metrics.world_seconds += looked.seconds
             for atom, seen in sorted(looked.seen.items()):
-                hit, alarm = self.artifact.observation(atom.split("(", 1)[0])
-                prior = self.scene.get(atom, 0.5)
-                likelihood = (hit, alarm) if seen else (1 - hit, 1 - alarm)
-                self.scene[atom] = likelihood[0] * prior / (likelihood[0] * prior + likelihood[1] * (1 - prior))
+                self.scene[atom] = bayes(self.scene.get(atom, 0.5), seen, *self.artifact.observation(
+                    atom.split("(", 1)[0]))
                 self.readings[atom] = self.readings.get(atom, 0) + 1
             if reading >= self.min_looks and all(max(self.scene[a], 1 - self.scene[a]) >= sure
                                                  for a in looked.seen):

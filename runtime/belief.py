@@ -132,11 +132,8 @@ class Belief:
         not seen. The same arithmetic as ``update``, on scalars."""
         kind, i = self.position(atom)
         if kind == BERN:
-            hit, false_alarm = float(self.hit[i]), float(self.false_alarm[i])
-            lt, lf = (hit, false_alarm) if seen else (1 - hit, 1 - false_alarm)
             p = self.p.copy()
-            prior = float(p[i])
-            p[i] = lt * prior / (lt * prior + lf * (1 - prior))
+            p[i] = bayes(float(p[i]), seen, float(self.hit[i]), float(self.false_alarm[i]))
             return self._evolve(p=p)
         j = int(self.segment[i])
         hit, false_alarm = float(self.segment_hit[j]), float(self.segment_false_alarm[j])
@@ -193,6 +190,13 @@ class Belief:
 
 
 _FIELDS = tuple(f.name for f in fields(Belief))
+
+
+def bayes(prior: float, seen: bool, hit: float, false_alarm: float) -> float:
+    """Eq. 9 for one Bernoulli atom: the belief after it was seen (or looked for and
+    not seen) by a sensor with p(seen | true) ``hit`` and p(seen | false) ``false_alarm``."""
+    lt, lf = (hit, false_alarm) if seen else (1 - hit, 1 - false_alarm)
+    return lt * prior / (lt * prior + lf * (1 - prior))
 
 
 def instantiate(schema: Schema, transition: Transition, action: str | None = None) -> Belief:

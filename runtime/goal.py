@@ -14,16 +14,18 @@ from alc.runtime.history import History
 from alc.runtime.manifest import Manifest
 
 
-def goal_holds(manifest: Manifest, true_atoms: Iterable[str], statics: Iterable[str] = ()) -> bool:
+def goal_holds(manifest: Manifest, true_atoms: Iterable[str], statics: Iterable[str] = (),
+               history: History | None = None) -> bool:
     """The goal at a state of true fluent atoms (basic and defined; every other
-    fluent is false), with the domain's statics and ``statics`` beside."""
+    fluent is false), with the domain's statics and ``statics`` beside. ``history``:
+    one the caller keeps, whose scenario text is parsed already."""
     facts = ["#program base."]
     for text in true_atoms:
         atom = clingo.parse_term(text)
         arguments = [*map(str, atom.arguments), "0"]
         facts.append(f"{HOLDS}{atom.name}({','.join(arguments)}).")
     facts += [f"{clingo.parse_term(text)}." for text in statics]
-    history = History(manifest)
+    history = history or History(manifest)
     messages: list[str] = []
     control = clingo.Control(["--models=1"], logger=lambda code, message: messages.append(message),
                              message_limit=20)

@@ -57,6 +57,7 @@ from alc import guard
 from alc.names import HOLDS
 from alc.runtime.agent import GREEDY, NO_PLAN, REACHED, Agent, Decision, Emit
 from alc.runtime.goal import goal_holds
+from alc.runtime.belief import bayes
 from alc.runtime.interface import World
 from alc.runtime.world import SimulatedWorld, WorldConfig
 
@@ -97,7 +98,7 @@ class GreedyAgent(Agent):
     def decide(self, emit: Emit, undo: bool = True) -> Decision:
         started = time.perf_counter()
         try:
-            if goal_holds(self.artifact, self.state, self.model.statics):
+            if goal_holds(self.artifact, self.state, self.model.statics, self.history):
                 return Decision(outcome=REACHED, message="the goal holds in the most likely state")
             scored = []
             for action in self._actions():
@@ -204,11 +205,7 @@ class GreedyAgent(Agent):
         for look in range(1, self.looks + 1):
             looked = self._look(world, self.atoms)
             started = time.perf_counter()
-            for atom, seen in looked.seen.items():
-                hit, alarm = self.artifact.observation(atom.split("(", 1)[0])
-                prior = self.belief.get(atom, 0.5)
-                lt, lf = (hit, alarm) if seen else (1 - hit, 1 - alarm)
-                self.belief[atom] = lt * prior / (lt * prior + lf * (1 - prior))
+            self._update(looked)
             self.metrics.belief_seconds += time.perf_counter() - started
             if look >= self.min_looks and all(max(self.belief[a], 1 - self.belief[a]) >= self.confidence
                                               for a in changed):
@@ -247,13 +244,14 @@ class GreedyAgent(Agent):
 
     def perceive(self, world: World, emit: Emit, truth=None) -> None:
         """A scene is read like any other atoms: once, updating the belief."""
-        looked = world.scene()
+        self._update(world.scene())
+
+    def _update(self, looked) -> None:
+        """Bayes' rule (Eq. 9) on every believed atom the look reports."""
         for atom, seen in looked.seen.items():
             if atom in self.belief:
                 hit, alarm = self.artifact.observation(atom.split("(", 1)[0])
-                prior = self.belief[atom]
-                lt, lf = (hit, alarm) if seen else (1 - hit, 1 - alarm)
-                self.belief[atom] = lt * prior / (lt * prior + lf * (1 - prior))
+                self.belief[atom] = bayes(self.belief[atom], seen, hit, alarm)
 
 
 def _goal_rules(scenario: str) -> list[list[_Literal]]:

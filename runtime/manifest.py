@@ -320,23 +320,20 @@ class _Check:
             self.fail(f"{where}.{key}" if where else key, "is missing")
         return data[key]
 
-    def dict(self, data, key: str, where: str = "") -> dict:
+    def typed(self, data, key: str, where: str, kind: type, what: str):
         value = self.get(data, key, where)
-        if not isinstance(value, dict):
-            self.fail(f"{where}.{key}" if where else key, "is not an object")
+        if not isinstance(value, kind):
+            self.fail(f"{where}.{key}" if where else key, f"is not {what}")
         return value
+
+    def dict(self, data, key: str, where: str = "") -> dict:
+        return self.typed(data, key, where, dict, "an object")
 
     def list(self, data, key: str, where: str = "") -> list:
-        value = self.get(data, key, where)
-        if not isinstance(value, list):
-            self.fail(f"{where}.{key}" if where else key, "is not a list")
-        return value
+        return self.typed(data, key, where, list, "a list")
 
     def boolean(self, data, key: str, where: str = "") -> bool:
-        value = self.get(data, key, where)
-        if not isinstance(value, bool):
-            self.fail(f"{where}.{key}" if where else key, "is not true or false")
-        return value
+        return self.typed(data, key, where, bool, "true or false")
 
     def number(self, data, key: str, where: str = "") -> float:
         value = self.get(data, key, where)

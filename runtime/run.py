@@ -146,7 +146,7 @@ def run(agent: Agent, world: World, max_steps: int = 60, on_event: Callable[[Eve
         # before the journal loses what follows the checkpoint: a journal refused
         # here is left as it was.
         _restore(agent, world, state)
-        _truncate(Path(journal), kept, Path(resume))
+        _truncate(Path(journal), kept)
     try:
         handle = open(journal, "a", encoding="utf-8") if journal is not None else None
     except OSError as error:
@@ -223,9 +223,9 @@ def _replay(world: World, calls: list[dict]) -> None:
                                "the journal is of another world, seed or artifact")
 
 
-def _read_journal(path: Path, header: dict) -> tuple[dict | None, int]:
-    """The last checkpoint (with the world calls before it) and the number of
-    lines up to it; JournalError if the journal is not one of this run."""
+def _read_journal(path: Path, header: dict) -> tuple[dict | None, list[str]]:
+    """The last checkpoint (with the world calls before it) and the lines up to
+    it; JournalError if the journal is not one of this run."""
     try:
         lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
     except (OSError, UnicodeDecodeError) as error:
@@ -266,13 +266,12 @@ def _read_journal(path: Path, header: dict) -> tuple[dict | None, int]:
     if last is None:
         raise JournalError(f"{path}:1:1: the journal has no checkpoint yet (the run was cut off before its "
                            "first action was committed): run it again from the start")
-    return last, kept
+    return last, lines[:kept]
 
 
-def _truncate(path: Path, kept: int, source: Path) -> None:
-    """Keep the first ``kept`` lines of ``source`` in ``path``: what follows the
-    last checkpoint is done again."""
-    lines = source.read_text(encoding="utf-8").splitlines(keepends=True)[:kept]
+def _truncate(path: Path, lines: list[str]) -> None:
+    """Make ``path`` hold ``lines``, the journal up to its last checkpoint: what
+    follows it is done again."""
     temporary = path.with_name(path.name + ".tmp")
     with open(temporary, "w", encoding="utf-8") as handle:
         handle.writelines(lines)
