@@ -136,7 +136,9 @@ def _world(manifest, path: Optional[Path], seed: int, format: Format):
 
 
 def _print(items, sources: dict, format: Format) -> None:
+    """Diagnostics as every alc command prints them (alc.cli._fail's form)."""
     if format is Format.json:
         typer.echo(dumps(items))
     else:
         typer.echo(render_all(items, sources), err=True)
+        typer.echo(f"alc: {sum(1 for d in items if d.severity == 'error')} error(s)", err=True)
