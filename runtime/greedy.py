@@ -84,9 +84,9 @@ class GreedyAgent(Agent):
         self.model = SimulatedWorld(self.artifact, WorldConfig(), seed=0)
         self.state = self.model.state
         self.atoms = sorted(self.model.basic_atoms)
-        confidence = self.artifact.schemas[next(iter(self.artifact.schemas))].families[0].prior_confidence \
-            if self.artifact.schemas and self.artifact.schemas[next(iter(self.artifact.schemas))].families else 0.95
-        self.prior = confidence
+        # The calibration's prior confidence (every family has the one of its fluent).
+        confidence = next((f.prior_confidence for schema in self.artifact.schemas.values()
+                           for f in schema.families), 0.95)
         self.belief = {atom: confidence if atom in self.state else 1 - confidence for atom in self.atoms}
         self.visited = {self.state}
         self.goals = _goal_rules(self.history.programs()[1])
@@ -191,7 +191,6 @@ class GreedyAgent(Agent):
     # --- acting -----------------------------------------------------------------------
 
     def act(self, action: str, world: World, emit: Emit, truth=None) -> None:
-        step = self.history.now
         predicted = self.model.successor(self.state, [action])
         started = time.perf_counter()
         changed = sorted((predicted ^ self.state) & set(self.atoms)) if predicted is not None else []
