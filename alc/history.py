@@ -80,6 +80,16 @@ def history_session(problem: Problem, semantics: str = CARDINALITY, horizon: int
     return (session, models) if models else None
 
 
+def _settled(problem: Problem, semantics: str, deadline: float | None) -> Session | None:
+    """A session of the history as recorded, grown to the current step and settled
+    as ``plan`` settles it (None if the history has no answer set), every later
+    step's records ground as they come."""
+    mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
+    session = Session(list(problem.programs), mode, only_mode=True, deadline=deadline)
+    session.grow(problem.now)
+    return session if session.settle() else None
+
+
 def follows(problem: Problem, actions: list[str], semantics: str = CARDINALITY,
             deadline: float | None = None) -> bool:
     """Whether ``actions``, one a step from the current one, still reach the goal
@@ -88,10 +98,8 @@ def follows(problem: Problem, actions: list[str], semantics: str = CARDINALITY,
     ``plan`` settles it (the CR rules and defaults as cheap as they can be), then
     the actions must happen and the goal hold after the last."""
     end = problem.now + len(actions)
-    mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
-    session = Session(list(problem.programs), mode, only_mode=True, deadline=deadline)
-    session.grow(problem.now)
-    if not session.settle():
+    session = _settled(problem, semantics, deadline)
+    if session is None:
         return False
     facts = "".join(f"hpd({action},{problem.now + i}).\n" for i, action in enumerate(actions))
     session.add_part("alc_follows", facts)
@@ -103,10 +111,8 @@ def certain(problem: Problem, semantics: str = CARDINALITY, deadline: float | No
     """Whether the goal holds at the current step in every answer set of the history
     (settled as ``plan`` settles it): a shortest plan of no steps says only that it
     holds in some."""
-    mode = Mode(True, semantics, None, problem.restoring, interface=False, records=None)
-    session = Session(list(problem.programs), mode, only_mode=True, deadline=deadline)
-    session.grow(problem.now)
-    if not session.settle():
+    session = _settled(problem, semantics, deadline)
+    if session is None:
         return False
     session.add_part("alc_doubt", f":- goal({problem.now}).\n")
     return not session.models()
