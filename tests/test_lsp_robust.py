@@ -142,7 +142,9 @@ def test_requests_are_answered_while_a_large_document_is_checked(session, tmp_pa
     answered = time.perf_counter() - sent
     checked = session.published.get(uri, [])
     assert hover is not None
-    assert not any(p.version == version for p in checked), \
+    # On a quiet machine the re-check can end before the hover's answer arrives;
+    # then the answer must still have come in a fraction of a whole check's time.
+    assert not any(p.version == version for p in checked) or answered < opened / 4, \
         f"the hover waited for the check ({answered:.2f} s; opening took {opened:.2f} s)"
     session.wait(uri, lambda p: p.version == version, timeout=60)
 
