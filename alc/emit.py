@@ -18,11 +18,13 @@ from alc.lower import Lowered, instance_variables, literal_text
 from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
-MANIFEST_VERSION = "1.4"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t);
+MANIFEST_VERSION = "1.5"   # 1.1: belief schemas, calibration, the relevance part; 1.2: initial(t), history(t);
                           # 1.3: the externals alc_settling and alc_as_recorded listed with their parts;
-                          # 1.4: reasoning (optimised or not, the CR rules and defaults an explanation names)
+                          # 1.4: reasoning (optimised or not, the CR rules and defaults an explanation names);
+                          # 1.5: fluent/2 and action/2 in signature, no longer in base
 PARTS = [
     {"name": "base", "params": [], "externals": []},
+    {"name": "signature", "params": [], "externals": []},
     {"name": "step", "params": ["t"], "externals": []},
     {"name": "initial", "params": ["t"], "externals": []},
     {"name": "history", "params": ["t"], "externals": []},

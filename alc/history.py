@@ -21,7 +21,7 @@ from alc.names import APPLICATION, EXOGENOUS_APPLICATION
 from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, SUBSET, Mode, PlanResult, Session,
                        Timing, plan)
 
-PROJECTION = PROJECT_APPLICATIONS + "#program step(t).\n#project expl(A, t-1) : action(exogenous, A), t > 0.\n"
+PROJECTION = PROJECT_APPLICATIONS + "#program step(t).\n#project expl(A, t-1) : expl(A, t-1), t > 0.\n"
 
 
 @dataclass(frozen=True)

@@ -14,11 +14,13 @@ the program's interface, are derived from those predicates.
 
 from __future__ import annotations
 
+import re
+
 from dataclasses import dataclass, field
 
 from alc import ast
 from alc.check import Checked, Guard, Model
-from alc.names import HOLDS, MOVED, NEVER, OCCURS, UNIQUE  # noqa: F401 (read from here by lint)
+from alc.names import AWARE, HOLDS, KNOWN, MOVED, NEVER, OCCURS, SETTLED, UNIQUE, UNSETTLED  # noqa: F401 (read from here by lint)
 from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
 NOW = "t"
@@ -111,6 +113,7 @@ class Lowered:
     agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
     never: list[Block] = field(default_factory=list)             # base: agent actions no state makes executable
     exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
+    exogenous_heuristics: list[Block] = field(default_factory=list)  # subset(t): assumed actions false first
     frame: list[Block] = field(default_factory=list)             # step(t): alc_moved of keyed laws
     framed: bool = False                                         # falsity by absence: see ``framing``
     # scenario
@@ -138,6 +141,11 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
     for number in sorted(frame.keyed if frame else ()):
         keyed.setdefault(unique[number].fluent, []).append((number, unique[number]))
     never = _never_executable(model, words, text) if indexed else {}
+    required = _required(model, words) if indexed else {}
+    settling = _settling(model, unique) if out.framed else {}
+    by_fluent_settled: dict[str, list[tuple[int, Uniqueness]]] = {}
+    for number, law in sorted(settling.items()):
+        by_fluent_settled.setdefault(law.fluent, []).append((number, law))
     for blocks in never.values():
         out.never.extend(blocks)
     for name in sorted(sig.sorts):
@@ -159,7 +167,8 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         out.declarations.append(Block(predicate.span, quote(text, predicate.span), (rule,)))
         if indexed:
             _axioms(predicate, quote(text, predicate.span), out, keyed.get(predicate.name, ()), words, sig,
-                    predicate.name in never)
+                    predicate.name in never, required.get(predicate.name, ()),
+                    by_fluent_settled.get(predicate.name, ()))
     out.statics.extend(_statics(model, model.domain, words))
     _restorable(model, model.domain, out, words)
     for name in sorted(_closed_statics(model, model.domain.path)):
@@ -173,20 +182,26 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         law = unique.get(number)
         if law is not None:
             is_keyed = frame is not None and number in frame.keyed
+            settled = _settled(law, number) if number in settling else None
             out.constraints.append(Block(node.span, quote(text, node.span),
-                                         _unique_rules(law, number, words, sig, is_keyed)))
-            known = _observed_elsewhere(law, words)
+                                         _unique_rules(law, number, words, sig, is_keyed, settled=settled)))
+            known = _observed_elsewhere(law, words) if settled is None else _settled_rule(law, number, words)
             if is_keyed:
                 # At step 0 falsity is an atom: a keyed law derives it there as an
                 # unkeyed one does, for a value that awareness leaves alone (a
                 # default or CR rule's) beside the one that holds, which the
                 # defaults and CR rules on the initial state may read.
-                known += _unique_rules(law, number, words, sig, falsity_at=f"{NOW} = 0")
+                known += _unique_rules(law, number, words, sig, falsity_at=f"{NOW} = 0", settled=settled)
                 out.frame.extend(Block(node.span, quote(text, node.span), (rule,), (source.node.span,))
                                  for source, rule in _moved_rules(law, number, model, words, concluding))
             out.known_false.append(Block(node.span, quote(text, node.span), known))
             continue
+        if out.framed and node.head.negated:
+            out.constraints.append(_falsity_block(checked, text, words, sig))
+            continue
         out.constraints.append(constraint_block(checked, text, words, sig))
+    if settling:
+        out.known_false[:0] = _known_closure(model, unique, words)
     for checked in model.causal_laws:
         node = checked.node
         body = [words.occurs(node.action, BEFORE)] + conditions(node.body, BEFORE, words, words.absent)
@@ -224,22 +239,43 @@ def constraint_block(checked: Checked, text: str, words: Vocabulary, sig) -> Blo
         _safe_guards(checked, node.body, words.absent, sig)))
 
 
+def _falsity_block(checked: Checked, text: str, words: Vocabulary, sig) -> Block:
+    """A state constraint with a negative head, framed. After step 0 its falsity
+    atom is read only by the fluent's inertia, which needs it where the fluent held
+    the step before; that it contradicts the fluent holding is a constraint. At
+    step 0, as the textbook lowers it (the defaults and CR rules on the initial
+    state may read the atom). In `-has_location(Th, R) if has_location(Th, D),
+    door(D), room(R).` that is the difference between a falsity for every room of
+    everything that may stand at a door, and one for the rooms it may have been in."""
+    node = checked.node
+    body = conditions(node.body, NOW, words, words.absent)
+    guards = _safe_guards(checked, node.body, words.absent, sig)
+    positive = ast.Literal(node.head.span, node.head.atom, False)
+    falsity = words.holds(node.head, NOW)
+    return Block(node.span, quote(text, node.span), (
+        _rule(falsity, body + [f"{NOW} = 0"], guards),
+        _rule(falsity, body + [words.holds(positive, BEFORE), f"{NOW} > 0"], guards),
+        _rule("", body + [words.holds(positive, NOW), f"{NOW} > 0"], guards)))
+
+
 def _axioms(predicate: Predicate, source: str, out: Lowered, keyed, words: Vocabulary, sig,
-            never: bool = False) -> None:
+            never: bool = False, required=(), settled=()) -> None:
     """The template's standard axioms, instantiated for one fluent or action. Its
     arguments range over its declared sorts: the guards of its declaration stand
     for `fluent(basic, F)` or `action(K, A)`, whose atoms a rule would scan.
     ``keyed``: the fluent's keyed uniqueness laws (number, law), for its inertia;
-    ``never``: the action has instances no state makes executable (``_never_executable``)."""
+    ``never``: the action has instances no state makes executable (``_never_executable``);
+    ``required``: the fluents it needs to hold (``_required``); ``settled``: the
+    fluent's uniqueness laws (number, law) that settle keys at step 0 (``_settling``)."""
     term, guards = _schema(predicate)
     variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
     block = lambda *rules: Block(predicate.span, source, rules)
     if predicate.is_action:
         _action_axioms(predicate, term, guards, indexed_atom(OCCURS, predicate.name, variables, BEFORE), block, out,
-                       never)
+                       never, list(required))
     else:
         now, before = (indexed_atom(HOLDS, predicate.name, variables, step) for step in (NOW, BEFORE))
-        _fluent_axioms(predicate, term, guards, now, block, out)
+        _fluent_axioms(predicate, term, guards, now, block, out, settled, sig)
         if predicate.kind != DEFINED:
             out.inertia.append(block(*_inertia(predicate, now, before, guards, keyed, out.framed, words, sig)))
 
@@ -269,7 +305,7 @@ def _inertia(predicate: Predicate, now: str, before: str, guards: list[str], key
 
 
 def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: str, block, out: Lowered,
-                   never: bool = False) -> None:
+                   never: bool = False, required: list[str] | None = None) -> None:
     """What happened occurred; the action in the choices of planning (agent, without
     the instances no state makes executable where ``never``) or of explanations
     (exogenous, with `expl` where it was not recorded); occurs/2 and its closed
@@ -281,7 +317,8 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
                                       f"-occurs({term}, {BEFORE}) :- {later}."))
     element = f"{before} : {', '.join(guards)}" if guards else before
     if predicate.kind == AGENT:
-        out.agent_choices.append(f"{before} : {', '.join(guards + [f'not {NEVER}{term}'])}" if never else element)
+        conditions = guards + ([f"not {NEVER}{term}"] if never else []) + list(dict.fromkeys(required or ()))
+        out.agent_choices.append(f"{before} : {', '.join(conditions)}" if conditions else before)
         return
     out.exogenous_choices.append(element)
     out.explained.append(block(f"expl({term}, {BEFORE}) :- {before}, not hpd({term}, {BEFORE}), {NOW} > 0."))
@@ -290,12 +327,17 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
         f"{{ {applied} }} :- "
         f"{', '.join(guards + ['alc_now(N)', f'{BEFORE} < N', f'{NOW} > 0', 'not alc_as_recorded'])}.",
         f"{before} :- {applied}."))
+    # Over the action's sorts, not action/2, which is in signature (not ground here).
+    condition = ", ".join(guards + [f"{NOW} > 0"])
+    out.exogenous_heuristics.append(block(f"#heuristic {applied} : {condition}. [1, false]"))
 
 
 def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str, block,
-                   out: Lowered) -> None:
+                   out: Lowered, settled=(), sig=None) -> None:
     """holds/2 and -holds/2 from the fluent's predicate; the closed world of a
-    defined fluent; the initial value of a basic one (observed, else aware)."""
+    defined fluent; the initial value of a basic one (observed, else aware).
+    ``settled``: its uniqueness laws that settle keys at step 0: awareness is
+    split by the laws' value sorts, and leaves alone the values of settled keys."""
     false = f"not {now}" if out.framed or predicate.kind == DEFINED else f"-{now}"
     out.reality.append(block(f":- obs({term}, true, {NOW}), {false}.", f":- obs({term}, false, {NOW}), {now}."))
     if predicate.kind == DEFINED:
@@ -309,8 +351,45 @@ def _fluent_axioms(predicate: Predicate, term: str, guards: list[str], now: str,
     at0 = ", ".join(guards + [f"{NOW} = 0"])
     out.observed.append(block(f"{now} :- obs({term}, true, {NOW}), {at0}.",
                               f"-{now} :- obs({term}, false, {NOW}), {at0}."))
-    unknown = [f"not alc_defaulted({term})", f"not alc_observed({term}, {NOW})"]
-    out.awareness.append(block(f"{now} | -{now} :- {', '.join(guards + unknown + [f'{NOW} = 0'])}."))
+    unknown = [f"not alc_defaulted({term})", f"not alc_observed({term}, {NOW})", f"{NOW} = 0"]
+    aware = f"{now} | -{now} :- "
+    if not settled:
+        out.awareness.append(block(aware + f"{', '.join(guards + unknown)}."))
+        return
+    # One rule per law, over the values in its sort, for the keys it leaves
+    # unsettled; one for the values in none of the laws' sorts. (A conditional
+    # literal `not settled : sort(X)` in one rule would say the same, and grounds
+    # hundreds of times slower.)
+    variables = [f"X{i}" for i in range(1, len(predicate.args) + 1)]
+    rules, outside, covered, domains = [], [], False, []
+    for number, law in settled:
+        (sort,) = law.sorts
+        value = variables[law.position]
+        keys = [v for i, v in enumerate(variables) if i != law.position]
+        # A law over every value of the declared sort needs no sort literal, and
+        # leaves no values outside.
+        whole = sig.is_subsort(predicate.args[law.position], sort)
+        covered = covered or whole
+        within = [] if whole else [f"{sort}({value})"]
+        # The keys left unsettled, as atoms of their own that the rule joins first:
+        # with `not alc_settled_N(..)` in its body gringo would go through every
+        # key and value before the negation ruled most of them out.
+        unsettled = indexed_atom(UNSETTLED, str(number), keys, NOW)
+        key_guards = [g for i, g in enumerate(guards) if i != law.position]
+        settled_atom = indexed_atom(SETTLED, str(number), keys, NOW)
+        rules.append(f"{unsettled} :- {', '.join(key_guards + [f'not {settled_atom}', f'{NOW} = 0'])}.")
+        domains.append([unsettled, guards[law.position]] + within)
+        outside.append(f"not {sort}({value})")
+    if not covered:
+        domains.append(guards + list(dict.fromkeys(outside)))
+    # Each rule's atoms come from a predicate of their own: in the disjunctive rule
+    # itself gringo joined the sorts before the keys (9.7 s against 0.2 s at 1,000
+    # places, where every key is settled and the join is empty).
+    for index, domain in enumerate(domains, start=1):
+        within_atom = indexed_atom(AWARE, f"{predicate.name}_{index}", variables, NOW)
+        rules.append(f"{within_atom} :- {', '.join(domain + [f'{NOW} = 0'])}.")
+        rules.append(aware + ", ".join([within_atom] + unknown) + ".")
+    out.awareness.append(block(*rules))
 
 
 def lower_scenario(model: Model, relaxed: bool = False, indexed: bool = True) -> Lowered:
@@ -479,7 +558,7 @@ def uniqueness(checked: Checked, sorts: dict) -> Uniqueness | None:
 
 
 def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed: bool = False,
-                  falsity_at: str | None = None) -> tuple[str, ...]:
+                  falsity_at: str | None = None, settled: str | None = None) -> tuple[str, ...]:
     """Linear in the number of values, where the textbook rule is quadratic: the
     fluent has some value here, at most one, and is false at every other. A
     ``keyed`` law leaves the last to absence: the fluent's inertia stops the old
@@ -488,7 +567,8 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     value a held atom binds ranges over the fluent's declared sort, so a value
     sort that this implies is left out there. ``falsity_at``: only the rules for
     "some value" and "false at every other", under that condition (a keyed law's
-    at step 0)."""
+    at step 0). ``settled``: the law's `alc_settled_N(..)` atom over its keys
+    (``_settling``); at step 0 no value of a settled key is false by an atom."""
     node = unique.checked.node
     y1, y2 = unique.distinct
     head, body = node.head.atom, unique.held
@@ -505,9 +585,11 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
     narrowing = conditions(key_narrowing, NOW, words)
     false_elsewhere = words.holds(ast.Literal(head.span, head, False), NOW)
     count = f"#count {{ {y1} : {', '.join([held] + bound)} }} > 1"
+    unsettled = [f"not {settled}"] if settled else []
     if falsity_at is not None:
         return (f"{some} :- {', '.join([held] + bound + narrowing + [falsity_at])}.",
-                f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}', falsity_at])}.")
+                f"-{false_elsewhere} :- "
+                f"{', '.join([some] + value(y2) + unsettled + [f'not {false_elsewhere}', falsity_at])}.")
     if keyed:
         sorts = sig.predicates[unique.fluent].args
         narrowed: dict[str, list[str]] = {}   # the sorts the law's narrowing puts each key in
@@ -517,11 +599,16 @@ def _unique_rules(unique: Uniqueness, number: int, words: Vocabulary, sig, keyed
         guards = [f"{sorts[i]}({a.name})" for i, a in enumerate(head.args) if i != unique.position
                   and not _implied(sorts[i], a, narrowed, sig)]
         return (f":- {', '.join(guards + narrowing + [count])}.",)
-    return (
-        f"{some} :- {', '.join([held] + bound + narrowing)}.",
-        f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}.",
-        f":- {some}, {count}.",
-    )
+    falsity = [f"-{false_elsewhere} :- {', '.join([some] + value(y2) + [f'not {false_elsewhere}'])}."]
+    if words.absent >= {unique.fluent}:
+        at0 = [some] + value(y2) + unsettled + [f"not {false_elsewhere}", f"{NOW} = 0"]
+        # Framed, the falsity atoms after step 0 are read by inertia alone, which
+        # needs them only where the value held the step before: one atom for each
+        # value that may have held, not one for every value of every key.
+        before = words.holds(ast.Literal(head.span, head, False), BEFORE)
+        falsity = [f"-{false_elsewhere} :- {', '.join(at0)}.",
+                   f"-{false_elsewhere} :- {', '.join([some, before] + value(y2) + [f'not {false_elsewhere}', f'{NOW} > 0'])}."]
+    return (f"{some} :- {', '.join([held] + bound + narrowing)}.", *falsity, f":- {some}, {count}.")
 
 
 @dataclass(frozen=True, slots=True)
@@ -706,6 +793,102 @@ def _never_executable(model: Model, words: Vocabulary, text: str) -> dict[str, l
     return found
 
 
+def _required(model: Model, words: Vocabulary) -> dict[str, list[str]]:
+    """By agent action, the fluents that must hold for it to be executable, as
+    conditions of the planning choice over its arguments X1..Xn at t-1: from each
+    executability condition `impossible a(X..) if -f(Y..)` whose only other
+    conditions are sorts that a's declaration implies and whose f reads only a's
+    variables (and constants). No answer set has the action where f is false, so
+    the condition keeps the answer sets; it lets gringo ground an action only
+    where its precondition may hold, and with it the states that only it could
+    lead to. Without it every place is a place the robot may be at after one
+    step, and grounding grows as the map times the things on it."""
+    sig = model.signature
+    found: dict[str, list[str]] = {}
+    for checked in model.impossibles:
+        node = checked.node
+        if len(node.actions) != 1 or sig.predicates[node.actions[0].name].kind != AGENT:
+            continue
+        action = node.actions[0]
+        declared = sig.predicates[action.name].args
+        if not all(isinstance(a, ast.Variable) for a in action.args) \
+                or len({a.name for a in action.args}) != len(action.args):
+            continue
+        rename = {a.name: ast.Variable(a.span, f"X{i}") for i, a in enumerate(action.args, start=1)}
+        known = {a.name: (sort,) for a, sort in zip(action.args, declared)}
+        fluents = [c for c in node.body if isinstance(c, ast.Literal) and c.atom.name in words.fluents]
+        others = [c for c in node.body if c not in fluents]
+        if len(fluents) != 1 or not fluents[0].negated:
+            continue
+        if not all((literal := _sort_literal(c, sig)) and _implied(*literal, known, sig) for c in others):
+            continue
+        if not all(v.name in rename for v in ast.variables(fluents[0])):
+            continue
+        needed = _substitute(fluents[0], rename)
+        needed = ast.Literal(needed.span, needed.atom, False)
+        found.setdefault(action.name, []).append(words.holds(needed, BEFORE))
+    return found
+
+
+def _settling(model: Model, unique: dict[int, Uniqueness]) -> dict[int, Uniqueness]:
+    """The uniqueness laws that settle keys at step 0 (framed programs): where a
+    value of the law's sort is known to hold for some keys (``_known_closure``),
+    every other value is false in every answer set, so awareness leaves them
+    alone and no atom says they are false. Each value of a thing whose place is
+    known would otherwise be an atom that may hold at step 0, carried on by
+    inertia to every later step: the map times the things, at every step. Left
+    out: laws over more than one value sort, and fluents that a default or CR
+    rule reads at step 0 (it may read their falsity as an atom)."""
+    read = {literal.atom.name for checked in model.defaults + model.cr_rules if checked.node.initially
+            for literal in (*checked.node.body, *getattr(checked.node, "unless", ()))
+            if isinstance(literal, ast.Literal)}
+    return {number: law for number, law in unique.items() if len(law.sorts) == 1 and law.fluent not in read}
+
+
+def _settled(unique: Uniqueness, number: int) -> str:
+    """`alc_settled_N(K.., t)` over the law's keys as its head names them."""
+    head = unique.checked.node.head.atom
+    return indexed_atom(SETTLED, str(number), [term_text(a) for i, a in enumerate(head.args)
+                                               if i != unique.position], NOW)
+
+
+def _settled_rule(unique: Uniqueness, number: int, words: Vocabulary) -> tuple[str, ...]:
+    """At step 0, the keys for which a value of the law's sort is known to hold."""
+    y1, _ = unique.distinct
+    head, seen = unique.checked.node.head.atom, unique.held.atom
+    keys = [term_text(a) for i, a in enumerate(seen.args) if i != unique.position]
+    body = [f"{KNOWN}({term_text(seen)}, {NOW})"] + [f"{sort}({y1})" for sort in unique.sorts]
+    body += conditions(_key_narrowing(unique), NOW, words) + [f"{NOW} = 0"]
+    del head
+    return (f"{indexed_atom(SETTLED, str(number), keys, NOW)} :- {', '.join(body)}.",)
+
+
+def _known_closure(model: Model, unique: dict[int, Uniqueness], words: Vocabulary) -> list[Block]:
+    """`alc_known(F, 0)`: what holds at step 0 in every answer set, as far as the
+    observations and the state constraints with a positive head and positive
+    fluent conditions tell (a thing seen in an area is in that area's room). The
+    observations are constraints of every answer set, and the state constraints
+    hold in each; so what they give holds in each. Linear in what is observed."""
+    sig = model.signature
+    text = model.domain.text
+    blocks = [Block(None, "what is known at step 0: observed, or following from what is",
+                    (f"{KNOWN}(F, {NOW}) :- obs(F, true, {NOW}), {NOW} = 0.",))]
+    for number, checked in enumerate(model.constraints):
+        node = checked.node
+        if number in unique or node.head.negated:
+            continue
+        fluents = [c for c in node.body if isinstance(c, ast.Literal) and c.atom.name in words.fluents]
+        if not fluents or any(c.negated for c in fluents):
+            continue
+        others = [c for c in node.body if c not in fluents]
+        body = [f"{KNOWN}({term_text(c.atom)}, {NOW})" for c in fluents]
+        body += conditions(others, NOW, words, words.absent) + [f"{NOW} = 0"]
+        rule = _rule(f"{KNOWN}({term_text(node.head.atom)}, {NOW})", body,
+                     _safe_guards(checked, node.body, words.absent, sig))
+        blocks.append(_block(checked, text, rule))
+    return blocks
+
+
 def _observed_elsewhere(unique: Uniqueness, words: Vocabulary) -> tuple[str, ...]:
     """At step 0, the values of a uniqueness law's fluent other than an observed
     one: false, and known, so that awareness leaves them alone. The law makes
@@ -829,8 +1012,37 @@ def quote(text: str, span: ast.Span) -> str:
 def _rule(head: str, body: list[str], guards: tuple[Guard, ...]) -> str:
     conditions = body + [f"{g.sort}({term_text(g.term)})" for g in guards]
     if not head:
-        return f":- {', '.join(conditions)}."
-    return f"{head} :- {', '.join(conditions)}." if conditions else f"{head}."
+        return _anonymous(f":- {', '.join(conditions)}.")
+    return _anonymous(f"{head} :- {', '.join(conditions)}.") if conditions else f"{head}."
+
+
+_VARIABLE = re.compile(r"(?<![A-Za-z0-9_'])[A-Z][A-Za-z0-9_']*")
+_STEP = re.compile(rf"(?<![A-Za-z0-9_']){NOW}(?![A-Za-z0-9_'(])")
+
+
+def _anonymous(rule: str) -> str:
+    """The rule with each variable that it names once, as a whole argument, written
+    `_`: gringo then grounds the literal once for its other arguments (projected)
+    rather than once for each value of the variable, which nothing else reads. In
+    `impossible pickup(R, O) if in_hand(R, O2).` that is the difference between
+    objects and objects squared at every step. (A variable named once is in a
+    positive literal: anywhere else the rule would be unsafe.) Rules with
+    aggregates, conditional literals or strings are left as they are, and so are
+    rules without a step, which are ground once (gringo would give their
+    projections again at every later ground call)."""
+    if any(mark in rule for mark in ('"', "{", ";")) or " : " in rule or not _STEP.search(rule):
+        return rule
+    names = _VARIABLE.findall(rule)
+    once = {name for name in names if names.count(name) == 1}
+    if not once:
+        return rule
+
+    def replace(match: re.Match) -> str:
+        name = match.group(0)
+        before, after = rule[:match.start()].rstrip()[-1:], rule[match.end():].lstrip()[:1]
+        return "_" if name in once and before in "(," and after in ",)" else name
+
+    return _VARIABLE.sub(replace, rule)
 
 
 def _schema(predicate: Predicate) -> tuple[str, list[str]]:

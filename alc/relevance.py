@@ -137,7 +137,10 @@ def lower_relevance(model: Model) -> RelevanceRules:
         rules = [f"{RELEVANT_OBJECT}({v}, {BEFORE}) :- {MENTIONED}({term}, {BEFORE})."
                  for v in variables]
         body = [f"{RELEVANT_OBJECT}({v}, {BEFORE})" for v in variables] or [f"{TRANSITION}({BEFORE})"]
-        rules.append(f"{RELEVANT_FLUENT}({term}, {BEFORE}) :- {', '.join(body)}, fluent(K, {term}).")
+        # The declaration's sorts, not fluent/2: the declarations are in their own
+        # part (signature), which a reader of the relevant part need not ground.
+        body += [f"{sort}({v})" for sort, v in zip(predicate.args, variables)]
+        rules.append(f"{RELEVANT_FLUENT}({term}, {BEFORE}) :- {', '.join(body)}.")
         arguments.append(Block(None, f"the arguments of {predicate.name}", tuple(rules)))
     state, closure = _state(model, fluents)
     return RelevanceRules(tuple(actions), tuple(conditions), tuple(arguments), state, closure)
@@ -263,7 +266,7 @@ def only_these_actions(actions: list[tuple[str, int]]) -> str:
     rules out every other agent action, so that answer sets follow one plan."""
     facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
     return ("#program base.\n" + facts + "#program step(t).\n"
-            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
+            ":- occurs(A, t-1), not hpd(A, t-1), not expl(A, t-1), t > 0.\n")
 
 
 def _transitions(symbols, horizon: int) -> list[TransitionRelevance]:

@@ -649,7 +649,9 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
 def _projection(agent_actions: Mapping[str, int]) -> str:
     """For --all: project the models onto the agent's actions from the current
     step on, so that each plan comes once."""
-    text = "#program step(t).\n#project occurs(A, t-1) : action(agent, A), alc_now(N), t-1 >= N.\n"
+    # occurs/2 after the current step is an agent's action (exogenous ones are
+    # assumed before it only): a textbook program's actions.
+    text = "#program step(t).\n#project occurs(A, t-1) : occurs(A, t-1), alc_now(N), t-1 >= N.\n"
     for name, arity in sorted(agent_actions.items()):
         atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
         text += f"#project {atom} : {atom}, alc_now(N), t-1 >= N.\n"

@@ -63,7 +63,7 @@ def only_these_actions(actions: Iterable[tuple[str, int]]) -> str:
     agent action occurs, so that every answer set follows this one plan."""
     facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
     return ("#program base.\n" + facts + "#program step(t).\n"
-            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
+            ":- occurs(A, t-1), not hpd(A, t-1), not expl(A, t-1), t > 0.\n")
 
 
 def _readout(manifest: Manifest, sorts: Iterable[str]) -> str:

@@ -451,7 +451,10 @@ class SimulatedWorld:
         lines += [f"#show alc_holds_{name}/{len(args) + 1}." for name, (_, args) in sorted(sig.fluents.items())]
         control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
         one = [clingo.Number(1)]
-        _ground(control, messages, [("base", []), ("step", [clingo.Number(0)]), ("step", one), ("history", one)])
+        # fluent/2 and action/2 are in signature (manifest 1.5), in base before.
+        signature = [("signature", [])] if "signature" in self.manifest.parts else []
+        _ground(control, messages, [("base", [])] + signature
+                + [("step", [clingo.Number(0)]), ("step", one), ("history", one)])
         self._control = control
         self._externals = {str(a.symbol.arguments[1]): clingo.Function("alc_world_holds", [a.symbol.arguments[1]])
                            for a in control.symbolic_atoms.by_signature("fluent", 2)

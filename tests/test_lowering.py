@@ -525,14 +525,24 @@ def test_a_program_given_again_is_added_as_the_statements_clingo_parsed():
 
 class _Received(clingo.Observer):
     """Counts the ground statements clingo receives (an external declared
-    again, such as `alc_as_recorded` in each step's diagnosis part, is none)."""
+    again, such as `alc_as_recorded` in each step's diagnosis part, is none).
+    A rule whose head is an auxiliary atom of gringo's (no symbol: ``named`` tells)
+    is counted by ``named_rules`` only where ``aux`` is true: gringo gives such
+    rules again at every ground call for the projection of a variable written `_`,
+    whatever the parts."""
 
     def __init__(self):
         self.count = 0
         self.externals: set[int] = set()
+        self.heads: list[list[int]] = []
 
     def rule(self, choice, head, body):
         self.count += 1
+        self.heads.append(list(head))
+
+    def named_rules(self, named: set[int]) -> int:
+        """The rules received whose head is empty or names an atom with a symbol."""
+        return sum(1 for head in self.heads if not head or any(atom in named for atom in head))
 
     def weight_rule(self, choice, head, lower_bound, body):
         self.count += 1
@@ -566,9 +576,11 @@ def test_the_parts_about_the_past_ground_nothing_after_the_current_step(domain, 
         steps = [(name, [clingo.Number(t)]) for t in range(now + 1)
                  for name in ("step", "history", "sequential", "check") + parts + ("initial",) * (t == 0)]
         control.ground([("base", [])] + steps)
-        before = received.count
+        before, received.heads = received.count, []
         control.ground([(name, [clingo.Number(t)]) for t in range(now + 1, now + 4) for name in parts])
-        assert received.count == before, parts
+        named = {a.literal for a in control.symbolic_atoms}
+        rules = len(received.heads)
+        assert received.count - rules + received.named_rules(named) == before, parts
     names = [[name for name, _ in Mode(diagnosis=d, restoring=r, records=now).parts(now + 1)]
              for d, r in (("minimal", True), ("all", True), (None, False))]
     assert names[0] == names[1] == names[2] == ["step", "sequential", "check", "interface"]

@@ -21,7 +21,10 @@ thing(X) :- table(X).
 % blocks.al:23:3: tab : table.
 table(tab).
 
-% --- fluents and actions
+#program signature.
+% --- fluents and actions: every ground one, for a reader that lists them (the laws
+% range over sorts and never read these: at a thousand places, things times places
+% would be most of base); ground it beside base to read fluent/2 and action/2
 % blocks.al:26:9: on
 fluent(basic, on(X1, X2)) :- block(X1), thing(X2).
 % blocks.al:27:11: covered
@@ -29,6 +32,7 @@ fluent(defined, covered(X1)) :- thing(X1).
 % blocks.al:30:9: put
 action(agent, put(X1, X2)) :- block(X1), thing(X2).
 
+#program base.
 % --- statics
 
 
@@ -49,7 +53,7 @@ step(t).
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
 :- block(X), #count { B1 : alc_holds_on(B1, X, t) } > 1.
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
-alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
+alc_holds_covered(X, t) :- alc_holds_on(_, X, t), block(X).
 
 % --- constraints: `false if ...`
 
@@ -60,17 +64,17 @@ alc_holds_on(B, L, t) :- alc_occurs_put(B, L, t-1), t > 0.
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
 % at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_moved_0(B, t) :- alc_occurs_put(B, L, t-1), t > 0.
+alc_moved_0(B, t) :- alc_occurs_put(B, _, t-1), t > 0.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_moved_1(L, t) :- alc_occurs_put(B, L, t-1), block(L), t > 0.
+alc_moved_1(L, t) :- alc_occurs_put(_, L, t-1), block(L), t > 0.
 % blocks.al:26:9: on
 alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, t); not alc_moved_0(X1, t); not alc_moved_1(X2, t); t > 0.
 
 % --- executability conditions
 % blocks.al:45:3: impossible put(B, L) if covered(B).
-:- alc_occurs_put(B, L, t-1), alc_holds_covered(B, t-1), t > 0.
+:- alc_occurs_put(B, _, t-1), alc_holds_covered(B, t-1), t > 0.
 % blocks.al:46:3: impossible put(B, L) if covered(L).
-:- alc_occurs_put(B, L, t-1), alc_holds_covered(L, t-1), t > 0.
+:- alc_occurs_put(_, L, t-1), alc_holds_covered(L, t-1), t > 0.
 % blocks.al:47:3: impossible put(B, B).
 :- alc_occurs_put(B, B, t-1), t > 0.
 % blocks.al:48:3: impossible put(B, L) if on(B, L).
@@ -94,18 +98,25 @@ alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0
 alc_observed(F, t) :- obs(F, V, t), t = 0.
 % what a uniqueness law makes false at step 0: the other values of an observed one
 % (known, so that awareness leaves them alone) and, for a keyed law, of the one that holds
+% what is known at step 0: observed, or following from what is
+alc_known(F, t) :- obs(F, true, t), t = 0.
+% blocks.al:42:3: covered(X) if on(B, X), block(X).
+alc_known(covered(X), t) :- alc_known(on(_, X), t), block(X), t = 0.
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_observed(on(B, L2), t) :- obs(on(B, L1), true, t), thing(L1), thing(L2), L1 != L2, t = 0.
--alc_holds_on(B, L2, t) :- obs(on(B, L1), true, t), thing(L1), thing(L2), L1 != L2, t = 0.
+alc_settled_0(B, t) :- alc_known(on(B, L1), t), thing(L1), t = 0.
 alc_unique_0(B, t) :- alc_holds_on(B, L1, t), t = 0.
--alc_holds_on(B, L2, t) :- alc_unique_0(B, t), thing(L2), not alc_holds_on(B, L2, t), t = 0.
+-alc_holds_on(B, L2, t) :- alc_unique_0(B, t), thing(L2), not alc_settled_0(B, t), not alc_holds_on(B, L2, t), t = 0.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_observed(on(B2, X), t) :- obs(on(B1, X), true, t), block(B1), block(B2), block(X), B1 != B2, t = 0.
--alc_holds_on(B2, X, t) :- obs(on(B1, X), true, t), block(B1), block(B2), block(X), B1 != B2, t = 0.
+alc_settled_1(X, t) :- alc_known(on(B1, X), t), block(B1), block(X), t = 0.
 alc_unique_1(X, t) :- alc_holds_on(B1, X, t), block(X), t = 0.
--alc_holds_on(B2, X, t) :- alc_unique_1(X, t), block(B2), not alc_holds_on(B2, X, t), t = 0.
+-alc_holds_on(B2, X, t) :- alc_unique_1(X, t), block(B2), not alc_settled_1(X, t), not alc_holds_on(B2, X, t), t = 0.
 % blocks.al:26:9: on
-alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
+alc_unsettled_0(X1, t) :- block(X1), not alc_settled_0(X1, t), t = 0.
+alc_unsettled_1(X2, t) :- thing(X2), not alc_settled_1(X2, t), t = 0.
+alc_aware_on_1(X1, X2, t) :- alc_unsettled_0(X1, t), thing(X2), t = 0.
+alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- alc_aware_on_1(X1, X2, t), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
+alc_aware_on_2(X1, X2, t) :- alc_unsettled_1(X2, t), block(X1), t = 0.
+alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- alc_aware_on_2(X1, X2, t), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
 
 #program history(t).
 % The history at step t: what happened at t-1 occurred; observations are reality
@@ -152,7 +163,6 @@ alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
 
 #program subset(t).
 % CR rules: subset-minimal applications, as in CR-Prolog
-#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
 
 #program check(t).
 #external query(t).
@@ -208,11 +218,11 @@ alc_relevant_object(X2, t-1) :- occurs(put(X1, X2), t-1), t > 0.
 % --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
 % the arguments of covered
 alc_relevant_object(X1, t-1) :- alc_mentioned(covered(X1), t-1).
-alc_relevant_fluent(covered(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, covered(X1)).
+alc_relevant_fluent(covered(X1), t-1) :- alc_relevant_object(X1, t-1), thing(X1).
 % the arguments of on
 alc_relevant_object(X1, t-1) :- alc_mentioned(on(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(on(X1, X2), t-1).
-alc_relevant_fluent(on(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, on(X1, X2)).
+alc_relevant_fluent(on(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), block(X1), thing(X2).
 
 
 #program state(t).
@@ -223,7 +233,7 @@ alc_relevant_fluent(on(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_releva
 
 step(t).
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
-holds(covered(X), t) :- holds(on(B, X), t), block(X).
+holds(covered(X), t) :- holds(on(_, X), t), block(X).
 
 % --- false: the negative literals the constraints above use
 

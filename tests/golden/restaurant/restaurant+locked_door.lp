@@ -73,7 +73,10 @@ color(white;brown).
 % restaurant.al:61:3: small, medium, large : size.
 size(small;medium;large).
 
-% --- fluents and actions
+#program signature.
+% --- fluents and actions: every ground one, for a reader that lists them (the laws
+% range over sorts and never read these: at a thousand places, things times places
+% would be most of base); ground it beside base to read fluent/2 and action/2
 % restaurant.al:72:9: has_location
 fluent(basic, has_location(X1, X2)) :- thing(X1), location(X2).
 % restaurant.al:73:9: in_hand
@@ -111,6 +114,7 @@ action(exogenous, lock(X1)) :- door(X1).
 % restaurant.al:91:13: move_person
 action(exogenous, move_person(X1, X2)) :- person(X1), area(X2).
 
+#program base.
 % --- statics
 % restaurant.al:95:3: connected(a1, a2).
 connected(a1, a2).
@@ -174,24 +178,33 @@ alc_holds_has_location(O, L, t) :- alc_holds_has_location(R, L, t), alc_holds_in
 alc_holds_has_location(Th, L2, t) :- alc_holds_has_location(Th, L1, t), belongs(L1, L2).
 % restaurant.al:123:3: -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.
 alc_unique_2(Th, t) :- alc_holds_has_location(Th, L1, t), place(L1).
--alc_holds_has_location(Th, L2, t) :- alc_unique_2(Th, t), place(L2), not alc_holds_has_location(Th, L2, t).
+-alc_holds_has_location(Th, L2, t) :- alc_unique_2(Th, t), place(L2), not alc_settled_2(Th, t), not alc_holds_has_location(Th, L2, t), t = 0.
+-alc_holds_has_location(Th, L2, t) :- alc_unique_2(Th, t), alc_holds_has_location(Th, L2, t-1), place(L2), not alc_holds_has_location(Th, L2, t), t > 0.
 :- alc_unique_2(Th, t), #count { L1 : alc_holds_has_location(Th, L1, t), place(L1) } > 1.
 % restaurant.al:124:3: -has_location(Th, R2) if has_location(Th, R1), room(R1), room(R2), R1 != R2.
 alc_unique_3(Th, t) :- alc_holds_has_location(Th, R1, t), room(R1).
--alc_holds_has_location(Th, R2, t) :- alc_unique_3(Th, t), room(R2), not alc_holds_has_location(Th, R2, t).
+-alc_holds_has_location(Th, R2, t) :- alc_unique_3(Th, t), room(R2), not alc_settled_3(Th, t), not alc_holds_has_location(Th, R2, t), t = 0.
+-alc_holds_has_location(Th, R2, t) :- alc_unique_3(Th, t), alc_holds_has_location(Th, R2, t-1), room(R2), not alc_holds_has_location(Th, R2, t), t > 0.
 :- alc_unique_3(Th, t), #count { R1 : alc_holds_has_location(Th, R1, t), room(R1) } > 1.
 % restaurant.al:125:3: -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.
 alc_unique_4(Th, t) :- alc_holds_has_location(Th, F1, t), floor(F1).
--alc_holds_has_location(Th, F2, t) :- alc_unique_4(Th, t), floor(F2), not alc_holds_has_location(Th, F2, t).
+-alc_holds_has_location(Th, F2, t) :- alc_unique_4(Th, t), floor(F2), not alc_settled_4(Th, t), not alc_holds_has_location(Th, F2, t), t = 0.
+-alc_holds_has_location(Th, F2, t) :- alc_unique_4(Th, t), alc_holds_has_location(Th, F2, t-1), floor(F2), not alc_holds_has_location(Th, F2, t), t > 0.
 :- alc_unique_4(Th, t), #count { F1 : alc_holds_has_location(Th, F1, t), floor(F1) } > 1.
 % restaurant.al:126:3: -has_location(Th, R) if has_location(Th, D), door(D), room(R).
--alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R).
+-alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R), t = 0.
+-alc_holds_has_location(Th, R, t) :- alc_holds_has_location(Th, D, t), door(D), room(R), alc_holds_has_location(Th, R, t-1), t > 0.
+:- alc_holds_has_location(Th, D, t), door(D), room(R), alc_holds_has_location(Th, R, t), t > 0.
 % restaurant.al:127:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
 :- robot(R), #count { O1 : alc_holds_in_hand(R, O1, t) } > 1.
 % restaurant.al:128:3: -in_hand(R, T) if robot(R), table(T).
--alc_holds_in_hand(R, T, t) :- robot(R), table(T).
+-alc_holds_in_hand(R, T, t) :- robot(R), table(T), t = 0.
+-alc_holds_in_hand(R, T, t) :- robot(R), table(T), alc_holds_in_hand(R, T, t-1), t > 0.
+:- robot(R), table(T), alc_holds_in_hand(R, T, t), t > 0.
 % restaurant.al:129:3: -in_hand(R, C) if robot(R), chair(C).
--alc_holds_in_hand(R, C, t) :- robot(R), chair(C).
+-alc_holds_in_hand(R, C, t) :- robot(R), chair(C), t = 0.
+-alc_holds_in_hand(R, C, t) :- robot(R), chair(C), alc_holds_in_hand(R, C, t-1), t > 0.
+:- robot(R), chair(C), alc_holds_in_hand(R, C, t), t > 0.
 % restaurant.al:130:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
 alc_holds_can_move(R, L2, t) :- alc_holds_has_location(R, L1, t), connected(L1, L2), robot(R).
 % restaurant.al:159:3: has_color(O, white) if member(O, table).
@@ -223,13 +236,13 @@ alc_holds_in_hand(R, O, t) :- alc_occurs_pickup(R, O, t-1), t > 0.
 % restaurant.al:111:3: putdown(R, O) causes -in_hand(R, O).
 -alc_holds_in_hand(R, O, t) :- alc_occurs_putdown(R, O, t-1), t > 0.
 % restaurant.al:112:3: open(R, D) causes is_open(D) if -locked(D).
-alc_holds_is_open(D, t) :- alc_occurs_open(R, D, t-1), not alc_holds_locked(D, t-1), t > 0.
+alc_holds_is_open(D, t) :- alc_occurs_open(_, D, t-1), not alc_holds_locked(D, t-1), t > 0.
 % restaurant.al:113:3: seat_person(R, P, T) causes has_location(P, L) if has_location(T, L).
-alc_holds_has_location(P, L, t) :- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(T, L, t-1), t > 0.
+alc_holds_has_location(P, L, t) :- alc_occurs_seat_person(_, P, T, t-1), alc_holds_has_location(T, L, t-1), t > 0.
 % restaurant.al:114:3: search_person(R, A) causes located(R, P) if has_location(P, A).
 alc_holds_located(R, P, t) :- alc_occurs_search_person(R, A, t-1), alc_holds_has_location(P, A, t-1), t > 0, person(P).
 % restaurant.al:115:3: ask_unlock(R, D) causes -locked(D).
--alc_holds_locked(D, t) :- alc_occurs_ask_unlock(R, D, t-1), t > 0.
+-alc_holds_locked(D, t) :- alc_occurs_ask_unlock(_, D, t-1), t > 0.
 % restaurant.al:116:3: lock(D) causes locked(D).
 alc_holds_locked(D, t) :- alc_occurs_lock(D, t-1), t > 0.
 % restaurant.al:117:3: lock(D) causes -is_open(D).
@@ -240,7 +253,7 @@ alc_holds_has_location(P, A, t) :- alc_occurs_move_person(P, A, t-1), t > 0.
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
 % at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 % restaurant.al:127:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_moved_6(R, t) :- alc_occurs_pickup(R, O, t-1), t > 0.
+alc_moved_6(R, t) :- alc_occurs_pickup(R, _, t-1), t > 0.
 % restaurant.al:72:9: has_location
 alc_holds_has_location(X1, X2, t) :- alc_holds_has_location(X1, X2, t-1); not -alc_holds_has_location(X1, X2, t); t > 0.
 % restaurant.al:73:9: in_hand
@@ -264,25 +277,25 @@ alc_holds_located(X1, X2, t) :- alc_holds_located(X1, X2, t-1); not -alc_holds_l
 % restaurant.al:137:3: impossible pickup(R, O) if in_hand(R, O).
 :- alc_occurs_pickup(R, O, t-1), alc_holds_in_hand(R, O, t-1), t > 0.
 % restaurant.al:138:3: impossible pickup(R, O) if in_hand(R, O2).
-:- alc_occurs_pickup(R, O, t-1), alc_holds_in_hand(R, O2, t-1), t > 0.
+:- alc_occurs_pickup(R, _, t-1), alc_holds_in_hand(R, _, t-1), t > 0.
 % restaurant.al:139:3: impossible putdown(R, O) if -in_hand(R, O).
 :- alc_occurs_putdown(R, O, t-1), not alc_holds_in_hand(R, O, t-1), t > 0.
 % restaurant.al:140:3: impossible open(R, D) if is_open(D).
-:- alc_occurs_open(R, D, t-1), alc_holds_is_open(D, t-1), t > 0.
+:- alc_occurs_open(_, D, t-1), alc_holds_is_open(D, t-1), t > 0.
 % restaurant.al:141:3: impossible open(R, D) if -has_location(R, D).
 :- alc_occurs_open(R, D, t-1), not alc_holds_has_location(R, D, t-1), t > 0.
 % restaurant.al:142:3: impossible ask_unlock(R, D) if -locked(D).
-:- alc_occurs_ask_unlock(R, D, t-1), not alc_holds_locked(D, t-1), t > 0.
+:- alc_occurs_ask_unlock(_, D, t-1), not alc_holds_locked(D, t-1), t > 0.
 % restaurant.al:143:3: impossible ask_unlock(R, D) if -has_location(R, D).
 :- alc_occurs_ask_unlock(R, D, t-1), not alc_holds_has_location(R, D, t-1), t > 0.
 % restaurant.al:144:3: impossible search_person(R, A) if -has_location(R, A).
 :- alc_occurs_search_person(R, A, t-1), not alc_holds_has_location(R, A, t-1), t > 0.
 % restaurant.al:145:3: impossible seat_person(R, P, T) if -located(R, P).
-:- alc_occurs_seat_person(R, P, T, t-1), not alc_holds_located(R, P, t-1), t > 0.
+:- alc_occurs_seat_person(R, P, _, t-1), not alc_holds_located(R, P, t-1), t > 0.
 % restaurant.al:146:3: impossible seat_person(R, P, T) if has_location(R, L), -has_location(P, L), place(L).
-:- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(R, L, t-1), not alc_holds_has_location(P, L, t-1), place(L), t > 0.
+:- alc_occurs_seat_person(R, P, _, t-1), alc_holds_has_location(R, L, t-1), not alc_holds_has_location(P, L, t-1), place(L), t > 0.
 % restaurant.al:147:3: impossible seat_person(R, P, T) if has_location(P, L), has_location(T, L), place(L).
-:- alc_occurs_seat_person(R, P, T, t-1), alc_holds_has_location(P, L, t-1), alc_holds_has_location(T, L, t-1), place(L), t > 0.
+:- alc_occurs_seat_person(_, P, T, t-1), alc_holds_has_location(P, L, t-1), alc_holds_has_location(T, L, t-1), place(L), t > 0.
 % restaurant.al:148:3: impossible move_person(P, A) if has_location(P, A).
 :- alc_occurs_move_person(P, A, t-1), alc_holds_has_location(P, A, t-1), t > 0.
 
@@ -341,24 +354,40 @@ alc_ab(dish_in_kitchen(D)) :- alc_body(dish_in_kitchen(D)), alc_body(dish_at_tab
 alc_observed(F, t) :- obs(F, V, t), t = 0.
 % what a uniqueness law makes false at step 0: the other values of an observed one
 % (known, so that awareness leaves them alone) and, for a keyed law, of the one that holds
+% what is known at step 0: observed, or following from what is
+alc_known(F, t) :- obs(F, true, t), t = 0.
+% restaurant.al:121:3: has_location(O, L) if has_location(R, L), in_hand(R, O).
+alc_known(has_location(O, L), t) :- alc_known(has_location(R, L), t), alc_known(in_hand(R, O), t), t = 0.
+% restaurant.al:122:3: has_location(Th, L2) if has_location(Th, L1), belongs(L1, L2).
+alc_known(has_location(Th, L2), t) :- alc_known(has_location(Th, L1), t), belongs(L1, L2), t = 0.
+% restaurant.al:130:3: can_move(R, L2) if has_location(R, L1), connected(L1, L2).
+alc_known(can_move(R, L2), t) :- alc_known(has_location(R, L1), t), connected(L1, L2), t = 0, robot(R).
 % restaurant.al:123:3: -has_location(Th, L2) if has_location(Th, L1), place(L1), place(L2), L1 != L2.
-alc_observed(has_location(Th, L2), t) :- obs(has_location(Th, L1), true, t), place(L1), place(L2), L1 != L2, t = 0.
--alc_holds_has_location(Th, L2, t) :- obs(has_location(Th, L1), true, t), place(L1), place(L2), L1 != L2, t = 0.
+alc_settled_2(Th, t) :- alc_known(has_location(Th, L1), t), place(L1), t = 0.
 % restaurant.al:124:3: -has_location(Th, R2) if has_location(Th, R1), room(R1), room(R2), R1 != R2.
-alc_observed(has_location(Th, R2), t) :- obs(has_location(Th, R1), true, t), room(R1), room(R2), R1 != R2, t = 0.
--alc_holds_has_location(Th, R2, t) :- obs(has_location(Th, R1), true, t), room(R1), room(R2), R1 != R2, t = 0.
+alc_settled_3(Th, t) :- alc_known(has_location(Th, R1), t), room(R1), t = 0.
 % restaurant.al:125:3: -has_location(Th, F2) if has_location(Th, F1), floor(F1), floor(F2), F1 != F2.
-alc_observed(has_location(Th, F2), t) :- obs(has_location(Th, F1), true, t), floor(F1), floor(F2), F1 != F2, t = 0.
--alc_holds_has_location(Th, F2, t) :- obs(has_location(Th, F1), true, t), floor(F1), floor(F2), F1 != F2, t = 0.
+alc_settled_4(Th, t) :- alc_known(has_location(Th, F1), t), floor(F1), t = 0.
 % restaurant.al:127:3: -in_hand(R, O2) if in_hand(R, O1), O1 != O2.
-alc_observed(in_hand(R, O2), t) :- obs(in_hand(R, O1), true, t), object(O1), object(O2), O1 != O2, t = 0.
--alc_holds_in_hand(R, O2, t) :- obs(in_hand(R, O1), true, t), object(O1), object(O2), O1 != O2, t = 0.
+alc_settled_6(R, t) :- alc_known(in_hand(R, O1), t), object(O1), t = 0.
 alc_unique_6(R, t) :- alc_holds_in_hand(R, O1, t), t = 0.
--alc_holds_in_hand(R, O2, t) :- alc_unique_6(R, t), object(O2), not alc_holds_in_hand(R, O2, t), t = 0.
+-alc_holds_in_hand(R, O2, t) :- alc_unique_6(R, t), object(O2), not alc_settled_6(R, t), not alc_holds_in_hand(R, O2, t), t = 0.
 % restaurant.al:72:9: has_location
-alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- thing(X1), location(X2), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
+alc_unsettled_2(X1, t) :- thing(X1), not alc_settled_2(X1, t), t = 0.
+alc_unsettled_3(X1, t) :- thing(X1), not alc_settled_3(X1, t), t = 0.
+alc_unsettled_4(X1, t) :- thing(X1), not alc_settled_4(X1, t), t = 0.
+alc_aware_has_location_1(X1, X2, t) :- alc_unsettled_2(X1, t), location(X2), place(X2), t = 0.
+alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- alc_aware_has_location_1(X1, X2, t), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
+alc_aware_has_location_2(X1, X2, t) :- alc_unsettled_3(X1, t), location(X2), room(X2), t = 0.
+alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- alc_aware_has_location_2(X1, X2, t), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
+alc_aware_has_location_3(X1, X2, t) :- alc_unsettled_4(X1, t), location(X2), floor(X2), t = 0.
+alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- alc_aware_has_location_3(X1, X2, t), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
+alc_aware_has_location_4(X1, X2, t) :- thing(X1), location(X2), not place(X2), not room(X2), not floor(X2), t = 0.
+alc_holds_has_location(X1, X2, t) | -alc_holds_has_location(X1, X2, t) :- alc_aware_has_location_4(X1, X2, t), not alc_defaulted(has_location(X1, X2)), not alc_observed(has_location(X1, X2), t), t = 0.
 % restaurant.al:73:9: in_hand
-alc_holds_in_hand(X1, X2, t) | -alc_holds_in_hand(X1, X2, t) :- robot(X1), object(X2), not alc_defaulted(in_hand(X1, X2)), not alc_observed(in_hand(X1, X2), t), t = 0.
+alc_unsettled_6(X1, t) :- robot(X1), not alc_settled_6(X1, t), t = 0.
+alc_aware_in_hand_1(X1, X2, t) :- alc_unsettled_6(X1, t), object(X2), t = 0.
+alc_holds_in_hand(X1, X2, t) | -alc_holds_in_hand(X1, X2, t) :- alc_aware_in_hand_1(X1, X2, t), not alc_defaulted(in_hand(X1, X2)), not alc_observed(in_hand(X1, X2), t), t = 0.
 % restaurant.al:74:9: is_open
 alc_holds_is_open(X1, t) | -alc_holds_is_open(X1, t) :- door(X1), not alc_defaulted(is_open(X1)), not alc_observed(is_open(X1), t), t = 0.
 % restaurant.al:75:9: locked
@@ -423,25 +452,25 @@ alc_occurs_move_person(X1, X2, t-1) :- hpd(move_person(X1, X2), t-1), t > 0.
 % none while the external alc_settling is true, so that a planner can settle the
 % history with later steps already ground
 #external alc_settling.
-1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
+1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2), alc_holds_can_move(X1, X2, t-1);
   alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
-  alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
-  alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
-  alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3);
-  alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2);
-  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+  alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2), alc_holds_in_hand(X1, X2, t-1);
+  alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2), alc_holds_has_location(X1, X2, t-1);
+  alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3), alc_holds_located(X1, X2, t-1);
+  alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2), alc_holds_has_location(X1, X2, t-1);
+  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2), alc_holds_locked(X2, t-1), alc_holds_has_location(X1, X2, t-1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
 % nonempty set of them at each step (none while alc_settling is true)
 #external alc_settling.
-1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2);
+1 { alc_occurs_move(X1, X2, t-1) : robot(X1), location(X2), alc_holds_can_move(X1, X2, t-1);
   alc_occurs_pickup(X1, X2, t-1) : robot(X1), object(X2);
-  alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2);
-  alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2);
-  alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3);
-  alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2);
-  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+  alc_occurs_putdown(X1, X2, t-1) : robot(X1), object(X2), alc_holds_in_hand(X1, X2, t-1);
+  alc_occurs_open(X1, X2, t-1) : robot(X1), door(X2), alc_holds_has_location(X1, X2, t-1);
+  alc_occurs_seat_person(X1, X2, X3, t-1) : robot(X1), person(X2), table(X3), alc_holds_located(X1, X2, t-1);
+  alc_occurs_search_person(X1, X2, t-1) : robot(X1), area(X2), alc_holds_has_location(X1, X2, t-1);
+  alc_occurs_ask_unlock(X1, X2, t-1) : robot(X1), door(X2), alc_holds_locked(X2, t-1), alc_holds_has_location(X1, X2, t-1) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
@@ -474,7 +503,10 @@ alc_occurs_move_person(X1, X2, t-1) :- alc_appl(alc_exogenous(move_person(X1, X2
 
 #program subset(t).
 % CR rules: subset-minimal applications, as in CR-Prolog
-#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+% restaurant.al:90:13: lock
+#heuristic alc_appl(alc_exogenous(lock(X1), t-1)) : door(X1), t > 0. [1, false]
+% restaurant.al:91:13: move_person
+#heuristic alc_appl(alc_exogenous(move_person(X1, X2), t-1)) : person(X1), area(X2), t > 0. [1, false]
 % restaurant.al:174:3: dish_at_table: initially has_location(D, a2) if dish(D).
 #heuristic alc_appl(dish_at_table(D)) : dish(D), t = 0. [1, false]
 % restaurant.al:175:3: dish_in_kitchen: initially has_location(D, kitchen) if dish(D).
@@ -636,37 +668,37 @@ alc_relevant_object(X3, t-1) :- occurs(seat_person(X1, X2, X3), t-1), t > 0.
 % the arguments of can_move
 alc_relevant_object(X1, t-1) :- alc_mentioned(can_move(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(can_move(X1, X2), t-1).
-alc_relevant_fluent(can_move(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, can_move(X1, X2)).
+alc_relevant_fluent(can_move(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), robot(X1), location(X2).
 % the arguments of has_color
 alc_relevant_object(X1, t-1) :- alc_mentioned(has_color(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(has_color(X1, X2), t-1).
-alc_relevant_fluent(has_color(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_color(X1, X2)).
+alc_relevant_fluent(has_color(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), object(X1), color(X2).
 % the arguments of has_location
 alc_relevant_object(X1, t-1) :- alc_mentioned(has_location(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(has_location(X1, X2), t-1).
-alc_relevant_fluent(has_location(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_location(X1, X2)).
+alc_relevant_fluent(has_location(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), thing(X1), location(X2).
 % the arguments of has_size
 alc_relevant_object(X1, t-1) :- alc_mentioned(has_size(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(has_size(X1, X2), t-1).
-alc_relevant_fluent(has_size(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_size(X1, X2)).
+alc_relevant_fluent(has_size(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), object(X1), size(X2).
 % the arguments of has_wheels
 alc_relevant_object(X1, t-1) :- alc_mentioned(has_wheels(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(has_wheels(X1, X2), t-1).
-alc_relevant_fluent(has_wheels(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, has_wheels(X1, X2)).
+alc_relevant_fluent(has_wheels(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), object(X1), wheel_count(X2).
 % the arguments of in_hand
 alc_relevant_object(X1, t-1) :- alc_mentioned(in_hand(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(in_hand(X1, X2), t-1).
-alc_relevant_fluent(in_hand(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, in_hand(X1, X2)).
+alc_relevant_fluent(in_hand(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), robot(X1), object(X2).
 % the arguments of is_open
 alc_relevant_object(X1, t-1) :- alc_mentioned(is_open(X1), t-1).
-alc_relevant_fluent(is_open(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, is_open(X1)).
+alc_relevant_fluent(is_open(X1), t-1) :- alc_relevant_object(X1, t-1), door(X1).
 % the arguments of located
 alc_relevant_object(X1, t-1) :- alc_mentioned(located(X1, X2), t-1).
 alc_relevant_object(X2, t-1) :- alc_mentioned(located(X1, X2), t-1).
-alc_relevant_fluent(located(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, located(X1, X2)).
+alc_relevant_fluent(located(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), robot(X1), person(X2).
 % the arguments of locked
 alc_relevant_object(X1, t-1) :- alc_mentioned(locked(X1), t-1).
-alc_relevant_fluent(locked(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, locked(X1)).
+alc_relevant_fluent(locked(X1), t-1) :- alc_relevant_object(X1, t-1), door(X1).
 
 
 #program state(t).

@@ -19,7 +19,10 @@ switch(s1).
 % circuit.al:11:3: b1 : bulb.
 bulb(b1).
 
-% --- fluents and actions
+#program signature.
+% --- fluents and actions: every ground one, for a reader that lists them (the laws
+% range over sorts and never read these: at a thousand places, things times places
+% would be most of base); ground it beside base to read fluent/2 and action/2
 % circuit.al:14:9: closed
 fluent(basic, closed(X1)) :- switch(X1).
 % circuit.al:15:9: broken
@@ -37,6 +40,7 @@ action(exogenous, break(X1)) :- bulb(X1).
 % circuit.al:23:13: power_failure
 action(exogenous, power_failure).
 
+#program base.
 % --- statics
 
 
@@ -48,7 +52,7 @@ step(t).
 
 % --- state constraints at step t
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
-alc_holds_lit(B, t) :- alc_holds_closed(S, t), not alc_holds_broken(B, t), alc_holds_power_on(t), bulb(B).
+alc_holds_lit(B, t) :- alc_holds_closed(_, t), not alc_holds_broken(B, t), alc_holds_power_on(t), bulb(B).
 
 % --- constraints: `false if ...`
 
@@ -144,14 +148,14 @@ alc_occurs_power_failure(t-1) :- hpd(power_failure, t-1), t > 0.
 % history with later steps already ground
 #external alc_settling.
 1 { alc_occurs_close(X1, t-1) : switch(X1);
-  alc_occurs_replace(X1, t-1) : bulb(X1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+  alc_occurs_replace(X1, t-1) : bulb(X1), alc_holds_broken(X1, t-1) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program concurrent(t).
 % planning: agent actions from the current step on, until the goal holds, any
 % nonempty set of them at each step (none while alc_settling is true)
 #external alc_settling.
 1 { alc_occurs_close(X1, t-1) : switch(X1);
-  alc_occurs_replace(X1, t-1) : bulb(X1) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+  alc_occurs_replace(X1, t-1) : bulb(X1), alc_holds_broken(X1, t-1) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
 
 #program diagnose(t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
@@ -178,7 +182,10 @@ alc_occurs_power_failure(t-1) :- alc_appl(alc_exogenous(power_failure, t-1)).
 
 #program subset(t).
 % CR rules: subset-minimal applications, as in CR-Prolog
-#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+% circuit.al:22:13: break
+#heuristic alc_appl(alc_exogenous(break(X1), t-1)) : bulb(X1), t > 0. [1, false]
+% circuit.al:23:13: power_failure
+#heuristic alc_appl(alc_exogenous(power_failure, t-1)) : t > 0. [1, false]
 
 #program check(t).
 #external query(t).
@@ -250,15 +257,15 @@ alc_relevant_object(X1, t-1) :- occurs(replace(X1), t-1), t > 0.
 % --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
 % the arguments of broken
 alc_relevant_object(X1, t-1) :- alc_mentioned(broken(X1), t-1).
-alc_relevant_fluent(broken(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, broken(X1)).
+alc_relevant_fluent(broken(X1), t-1) :- alc_relevant_object(X1, t-1), bulb(X1).
 % the arguments of closed
 alc_relevant_object(X1, t-1) :- alc_mentioned(closed(X1), t-1).
-alc_relevant_fluent(closed(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, closed(X1)).
+alc_relevant_fluent(closed(X1), t-1) :- alc_relevant_object(X1, t-1), switch(X1).
 % the arguments of lit
 alc_relevant_object(X1, t-1) :- alc_mentioned(lit(X1), t-1).
-alc_relevant_fluent(lit(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, lit(X1)).
+alc_relevant_fluent(lit(X1), t-1) :- alc_relevant_object(X1, t-1), bulb(X1).
 % the arguments of power_on
-alc_relevant_fluent(power_on, t-1) :- alc_transition(t-1), fluent(K, power_on).
+alc_relevant_fluent(power_on, t-1) :- alc_transition(t-1).
 
 
 #program state(t).
@@ -269,7 +276,7 @@ alc_relevant_fluent(power_on, t-1) :- alc_transition(t-1), fluent(K, power_on).
 
 step(t).
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.
-holds(lit(B), t) :- holds(closed(S), t), -holds(broken(B), t), holds(power_on, t).
+holds(lit(B), t) :- holds(closed(_), t), -holds(broken(B), t), holds(power_on, t).
 
 % --- false: the negative literals the constraints above use
 % circuit.al:30:3: lit(B) if closed(S), -broken(B), power_on.

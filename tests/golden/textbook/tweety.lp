@@ -17,8 +17,12 @@
 % tweety.al:12:3: tweety, sam, pat : animal.
 animal(tweety;sam;pat).
 
-% --- fluents and actions
+#program signature.
+% --- fluents and actions: every ground one, for a reader that lists them (the laws
+% range over sorts and never read these: at a thousand places, things times places
+% would be most of base); ground it beside base to read fluent/2 and action/2
 
+#program base.
 % --- statics
 % tweety.al:20:3: bird(tweety).
 bird(tweety).
@@ -108,7 +112,6 @@ alc_observed(F, t) :- obs(F, V, t), t = 0.
 
 #program subset(t).
 % CR rules: subset-minimal applications, as in CR-Prolog
-#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
 % tweety.al:28:3: birds_fly: flies(X) if bird(X) unless penguin(X).
 #heuristic alc_appl(birds_fly(X)) : animal(X), t = 0. [1, false]
 
