@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Iterable
 
 from alc.ast import Span, source_lines
+from alc.errors import AlcError
 
 ERROR = "error"
 WARNING = "warning"
@@ -161,7 +162,7 @@ class Diagnostics:
         return iter(self.items)
 
 
-class CompileFailed(Exception):
+class CompileFailed(AlcError):
     """Raised by a pipeline stage that cannot go on; carries what was found."""
 
     def __init__(self, diagnostics: Diagnostics, sources: dict[str, str] | None = None):

@@ -31,6 +31,8 @@ import threading
 import clingo
 import clingo.ast
 
+from alc.errors import AlcError
+
 WRITTEN = frozenset({"program", "external", "show", "project", "minimize", "heuristic", "count"})
 _KIND = clingo.ast.ASTType
 ALLOWED = frozenset({_KIND.Rule, _KIND.Program, _KIND.External, _KIND.ShowSignature,
@@ -45,7 +47,7 @@ _LOCATION = re.compile(r"^<string>:(\d+):(\d+)")
 _INCLUDE, _NOT_INCLUDE = "#include", "#inclxde"
 
 
-class Refused(Exception):
+class Refused(AlcError):
     """A program holds what alc never writes. ``line`` and ``column`` (1-based) are
     in the program's text, where known."""
 

@@ -32,6 +32,7 @@ import clingo
 
 from alc import ast
 from alc.check import Checked, Model
+from alc.errors import NoAnswerSet
 from alc.lower import Block, constraint_block, denial_block, denies_fluents, quote, term_text as _term, vocabulary
 from alc.partition import Partition
 from alc.signature import Predicate
@@ -254,7 +255,7 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     session.grow(horizon, also=[(PART, [clingo.Number(t)]) for t in range(1, horizon + 1)])
     models = session.models()
     if not models:
-        raise ValueError("no answer set executes the plan from the history")
+        raise NoAnswerSet("no answer set executes the plan from the history")
     return _transitions([symbol for atoms in models for symbol in atoms], horizon)
 
 

@@ -27,6 +27,7 @@ import clingo
 import clingo.ast
 
 from alc import guard
+from alc.errors import HistoryMismatch, SolveError, TimeLimit, Unfinished  # noqa: F401 (alc.solve's own)
 from alc.names import OCCURS
 
 MESSAGE_LIMIT = 20
@@ -135,30 +136,6 @@ class ClingoMessages:
 
 
 _PARSED_NAME = re.compile(r"<string>:(?=\d)")
-
-
-class Unfinished(Exception):
-    """clingo's work on a program did not come to its end (SolveError, TimeLimit)."""
-
-
-class SolveError(Unfinished):
-    """clingo refused the program: its messages, with their locations."""
-
-    def __init__(self, messages: list[str]):
-        super().__init__("; ".join(messages) or "clingo failed")
-        self.messages = messages
-
-
-class TimeLimit(Unfinished):
-    """The ``deadline`` (a ``time.monotonic()`` value) came before clingo's work
-    was done; the work was interrupted, and its session may not be used again."""
-
-    def __init__(self, deadline: float):
-        super().__init__("the time limit was reached")
-        self.deadline = deadline
-
-    def __reduce__(self):   # to cross from lint's worker processes whole
-        return TimeLimit, (self.deadline,)
 
 
 def check_deadline(deadline: float | None) -> None:
@@ -576,7 +553,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
          ahead: bool = True, fallback: str | None = None, deadline: float | None = None) -> PlanResult:
     """Shortest plans from ``start`` of at most ``max_steps`` actions; ``agent_actions``
     maps each agent action's name to its number of arguments; ``start`` is the
-    history's current step (ValueError if the history runs further or ends
+    history's current step (HistoryMismatch if the history runs further or ends
     earlier). Returns status
     "inconsistent" when the history up to ``start`` has no answer set in ``mode``,
     or, with a ``fallback`` diagnosis (MINIMAL), not even when it is explained by
@@ -623,10 +600,10 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
               default=start)
     if now > start:
         # The history would be settled, and its records ground, only up to start.
-        raise ValueError(f"a plan from step {start} is asked for, but the history runs to step {now}")
+        raise HistoryMismatch(f"a plan from step {start} is asked for, but the history runs to step {now}")
     if now < start:
         # The steps between would be planned too, with no record of what happened.
-        raise ValueError(f"a plan from step {start} is asked for, but the history ends at step {now}")
+        raise HistoryMismatch(f"a plan from step {start} is asked for, but the history ends at step {now}")
     if not session.as_recorded_first(session.settle):
         result.status = "inconsistent"
         result.timing = session.timing

@@ -22,8 +22,9 @@ from alc.runtime.commit import accepts, commit
 from alc.runtime.interface import Executed, Looked, World
 from alc.runtime.manifest import Manifest, ManifestError, Schema, load
 from alc.runtime.run import Event, JournalError, Trace, run
-from alc.runtime.transition import SolveError, Transition, from_history, from_states
+from alc.errors import AlcError, NoAnswerSet, SolveError
+from alc.runtime.transition import Transition, from_history, from_states
 
-__all__ = ["Agent", "Belief", "Event", "Executed", "JournalError", "Looked", "Manifest", "ManifestError",
-           "Metrics", "Observations", "Schema", "SolveError", "Trace", "Transition", "World", "accepts",
+__all__ = ["AlcError", "Agent", "Belief", "Event", "Executed", "JournalError", "Looked", "Manifest", "ManifestError",
+           "Metrics", "NoAnswerSet", "Observations", "Schema", "SolveError", "Trace", "Transition", "World", "accepts",
            "commit", "from_history", "from_states", "instantiate", "load", "make_agent", "run"]

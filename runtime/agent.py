@@ -33,13 +33,13 @@ from typing import Callable
 
 import clingo
 
+from alc.errors import AlcError, NoAnswerSet, SolveError
 from alc.history import DOUBT, Diagnosis, Problem, certain, diagnose, follows, plan_problem
 from alc.runtime.belief import Belief, bayes, instantiate
 from alc.runtime.commit import commit
 from alc.runtime.history import History, Record
 from alc.runtime.interface import Looked, World
 from alc.runtime.manifest import Manifest, ManifestError
-from alc.runtime.transition import SolveError as TransitionError
 from alc.runtime.transition import from_history
 from alc.solve import TimeLimit
 
@@ -94,7 +94,7 @@ class Decision:
     message: str = ""
 
 
-class TimeLimitReached(Exception):
+class TimeLimitReached(AlcError):
     """A solver call reached its time limit."""
 
 
@@ -331,7 +331,7 @@ class Agent:
         try:
             transition = self._timed("belief_seconds", lambda: from_history(
                 self.artifact, actions, self.history.programs(), **self._deadline())[step])
-        except TransitionError as error:
+        except (NoAnswerSet, SolveError) as error:
             # decide() found the plan executable: the runtime's reading of the
             # history and the planner's disagree, which is a bug, not bad input.
             raise RuntimeError(f"the history does not execute {action}, which the plan has next: {error}") \

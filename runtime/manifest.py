@@ -16,13 +16,15 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
+from alc.errors import AlcError
+
 FORMAT = "alc-manifest"
 SUPPORTED_MAJOR = 1
 SCHEMAS_SINCE_MINOR = 1
 CATEGORICAL, BERNOULLI = "categorical", "bernoulli"
 
 
-class ManifestError(Exception):
+class ManifestError(AlcError):
     """The manifest cannot be used by this runtime; the message says why."""
 
 

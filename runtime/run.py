@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, IO
 
+from alc.errors import AlcError
 from alc.runtime.agent import (NO_PLAN, REACHED, STEP_LIMIT, TIME_LIMIT, UNEXPLAINED, Agent, Metrics,
                                TimeLimitReached)
 from alc.runtime.goal import goal_holds
@@ -36,7 +37,7 @@ JOURNAL_VERSION = 1
 OUTCOMES = (REACHED, NO_PLAN, STEP_LIMIT, UNEXPLAINED, TIME_LIMIT)
 
 
-class JournalError(Exception):
+class JournalError(AlcError):
     """A journal that cannot be resumed: the message says why, with the line."""
 
 

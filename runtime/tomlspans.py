@@ -19,13 +19,14 @@ already accepted, so it does not diagnose TOML syntax itself.
 from __future__ import annotations
 
 from alc.ast import Span
+from alc.errors import AlcError
 
 Path = tuple
 _BARE = set("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-")
 _SCALAR_END = set(" \t\r\n,]}#")
 
 
-class Unsupported(Exception):
+class Unsupported(AlcError):
     """A construct the scanner does not read, and where it starts."""
 
     def __init__(self, message: str, span: Span):

@@ -29,15 +29,12 @@ from typing import Iterable, Mapping
 import clingo
 
 from alc import guard
+from alc.errors import NoAnswerSet, SolveError
 from alc.runtime.manifest import Manifest
 from alc.solve import ground_within, solve_within
 
 VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
 MESSAGE_LIMIT = 20
-
-
-class SolveError(Exception):
-    """clingo refused the programs, or no answer set executes the actions."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -112,7 +109,7 @@ def _control(arguments: list[str], texts: list[str]) -> tuple[clingo.Control, li
             guard.check(text)   # alc.guard.Refused: a program with what alc never writes
             control.add("base", [], text)
     except RuntimeError:
-        raise SolveError("; ".join(errors) or "clingo could not parse the programs") from None
+        raise SolveError(errors or ["clingo could not parse the programs"]) from None
     return control, errors
 
 
@@ -120,7 +117,7 @@ def _ground(control: clingo.Control, parts, errors: list[str], deadline: float |
     try:
         ground_within(control, parts, deadline)
     except RuntimeError:
-        raise SolveError("; ".join(errors) or "clingo could not ground the programs") from None
+        raise SolveError(errors or ["clingo could not ground the programs"]) from None
 
 
 def _preferred_models(control: clingo.Control, deadline: float | None = None) -> list[list[clingo.Symbol]]:
@@ -172,7 +169,7 @@ def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
     (see ``answer_sets``), from step 0. alc.solve.TimeLimit if ``deadline`` comes first."""
     horizon, models = answer_sets(manifest, actions, programs, horizon, deadline=deadline)
     if not models:
-        raise SolveError("no answer set executes these actions from the history")
+        raise NoAnswerSet("no answer set executes these actions from the history")
     return [_transition(manifest, models, step) for step in range(horizon)]
 
 
@@ -199,7 +196,7 @@ def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str
     solve_within(control, deadline,
                  on_model=lambda model: last.__setitem__(slice(None), [model.symbols(shown=True)]))
     if not last:
-        raise SolveError("the states contradict the domain's state constraints or statics")
+        raise NoAnswerSet("the states contradict the domain's state constraints or statics")
     return _transition(manifest, last, step)
 
 

@@ -28,6 +28,7 @@ import clingo
 
 from alc.ast import Span
 from alc.diagnostics import Diagnostic, Diagnostics, suggest
+from alc.errors import AlcError
 from alc.runtime.manifest import Manifest
 from alc.runtime.tomlspans import Unsupported, scan
 
@@ -37,7 +38,7 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 
-class WorldError(Exception):
+class WorldError(AlcError):
     """A world cannot be made: a world file with mistakes (``diagnostics`` says
     where), an initial state the domain refuses, or an atom or action the world
     does not know. ``sources`` maps a diagnostic's path to its text, for

@@ -7,6 +7,7 @@ import clingo
 import pytest
 
 from alc.emit import render_domain, render_scenario
+from alc.errors import HistoryMismatch
 from alc.explain import plan_scenario
 from alc.lower import framing, lower_domain, lower_scenario
 from alc.pipeline import compile_files
@@ -464,9 +465,9 @@ def test_planning_from_an_earlier_step_than_the_history_reaches_is_refused():
     # from; dish_not_at_table's history runs to step 1.
     programs, now, agents, mode = planning(RESTAURANT, "dish_not_at_table")
     assert now == 1 and plan(programs, now, agents, 10, mode=mode).status == "found"
-    with pytest.raises(ValueError, match="the history runs to step 1"):
+    with pytest.raises(HistoryMismatch, match="the history runs to step 1"):
         plan(programs, 0, agents, 10, mode=mode)
-    with pytest.raises(ValueError, match="the history ends at step 1"):
+    with pytest.raises(HistoryMismatch, match="the history ends at step 1"):
         plan(programs, 2, agents, 10, mode=mode)
 
 

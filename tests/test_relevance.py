@@ -31,6 +31,7 @@ from pathlib import Path
 import clingo
 import pytest
 
+from alc.errors import NoAnswerSet
 from alc.pipeline import compile_files
 from alc.relevance import PART, ground_relevance, lifted_relevance, lower_relevance
 from alc.solve import Mode, Session, Step, plan
@@ -215,7 +216,7 @@ def test_a_plan_result_or_steps_give_the_same(compiled, transitions):
 
 
 def test_a_plan_that_cannot_run_is_an_error(compiled):
-    with pytest.raises(ValueError):
+    with pytest.raises(NoAnswerSet):
         ground_relevance(compiled, [Step(0, ("move(rob1,a4)",))])
 
 

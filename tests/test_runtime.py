@@ -137,7 +137,7 @@ def test_from_states_agrees_with_the_history(manifest, transitions):
 
 
 def test_actions_that_cannot_happen_are_an_error(manifest):
-    with pytest.raises(runtime.SolveError):
+    with pytest.raises(runtime.NoAnswerSet):
         runtime.from_history(manifest, [("move(rob1,a4)", 0)])
 
 

@@ -16,11 +16,13 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from alc.errors import AlcError
+
 EXTRA = "experiment"
 RESAMPLES = 2000
 
 
-class MissingExtra(Exception):
+class MissingExtra(AlcError):
     """An optional dependency is not installed; ``extra`` names alc's extra that brings it."""
 
     def __init__(self, module: str, extra: str = EXTRA):

@@ -16,6 +16,7 @@ import json
 import os
 from pathlib import Path
 
+from alc.errors import AlcError
 from alc.experiment.execute import COLUMNS, COUNTS
 
 RUNS, CONFIG = "runs.csv", "config.json"
@@ -24,7 +25,7 @@ RUNS, CONFIG = "runs.csv", "config.json"
 SAME = ("task_sha256", "domain_sha256", "manifest_sha256", "seed", "points")
 
 
-class StoreError(Exception):
+class StoreError(AlcError):
     """A results folder that belongs to another experiment, or a malformed runs.csv."""
 
 

@@ -28,6 +28,7 @@ from pathlib import Path
 
 from alc.ast import Span
 from alc.diagnostics import Diagnostic, Diagnostics, suggest
+from alc.errors import AlcError
 from alc.experiment.maps import ROOM
 from alc.runtime.tomlspans import Unsupported, scan
 
@@ -57,7 +58,7 @@ SCHEMA: dict[str, dict[str, tuple[str, object]]] = {
 TOP = {"maps"} | set(SCHEMA)
 
 
-class TaskError(Exception):
+class TaskError(AlcError):
     """A task file with mistakes; ``diagnostics`` says where, ``sources`` maps
     the file's name to its text for ``alc.diagnostics.render_all``."""
 

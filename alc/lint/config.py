@@ -26,12 +26,13 @@ from alc import ast
 from alc.check import MAX_STEPS
 from alc.datafile import decode, toml_module
 from alc.diagnostics import CODES, Diagnostic, Diagnostics
+from alc.errors import AlcError
 
 DEFAULT_MAX_STEPS = 12
 KEYS = frozenset({"select", "ignore", "per-file-ignores", "max-steps"})
 
 
-class ConfigError(Exception):
+class ConfigError(AlcError):
     """A configuration or option that cannot be used: a usage error (exit 2). In
     a file, ``span`` says where (``diagnostic`` is then L101)."""
 

@@ -51,6 +51,7 @@ from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, framing, indexed_
 from alc.partition import Partition
 from alc.signature import BASIC, EXOGENOUS, Signature
 from alc import stop
+from alc.errors import SolveError
 from alc.solve import MESSAGE_LIMIT, ClingoMessages, TimeLimit, ground_within, solve_within
 
 from alc.lint.shape import Conflict, report_conflict
@@ -84,13 +85,8 @@ class Probe:
 FINDINGS = tuple(f.name for f in fields(Probe) if f.name not in ("context", "consistent", "culprits"))
 
 
-class ProbeError(Exception):
-    def __init__(self, messages: list[str]):
-        super().__init__("; ".join(messages) or "clingo failed")
-        self.messages = messages
-
-    def __reduce__(self):
-        return ProbeError, (self.messages,)
+class ProbeError(SolveError):
+    """clingo (or alc.guard) refused lint's probe program: its messages."""
 
 
 def contexts(domain: ast.Document, model: Model, scenarios) -> list[Context]:
