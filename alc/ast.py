@@ -28,14 +28,20 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
     Term          -> Variable | Constant | Integer | BinaryOp
+
+``walk`` (every node below one, in order) and ``transform`` (a node rebuilt
+bottom up) are the one traversal: passes filter ``walk`` by node type, or give
+``transform`` a function of one node, rather than write their own recursion.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import operator
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Union
+from typing import Callable, Iterator, Union
 
 
 @dataclass(frozen=True, slots=True)
@@ -288,22 +294,138 @@ class Document:
     items: tuple[Item, ...]
 
 
-def variables(node) -> list[Variable]:
-    """Every variable occurrence below a term, atom, literal or comparison, in order
-    (with a stack of its own: a sum of 1,000 terms is 1,000 operations deep)."""
-    found: list[Variable] = []
+def walk(node) -> Iterator:
+    """The node and every node below it, depth first, each before its children
+    and children in field order. Any dataclass is a node (an AST node, a
+    diagnostic) but a ``Span``, which is a place, not a part; a tuple field's
+    nodes are children one by one. With a stack of its own, not recursion: a sum
+    of 1,000 terms is 1,000 operations deep."""
     waiting = [node]
+    pop, push, extend = waiting.pop, waiting.append, waiting.extend
     while waiting:
-        node = waiting.pop()
-        if isinstance(node, Variable):
-            found.append(node)
-        elif isinstance(node, (BinaryOp, Comparison)):
-            waiting += (node.right, node.left)
-        elif isinstance(node, Atom):
-            waiting.extend(reversed(node.args))
-        elif isinstance(node, Literal):
-            waiting.append(node.atom)
-    return found
+        node = pop()
+        yield node
+        names = _CHILDREN.get(type(node))
+        if names is None:
+            names = _children(type(node))
+        for name in names:
+            value = getattr(node, name)
+            if type(value) is tuple:
+                extend(reversed(value))
+            elif value is not None:
+                push(value)
+
+
+def transform(node, function: Callable):
+    """The node rebuilt bottom up: ``function`` is given every node below it, and
+    every ``Span``, once their own parts are rebuilt, and returns what stands in
+    its place (the node itself to keep it). A node none of whose parts changed is
+    kept, not copied. Any dataclass is a node, as for ``walk``; a tuple of nodes
+    gives a tuple. With a stack of its own, not recursion."""
+    done: list = []
+    waiting: list = [(node, False)]
+    pop, push = waiting.pop, waiting.append
+    while waiting:
+        current, ready = pop()
+        kind = type(current)
+        if kind is tuple:
+            if not ready:
+                push((current, True))
+                waiting.extend([(v, False) for v in reversed(current)])
+                continue
+            count = len(current)
+            parts = done[len(done) - count:]
+            del done[len(done) - count:]
+            done.append(current if all(map(operator.is_, parts, current)) else tuple(parts))
+            continue
+        layout = _LAYOUT.get(kind)
+        if layout is None:
+            layout = _layout(kind)
+        if layout is _VALUE:
+            done.append(current)
+            continue
+        if kind is Span:
+            done.append(function(current))
+            continue
+        nodes, places, spans = layout
+        if nodes and not ready:
+            push((current, True))
+            waiting.extend([(getattr(current, name), False) for name in reversed(nodes)])
+            continue
+        values = list(map(current.__getattribute__, _fields(kind)))
+        changed = False
+        if nodes:
+            count = len(nodes)
+            parts = done[len(done) - count:]
+            del done[len(done) - count:]
+            for index, part in zip(places, parts):
+                if part is not values[index]:
+                    values[index], changed = part, True
+        for index in spans:
+            value = values[index]
+            if value is not None:
+                moved = function(value)
+                if moved is not value:
+                    values[index], changed = moved, True
+        done.append(function(kind(*values) if changed else current))
+    return done[0]
+
+
+def variables(node) -> list[Variable]:
+    """Every variable occurrence below a term, atom, literal or comparison, in order."""
+    return [n for n in walk(node) if type(n) is Variable]
+
+
+_FIELDS: dict[type, tuple[str, ...]] = {}
+_CHILDREN: dict[type, tuple[str, ...]] = {}
+# A field whose annotation names only these holds no node (a Span is a place).
+_PLAIN = frozenset({"str", "int", "bool", "float", "None", "Optional", "Span"})
+
+
+def _fields(kind: type) -> tuple[str, ...]:
+    """The field names of a dataclass (none for a Span, or anything else), found once per type."""
+    names = _FIELDS.get(kind)
+    if names is None:
+        names = _FIELDS[kind] = (tuple(f.name for f in dataclasses.fields(kind))
+                                 if dataclasses.is_dataclass(kind) and kind is not Span else ())
+    return names
+
+
+def _children(kind: type) -> tuple[str, ...]:
+    """The fields of a dataclass that may hold nodes, last first (``walk`` stacks
+    them): those whose annotation is not only plain values and spans."""
+    names = _CHILDREN.get(kind)
+    if names is None:
+        fields = dataclasses.fields(kind) if dataclasses.is_dataclass(kind) and kind is not Span else ()
+        names = _CHILDREN[kind] = tuple(
+            f.name for f in reversed(fields)
+            if not isinstance(f.type, str) or not set(re.findall(r"\w+", f.type)) <= _PLAIN)
+    return names
+
+
+_VALUE: tuple = ()   # the layout of what is not a node: a plain value
+_LAYOUT: dict[type, tuple] = {}
+
+
+def _layout(kind: type) -> tuple:
+    """For ``transform``: the names and places of a dataclass's fields that may
+    hold nodes, and the places of those that hold a span; ``_VALUE`` for anything
+    that is not a dataclass."""
+    layout = _LAYOUT.get(kind)
+    if layout is None:
+        if not dataclasses.is_dataclass(kind):
+            layout = _VALUE
+        elif kind is Span:
+            layout = ((), (), ())
+        else:
+            fields = dataclasses.fields(kind)
+            holding = set(_children(kind))
+            layout = (tuple(f.name for f in fields if f.name in holding),
+                      tuple(i for i, f in enumerate(fields) if f.name in holding),
+                      tuple(i for i, f in enumerate(fields)
+                            if f.name not in holding and isinstance(f.type, str) and "Span" in f.type))
+        _LAYOUT[kind] = layout
+    return layout
 
 
 def depth(term) -> int:

@@ -86,30 +86,17 @@ def _unify_atoms(a: ast.Atom, b: ast.Atom, s: dict) -> dict | None:
 
 def substitute(node, s: dict):
     """A term, atom, literal or comparison with the substitution applied."""
-    if isinstance(node, ast.Variable):
-        found = _walk(node, s)
-        return found if found is node else substitute(found, s)
-    if isinstance(node, ast.BinaryOp):
-        return replace(node, left=substitute(node.left, s), right=substitute(node.right, s))
-    if isinstance(node, ast.Atom):
-        return replace(node, args=tuple(substitute(a, s) for a in node.args))
-    if isinstance(node, ast.Literal):
-        return replace(node, atom=substitute(node.atom, s))
-    if isinstance(node, ast.Comparison):
-        return replace(node, left=substitute(node.left, s), right=substitute(node.right, s))
-    return node
+    def bound(n):
+        if type(n) is not ast.Variable:
+            return n
+        found = _walk(n, s)
+        return found if found is n else substitute(found, s)
+    return ast.transform(node, bound)
 
 
 def rename(node, suffix: str):
-    if isinstance(node, ast.Variable):
-        return replace(node, name=node.name + suffix)
-    if isinstance(node, (ast.BinaryOp, ast.Comparison)):
-        return replace(node, left=rename(node.left, suffix), right=rename(node.right, suffix))
-    if isinstance(node, ast.Atom):
-        return replace(node, args=tuple(rename(a, suffix) for a in node.args))
-    if isinstance(node, ast.Literal):
-        return replace(node, atom=rename(node.atom, suffix))
-    return node
+    """The node with ``suffix`` added to every variable's name."""
+    return ast.transform(node, lambda n: replace(n, name=n.name + suffix) if type(n) is ast.Variable else n)
 
 
 # --- W201 ---------------------------------------------------------------------

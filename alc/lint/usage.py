@@ -48,23 +48,7 @@ def mentions(item):
 
 def constants(item) -> set[str]:
     """The object constants a statement names."""
-    found: set[str] = set()
-
-    def term(t) -> None:
-        if isinstance(t, ast.Constant):
-            found.add(t.name)
-        elif isinstance(t, ast.BinaryOp):
-            term(t.left)
-            term(t.right)
-
-    for _, atom in mentions(item):
-        for arg in atom.args:
-            term(arg)
-    for condition in getattr(item, "body", ()):
-        if isinstance(condition, ast.Comparison):
-            term(condition.left)
-            term(condition.right)
-    return found
+    return {node.name for node in ast.walk(item) if type(node) is ast.Constant}
 
 
 @dataclass

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from alc import ast
-from alc.lsp.source import Entry, Source, shift, walk
+from alc.lsp.source import Entry, Source, shift
 from alc.parse import KEYWORDS
 from alc.signature import Predicate, Signature
 
@@ -65,7 +65,7 @@ def names_in(node):
         yield "rule", node.preferred.name, node.preferred.span
         yield "rule", node.over.name, node.over.span
     else:
-        for child in walk(node):
+        for child in ast.walk(node):
             if isinstance(child, (ast.CrRule, ast.Default)):
                 yield "rule", child.name.name, child.name.span
             elif isinstance(child, ast.Atom):
@@ -121,7 +121,7 @@ def declaration(name: Name, signature: Signature | None, sources: list[Source]) 
     """Where a name is declared: a sort, object or predicate in the signature, a
     rule by its name, a variable at its first occurrence in the statement."""
     if name.kind == "variable":
-        return next(v.span for v in walk(name.item)
+        return next(v.span for v in ast.walk(name.item)
                     if isinstance(v, ast.Variable) and v.name == name.name)
     if name.kind == "rule":
         for source in sources:

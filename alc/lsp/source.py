@@ -29,7 +29,6 @@ syntax errors can differ from the compiler's until they are mended.
 from __future__ import annotations
 
 import bisect
-import dataclasses
 import gc
 import re
 from dataclasses import dataclass
@@ -86,45 +85,14 @@ def declares_signature(text: str) -> bool:
     return any(word in DECLARING for _, word in headers(mask(text)))
 
 
-_FIELDS: dict[type, tuple[str, ...]] = {}
-
-
 def shift(node, delta: int):
     """The node (a span, an AST node, a diagnostic, or a tuple of them) moved down
     by ``delta`` lines."""
-    return node if delta == 0 else _shift(node, delta)
+    return node if delta == 0 else ast.transform(node, lambda n: _moved(n, delta) if type(n) is ast.Span else n)
 
 
-def _shift(node, delta: int):
-    if isinstance(node, ast.Span):
-        return ast.Span(node.path, node.line + delta, node.column, node.end_line + delta,
-                        node.end_column)
-    if isinstance(node, tuple):
-        return tuple(_shift(n, delta) for n in node)
-    names = _FIELDS.get(type(node))
-    if names is None:
-        names = _FIELDS[type(node)] = (tuple(f.name for f in dataclasses.fields(node))
-                                       if dataclasses.is_dataclass(node) else ())
-    if not names:
-        return node
-    return type(node)(*[value if type(value) in _PLAIN else _shift(value, delta)
-                        for value in map(node.__getattribute__, names)])
-
-
-_PLAIN = frozenset({str, int, bool, type(None)})
-
-
-def walk(node):
-    """The node and every AST node below it, depth first."""
-    yield node
-    names = _FIELDS.get(type(node))
-    if names is None:
-        names = _FIELDS[type(node)] = tuple(f.name for f in dataclasses.fields(node))
-    for name in names:
-        value = getattr(node, name)
-        for child in (value if isinstance(value, tuple) else (value,)):
-            if dataclasses.is_dataclass(child) and not isinstance(child, ast.Span):
-                yield from walk(child)
+def _moved(span: ast.Span, delta: int) -> ast.Span:
+    return ast.Span(span.path, span.line + delta, span.column, span.end_line + delta, span.end_column)
 
 
 @dataclass(eq=False)
@@ -240,7 +208,7 @@ class Source:
 
     def _entry(self, key, origin: int, items: tuple, syntax: tuple) -> Entry:
         text = key[1]
-        nodes = [node for item in items for node in walk(item)]
+        nodes = [node for item in items for node in ast.walk(item)]
         names = frozenset(node.name for node in nodes if isinstance(node, ast.Atom))
         constants = frozenset(node.name for node in nodes if isinstance(node, ast.Constant))
         height = text.count("\n") + (0 if text.endswith("\n") else 1)
