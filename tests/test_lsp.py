@@ -9,7 +9,6 @@ incremental parse and check give what a whole-file parse and check give.
 from __future__ import annotations
 
 import asyncio
-import inspect
 import shutil
 import sys
 from pathlib import Path
@@ -307,10 +306,10 @@ def test_document_symbols_outline_the_domain(lsp):
     assert sections["laws"].range.end.line >= laws[-1].range.end.line
 
 
-def test_lint_warnings_follow_when_alc_lint_is_installed(lsp, tmp_path):
-    lint = pytest.importorskip("alc.lint")
-    if not hasattr(lint, "lint_source"):
-        pytest.skip("alc.lint has no lint_source")
+def test_lint_warnings_follow_the_compilers_diagnostics(lsp, tmp_path):
+    # Written by hand, not read off alc.lint: nothing takes the sort `spare` (W101
+    # unused-sort), nothing mentions the fluent `idle` (W103 unused-fluent) or the
+    # action `wait` (W104 unused-action).
     path = tmp_path / "unused.al"
     text = dedent("""
         sorts
@@ -329,13 +328,10 @@ def test_lint_warnings_follow_when_alc_lint_is_installed(lsp, tmp_path):
           -at(R, P2) if at(R, P1), P1 != P2.
         """)
     path.write_text(text, encoding="utf-8")
-    options = {"semantic": False} if "semantic" in inspect.signature(lint.lint_source).parameters else {}
-    expected = {d.code for d in lint.lint_source(text, str(path), **options) if d.code.startswith("W")}
-    if not expected:
-        pytest.skip("alc.lint finds no warning in this domain")
     uri = path.resolve().as_uri()
     lsp.open(path)
-    found = lsp.wait(uri, lambda p: any(str(d.code).startswith("W") for d in p.diagnostics))
+    expected = {"W101", "W103", "W104"}
+    found = lsp.wait(uri, lambda p: expected <= {d.code for d in p.diagnostics})
     assert expected <= {d.code for d in found}
     assert all(d.severity == types.DiagnosticSeverity.Warning for d in found if d.code.startswith("W"))
 
@@ -424,3 +420,13 @@ def test_source_follows_edits_as_the_compiler_does():
         edited = text.replace(old, new)
         source.update(edited)
         assert source.check() == whole(edited, str(RESTAURANT)), (old, new)
+
+
+def test_a_linter_that_does_not_import_stops_the_server_at_start(monkeypatch):
+    """alc.lint is part of alc: a broken install is an error at start-up, not an
+    editor left without warnings and no word of why."""
+    from alc.lsp import server
+
+    monkeypatch.setitem(sys.modules, "alc.lint", None)   # `import alc.lint` raises ImportError
+    with pytest.raises(ImportError):
+        server.serve()

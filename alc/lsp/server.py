@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import asyncio
 import copy
-import inspect
 import logging
 import multiprocessing
 import os
@@ -52,21 +51,11 @@ _COMPLETION = {"keyword": types.CompletionItemKind.Keyword, "sort": types.Comple
                "variable": types.CompletionItemKind.Variable}
 
 
-def _linter():
-    """``alc.lint.lint_source`` if it is installed and imports, else None."""
-    try:
-        from alc.lint import lint_source
-    except Exception:  # absent, or broken: the compiler's diagnostics still go out
-        return None
-    return lint_source
-
-
 def _lint(text: str, path: str, domain_text, domain_path, semantic: bool) -> list[Diagnostic]:
-    linter = _linter()
-    if linter is None:
-        return []
-    options = {"semantic": semantic} if "semantic" in inspect.signature(linter).parameters else {}
-    return linter(text, path, domain_text, domain_path, **options)
+    """alc.lint's diagnostics of one document (run in the lint worker)."""
+    from alc.lint import lint_source
+
+    return lint_source(text, path, domain_text, domain_path, semantic=semantic)
 
 
 def _quiet() -> None:
@@ -548,9 +537,13 @@ def _checked(model):
 
 def serve() -> None:
     """Run the language server over stdin and stdout until the client ends it."""
-    linter = Linter() if _linter() is not None else None  # before any thread starts
+    # alc.lint is part of alc: imported here, so that a broken install fails at
+    # start-up, loudly, rather than leave the editor without warnings, and so that
+    # the lint worker forks with it imported, before any thread starts.
+    import alc.lint  # noqa: F401
+
+    linter = Linter()
     try:
         make_server(linter).start_io()
     finally:
-        if linter is not None:
-            linter.close()
+        linter.close()
