@@ -24,7 +24,7 @@ from lark import Lark, Token
 from lark import __version__ as lark_version
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from alc import ast, tables
+from alc import ast, lark_internals, tables
 from alc.diagnostics import Diagnostics
 
 SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
@@ -128,81 +128,8 @@ def _run_fast(text: str, path: str) -> list | None:
             return None
 
 
-@lru_cache(maxsize=1)
-def _tokens(lark: Lark):
-    """A function that parses a text from ``start`` as ``lark``'s contextual lexer
-    and LALR parser do, with the lexing done here: Lark matched each token, and made
-    it, in Python, and that was half the parse of a large file. The lexer of the
-    parser's state (Lark's own, one for each set of terminals a state accepts)
-    matches at the current position with its one regular expression, and a name
-    that spells a keyword of that lexer becomes the keyword, as in Lark; the
-    positions are counted as Lark counts them.
-
-    The lexers are those of ``lark``, whose parse table numbers the states they
-    are kept by, and the tokens go to the same ``lark``: two builds of the parser
-    (a new process, or one loaded from the kept tables) may number the states
-    differently.
-
-    None where this Lark is not built as this expects (its lexers are Lark's
-    internals): ``parse`` then always uses Lark's lexer."""
-    try:
-        from lark.lexer import UnlessCallback
-        lexers = lark.parser.lexer.lexers
-    except (ImportError, AttributeError):
-        return None
-    if set(Token.__slots__) != {"type", "start_pos", "value", "line", "column",
-                                "end_line", "end_column", "end_pos"}:
-        return None
-    by_state: dict[int, tuple] = {}
-
-    def lexer(state: int) -> tuple | None:
-        """The state's expression, its keywords by the terminal they are spelled
-        in, and the terminals it ignores and that may hold a newline."""
-        try:
-            basic = lexers[state]
-            (expression,) = basic.scanner._mres
-            callbacks = basic.callback
-            keywords = {kind: {t.pattern.value: t.name for t in callback.scanner.terminals}
-                        for kind, callback in callbacks.items() if type(callback) is UnlessCallback}
-            if len(keywords) != len(callbacks) or set(callbacks) & basic.ignore_types:
-                return None
-            found = (expression.match, keywords, basic.ignore_types, basic.newline_types)
-        except (AttributeError, KeyError, TypeError, ValueError):
-            return None
-        by_state[state] = found
-        return found
-
-    new = str.__new__
-
-    def run(text: str):
-        interactive = lark.parse_interactive(text, start="start")
-        feed, states = interactive.parser_state.feed_token, interactive.parser_state.state_stack
-        line, line_start, position, end, token = 1, 0, 0, len(text), None
-        while position < end:
-            found = by_state.get(states[-1]) or lexer(states[-1])
-            if found is None:
-                return None
-            match, keywords, ignored, newlines = found
-            matched = match(text, position)
-            if matched is None:
-                return None   # Lark's lexer raises here
-            start, value, kind = position, matched.group(), matched.lastgroup
-            position = matched.end()
-            first_line, column = line, start - line_start + 1
-            if kind in newlines and "\n" in value:
-                line += value.count("\n")
-                line_start = start + value.rindex("\n") + 1
-            if kind in ignored:
-                continue
-            token = new(Token, value)
-            token.type = keywords[kind].get(value, kind) if kind in keywords else kind
-            token.start_pos, token.value, token.end_pos = start, value, position
-            token.line, token.column = first_line, column
-            token.end_line, token.end_column = line, position - line_start + 1
-            feed(token)
-        return interactive.feed_eof(token)
-
-    return run
+# alc's own scan of the tokens, for the parser it feeds (see alc.lark_internals).
+_tokens = lru_cache(maxsize=1)(lark_internals.scanner)
 
 
 @contextmanager

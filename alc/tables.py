@@ -24,8 +24,8 @@ import stat
 import tempfile
 
 from lark import Lark
-from lark.grammar import Rule
-from lark.lexer import TerminalDef
+
+from alc import lark_internals
 
 FORMAT = "alc-lark-tables 1"
 _TUPLE, _PAIRS = "\x00tuple", "\x00pairs"
@@ -46,7 +46,7 @@ def load(path: str, key: str, transformer) -> Lark | None:
             kept = json.loads(file.read(), object_hook=_decode)
         if kept.get("key") != key:
             return None
-        return Lark._load_from_dict(kept["data"], kept["memo"], transformer=transformer)
+        return lark_internals.load_tables(kept["data"], kept["memo"], transformer)
     except Exception:  # a damaged or foreign file, or a Lark that loads differently: rebuild
         return None
 
@@ -55,12 +55,8 @@ def save(lark: Lark, path: str, key: str) -> None:
     """Keep ``lark``'s tables at ``path`` (readable and writable by the user
     only), replacing the file at once; nothing where that fails."""
     try:
-        from lark.lark import _LOAD_ALLOWED_OPTIONS
-
-        data, memo = lark.memo_serialize([TerminalDef, Rule])
         # The options given again at every load (the transformer) are not data.
-        data["options"] = {name: value for name, value in data["options"].items()
-                           if name not in _LOAD_ALLOWED_OPTIONS}
+        data, memo = lark_internals.tables(lark)
         text = json.dumps({"key": key, "data": _encode(data), "memo": _encode(memo)},
                           separators=(",", ":"))
     except (ImportError, AttributeError, TypeError, ValueError):
