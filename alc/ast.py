@@ -92,6 +92,20 @@ def lexable(text: str) -> str:
     return _LONE_CR.sub("\n", text) if "\r" in text else text
 
 
+def position(text, offset: int) -> tuple[int, int]:
+    """The 1-based line and column of ``offset`` in ``text`` (a str, or bytes where
+    the column counts bytes), lines ending at \n: in a text as ``lexable`` gives
+    it, where the language server's lines end too."""
+    newline = b"\n" if isinstance(text, bytes) else "\n"
+    return text.count(newline, 0, offset) + 1, offset - text.rfind(newline, 0, offset)
+
+
+def span_at(path: str, text, offset: int, length: int = 1) -> Span:
+    """The span of ``length`` characters (at least one) from ``offset`` in ``text``, on its line."""
+    line, column = position(text, offset)
+    return Span(path, line, column, line, column + max(1, length))
+
+
 def file_name(path: str) -> str:
     """The last component of a source path, with either separator: what compiled
     programs, manifests and messages name a file by, wherever it was read from."""

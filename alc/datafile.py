@@ -14,6 +14,8 @@ import json
 import re
 from dataclasses import dataclass
 
+from alc.ast import position
+
 MAX_NESTING = 64
 _DIGITS = re.compile(r"\d{4301,}")
 _AT = re.compile(r"\(at line (\d+), column (\d+)\)")
@@ -51,7 +53,7 @@ def decode(text: str, toml: bool):
         # Python's limit on the digits of an integer (the decode errors are
         # ValueErrors too, and are caught above).
         found = _DIGITS.search(text)
-        line, column = _position(text, found.start()) if found else (1, 1)
+        line, column = position(text, found.start()) if found else (1, 1)
         return None, Problem("a number of more than 4,300 digits", line, column)
 
 
@@ -83,7 +85,7 @@ def too_deep(text: str, toml: bool) -> Problem | None:
         if char in "[{":
             depth += 1
             if depth > MAX_NESTING:
-                line, column = _position(text, index)
+                line, column = position(text, index)
                 return Problem(f"arrays and tables nested more than {MAX_NESTING} deep", line, column)
         elif char in "]}":
             depth = max(0, depth - 1)
@@ -106,8 +108,3 @@ def _string_end(text: str, start: int, quote: str, triple: bool) -> int:
             return index + 1
         index += 1
     return index
-
-
-def _position(text: str, offset: int) -> tuple[int, int]:
-    line = text.count("\n", 0, offset) + 1
-    return line, offset - (text.rfind("\n", 0, offset) + 1) + 1

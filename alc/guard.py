@@ -31,6 +31,7 @@ import threading
 import clingo
 import clingo.ast
 
+from alc.ast import position
 from alc.errors import AlcError
 
 WRITTEN = frozenset({"program", "external", "show", "project", "minimize", "heuristic", "count"})
@@ -76,12 +77,12 @@ def check(text: str) -> None:
 def _check(text: str) -> None:
     nul = text.find("\x00")
     if nul >= 0:
-        raise Refused("a NUL character, up to which clingo would read the program", *_position(text, nul))
+        raise Refused("a NUL character, up to which clingo would read the program", *position(text, nul))
     ascii = text.isascii()
     if not ascii:
         surrogate = _SURROGATE.search(text)
         if surrogate is not None:
-            raise Refused("a lone surrogate, which is not text", *_position(text, surrogate.start()))
+            raise Refused("a lone surrogate, which is not text", *position(text, surrogate.start()))
     if ascii and WRITTEN.issuperset(_DIRECTIVE.findall(text)):
         return
     _check_statements(text)
@@ -108,20 +109,15 @@ def _check_statements(text: str) -> None:
     except RuntimeError:
         first = messages[0].strip() if messages else "syntax error"
         where = _LOCATION.match(first)
-        position = (int(where[1]), int(where[2])) if where else (None, None)
+        at = (int(where[1]), int(where[2])) if where else (None, None)
         if _NOT_INCLUDE in first:
-            raise Refused("an `#include`", *position) from None
-        raise Refused(f"what clingo cannot parse ({first})", *position) from None
+            raise Refused("an `#include`", *at) from None
+        raise Refused(f"what clingo cannot parse ({first})", *at) from None
     if found:
         statement = found[0]
         name = str(statement.ast_type).rsplit(".", 1)[-1]
         begin = statement.location.begin
         raise Refused(f"a `{_SPELLED.get(name, name)}` statement", begin.line, begin.column)
-
-
-def _position(text: str, offset: int) -> tuple[int, int]:
-    line_start = text.rfind("\n", 0, offset) + 1
-    return text.count("\n", 0, offset) + 1, offset - line_start + 1
 
 
 # The texts checked and passed, by hash and length (Python's hash of a str is

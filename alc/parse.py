@@ -188,7 +188,7 @@ def _without_forbidden(text: str, path: str, diagnostics: Diagnostics) -> str:
     for match in found:
         char = match.group()
         what = "a NUL character" if char == "\x00" else f"the lone surrogate U+{ord(char):04X}"
-        diagnostics.report("forbidden-character", _span_at(path, text, match.start()),
+        diagnostics.report("forbidden-character", ast.span_at(path, text, match.start()),
                            f"{what}, which no AL file may hold",
                            help="delete it: clingo, which alc compiles to, cannot read it")
     return _FORBIDDEN.sub(" ", text) if found else text
@@ -201,12 +201,6 @@ def parse_literal(text: str, path: str, diagnostics: Diagnostics) -> ast.Literal
     except UnexpectedInput as error:
         _report(error, text, text, path, diagnostics)
         return None
-
-
-def _span_at(path: str, text: str, offset: int, length: int = 1) -> ast.Span:
-    line = text.count("\n", 0, offset) + 1
-    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
-    return ast.Span(path, line, column, line, column + max(1, length))
 
 
 def _token_span(path: str, token: Token) -> ast.Span:
@@ -246,12 +240,12 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     if isinstance(error, UnexpectedCharacters):
         offset = error.pos_in_stream
         if text.startswith(":-", offset) or text.startswith("<-", offset):
-            diagnostics.report("neck-instead-of-if", _span_at(path, text, offset, 2),
+            diagnostics.report("neck-instead-of-if", ast.span_at(path, text, offset, 2),
                                "AL writes `if` between a law's head and its body",
                                help="write `if` instead of `:-`")
         else:
             char = text[offset] if offset < len(text) else ""
-            diagnostics.report("unexpected-character", _span_at(path, text, offset),
+            diagnostics.report("unexpected-character", ast.span_at(path, text, offset),
                                f"unexpected character `{char}`")
         return offset, offset, False
     if isinstance(error, UnexpectedEOF) or (
@@ -259,11 +253,11 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
         offset = _previous_token(attempt, len(attempt)) or 0
         expected = set(_expected(error))
         if "DOT" in expected:
-            diagnostics.report("missing-period", _span_at(path, text, max(offset - 1, 0)),
+            diagnostics.report("missing-period", ast.span_at(path, text, max(offset - 1, 0)),
                                "the last statement does not end with a period",
                                help="end every statement with `.`")
         else:
-            diagnostics.report("unexpected-end", _span_at(path, text, max(offset - 1, 0)),
+            diagnostics.report("unexpected-end", ast.span_at(path, text, max(offset - 1, 0)),
                                "the file ends in the middle of a statement")
         return offset, max(offset - 1, 0), False
     assert isinstance(error, UnexpectedToken)
@@ -272,7 +266,7 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     expected = set(_expected(error))
     neck = _neck(attempt, offset)
     if neck is not None:
-        diagnostics.report("neck-instead-of-if", _span_at(path, text, neck, 2),
+        diagnostics.report("neck-instead-of-if", ast.span_at(path, text, neck, 2),
                            "AL writes `if` between a law's head and its body",
                            help=f"write `if` instead of `{text[neck:neck + 2]}`")
         # Recovery blanks the statement from the `:-` on: left in place, it would
@@ -280,7 +274,7 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
         return offset, neck, False
     previous = _previous_token(attempt, offset)
     if "DOT" in expected and previous is not None and text.count("\n", previous, offset) > 0:
-        diagnostics.report("missing-period", _span_at(path, text, previous - 1),
+        diagnostics.report("missing-period", ast.span_at(path, text, previous - 1),
                            "this statement does not end with a period",
                            help="add `.` at the end of the line")
         return offset, previous - 1, True
@@ -288,7 +282,7 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     if keyword is not None:
         start, end = keyword
         word = text[start:end]
-        diagnostics.report("reserved-word", _span_at(path, text, start, end - start),
+        diagnostics.report("reserved-word", ast.span_at(path, text, start, end - start),
                            f"`{word}` is a keyword of AL and cannot be used as a name",
                            help=f"rename it, e.g. `{word}_`")
         return start, start, False

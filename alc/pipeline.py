@@ -71,10 +71,7 @@ def read(path: str | Path, diagnostics: Diagnostics) -> str | None:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as error:
-        prefix = data[:error.start]
-        line = prefix.count(b"\n") + 1
-        column = error.start - (prefix.rfind(b"\n") + 1) + 1
-        diagnostics.report("unreadable-file", ast.Span(path, line, column, line, column + 1),
+        diagnostics.report("unreadable-file", ast.span_at(path, data, error.start),
                            "the file is not UTF-8 text")
         return None
 

@@ -193,9 +193,7 @@ def _locate(path: str, text: str, key: str) -> ast.Span:
     for needle in (f'"{key}"', key):
         index = text.find(needle)
         if index >= 0:
-            line = text.count("\n", 0, index) + 1
-            column = index - (text.rfind("\n", 0, index) + 1) + 1
-            return ast.Span(path, line, column, line, column + len(needle))
+            return ast.span_at(path, text, index, len(needle))
     return ast.Span(path, 1, 1, 1, 2)
 
 

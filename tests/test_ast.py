@@ -64,3 +64,12 @@ def test_shift_moves_every_span_of_nodes_and_diagnostics():
     assert after == [line + 3 for line in before[: len(after)]] and len(after) == len(before)
     diagnostic = Diagnostics().report("undeclared-fluent", document.items[-1].span, "x")
     assert shift((diagnostic,), 2)[0].span.line == document.items[-1].span.line + 2
+
+
+def test_an_offset_is_a_line_and_column_counted_from_one():
+    text = "sorts\n  place.\n"
+    assert ast.position(text, 0) == (1, 1)
+    assert ast.position(text, text.index("place")) == (2, 3)
+    assert ast.position(text.encode(), text.index("place")) == (2, 3)   # bytes: columns in bytes
+    assert ast.span_at("t.al", text, text.index("place"), 5) == ast.Span("t.al", 2, 3, 2, 8)
+    assert ast.span_at("t.al", text, len(text), 0) == ast.Span("t.al", 3, 1, 3, 2)

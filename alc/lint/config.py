@@ -48,10 +48,10 @@ class ConfigError(AlcError):
 def _located(path: Path, text: str, key: str, message: str) -> ConfigError:
     """A ConfigError at the first line that sets ``key`` (else at line 1)."""
     found = re.search(rf"(?m)^[ \t]*\"?{re.escape(key)}\"?[ \t]*=", text)
-    line = text.count("\n", 0, found.start()) + 1 if found else 1
-    column = found.start() - (text.rfind("\n", 0, found.start()) + 1) + 1 if found else 1
-    column += len(found[0]) - len(found[0].lstrip()) if found else 0
-    return ConfigError(message, ast.Span(str(path), line, column, line, column + len(key)))
+    if not found:
+        return ConfigError(message, ast.Span(str(path), 1, 1, 1, 1 + len(key)))
+    indent = len(found[0]) - len(found[0].lstrip())
+    return ConfigError(message, ast.span_at(str(path), text, found.start() + indent, len(key)))
 
 
 @dataclass(frozen=True)

@@ -144,9 +144,7 @@ class Source:
         found = headers(masked)
         self.sections = []
         for offset, word in found:
-            line = text.count("\n", 0, offset) + 1
-            column = offset - (text.rfind("\n", 0, offset) + 1) + 1
-            self.sections.append((word, ast.Span(self.path, line, column, line, column + len(word))))
+            self.sections.append((word, ast.span_at(self.path, text, offset, len(word))))
         keys, lines = [], []
         start = offset = 0
         first, section, h = 1, None, 0
