@@ -242,7 +242,7 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     of ``plan`` (a ``PlanResult`` or a sequence of ``Step``): what is relevant in
     some preferred answer set in which the plan's actions, and no other agent
     actions, occur (clingo's brave consequences)."""
-    from alc.solve import Mode, Session
+    from alc.solve import Mode, Session, only_these_actions
 
     steps = list(plan.plans[0]) if hasattr(plan, "plans") and plan.plans else list(plan or [])
     start = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
@@ -257,14 +257,6 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     if not models:
         raise NoAnswerSet("no answer set executes the plan from the history")
     return _transitions([symbol for atoms in models for symbol in atoms], horizon)
-
-
-def only_these_actions(actions: list[tuple[str, int]]) -> str:
-    """A program that makes the given agent actions happen at their steps and
-    rules out every other agent action, so that answer sets follow one plan."""
-    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
-    return ("#program base.\n" + facts + "#program step(t).\n"
-            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
 
 
 def _transitions(symbols, horizon: int) -> list[TransitionRelevance]:

@@ -19,7 +19,7 @@ from __future__ import annotations
 import re
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 
@@ -621,6 +621,15 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
             break
     result.timing = session.timing
     return result
+
+
+def only_these_actions(actions: Iterable[tuple[str, int]]) -> str:
+    """A program that makes the given agent actions happen at their steps and
+    rules out every other agent action, so that every answer set follows this one
+    plan (the runtime's transitions and alc's ground relevance read one plan)."""
+    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
+    return ("#program base.\n" + facts + "#program step(t).\n"
+            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
 
 
 def _projection(agent_actions: Mapping[str, int]) -> str:

@@ -31,7 +31,7 @@ import clingo
 from alc import guard
 from alc.errors import NoAnswerSet, SolveError
 from alc.runtime.manifest import Manifest
-from alc.solve import ground_within, solve_within
+from alc.solve import ground_within, only_these_actions, solve_within
 
 VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
 MESSAGE_LIMIT = 20
@@ -53,14 +53,6 @@ class Transition:
         """The relevant literals the action is expected to change: atom -> new value."""
         return {atom: value for atom, value in self.after.items()
                 if value is not None and self.before.get(atom) != value}
-
-
-def only_these_actions(actions: Iterable[tuple[str, int]]) -> str:
-    """Facts that the actions happen at their steps, and a constraint that no other
-    agent action occurs, so that every answer set follows this one plan."""
-    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
-    return ("#program base.\n" + facts + "#program step(t).\n"
-            ":- occurs(A, t-1), action(agent, A), not hpd(A, t-1), t > 0.\n")
 
 
 def _readout(manifest: Manifest, sorts: Iterable[str]) -> str:
