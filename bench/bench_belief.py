@@ -28,15 +28,16 @@ posteriors must agree to 1e-9.
 
 from __future__ import annotations
 
-import argparse
-import json
 import random
 import re
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
+
+from bench import harness
 
 ROOT = Path(__file__).resolve().parent.parent
 RESTAURANT = ROOT / "domains" / "restaurant" / "restaurant.al"
@@ -322,11 +323,19 @@ def synthetic_belief(bernoulli: int, categorical: int, categories: int):
                   MappingProxyType(index))
 
 
-def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+def main(argv=None) -> int:
+    parser = harness.options(__doc__.split("\n\n")[0])
     args = parser.parse_args(argv)
+    with harness.reporting("bench_belief", args, np) as out:
+        report = _run(args)
+        largest = report["sizes"][-1]
+        out.figure("the relevant belief does not grow with the domain (no target)",
+                   f"probabilities, relevant, {largest['areas']} areas", largest["relevant_probabilities"], "")
+        out.details.update(report)
+    return 0
+
+
+def _run(args) -> dict:
     from alc import runtime
 
     scales = (10, 100) if args.quick else (10, 100, 1000)
@@ -341,9 +350,6 @@ def main(argv=None) -> None:
         belief = runtime.instantiate(manifest.schema("move"), transition).predict()
         report["throughput"] = measure_throughput(belief, updates)
     report["break_even"] = break_even()
-    if args.json:
-        print(json.dumps(report, indent=2))
-        return
     print("areas  objects  relevant objects  relevant fluents  belief (relevant)  all fluents  belief (all)"
           "      ratio  from_states  from_history")
     for row in report["sizes"]:
@@ -363,7 +369,8 @@ def main(argv=None) -> None:
     for row in report["break_even"]:
         print(f"  {row['variables']:>5}: {row['numpy_per_second']:>12,.0f} / {row['python_per_second']:>12,.0f}"
               f"  ratio {row['ratio']:.2f}")
+    return report
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -31,7 +31,6 @@ to; the ratios printed are total / target, command / target and total / floor.
 
 from __future__ import annotations
 
-import argparse
 import gc
 import statistics
 import subprocess
@@ -51,7 +50,8 @@ from alc.lower import lower_domain
 from alc.parse import LARK_OPTIONS, _run_fast, collector_paused, grammar, parse, parser
 from alc.pipeline import compile_files
 
-from bench.common import alc_command, provenance
+from bench import harness
+from bench.harness import alc_command
 from bench.gen import domain
 
 TARGET_SECONDS = 2.0
@@ -264,17 +264,22 @@ def scaling(results: list[dict]) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    options = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    options.add_argument("--quick", action="store_true", help="a tiny run: 100 and 300 laws, once")
+    options = harness.options(__doc__.split("\n\n")[0])
     options.add_argument("--sizes", type=int, nargs="+", help="law counts (default 1000 10000)")
-    options.add_argument("--repeat", type=int, help="runs per size; the median is reported (default 3)")
     args = options.parse_args(argv)
     sizes = args.sizes or ([100, 300] if args.quick else [1_000, TARGET_LAWS])
     repeat = args.repeat or (1 if args.quick else 3)
-    print(f"bench_compile: {provenance(lark)}")
-    print(f"sizes {sizes}, {repeat} run(s) each")
-    results = run(sizes, repeat)
-    scaling(results)
+    with harness.reporting("bench_compile", args, lark) as out:
+        print(f"sizes {sizes}, {repeat} run(s) each")
+        results = run(sizes, repeat)
+        scaling(results)
+        largest = results[-1]
+        limit = TARGET_SECONDS if largest["laws"] == TARGET_LAWS else None
+        target = f"compile {TARGET_LAWS:,} laws in under {TARGET_SECONDS:g} s"
+        out.figure(target, f"compile_files, {largest['laws']:,} laws", largest["total"], "s", limit)
+        out.figure(target, f"alc compile (new process), {largest['laws']:,} laws", largest["command"], "s", limit,
+                   samples=largest["commands"])
+        out.details["sizes"] = results
     return 0
 
 

@@ -13,35 +13,25 @@ the consistency check of the same history without its final surprise.
 
 from __future__ import annotations
 
-import argparse
-import statistics
+import sys
 import tempfile
-import time
 from pathlib import Path
 
 from alc.explain import explain, history_session
 from alc.pipeline import compile_files
+from bench import harness
 from bench.restaurant_gen import domain, walk
 
 AREAS = 60
 
 
-def _timed(function, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        started = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
-
-
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="two short histories, one run each")
-    options = parser.parse_args()
+def main(argv: list[str] | None = None) -> int:
+    parser = harness.options(__doc__.splitlines()[0])
+    options = parser.parse_args(argv)
     lengths = [5, 10] if options.quick else [5, 10, 20, 30, 40, 50]
-    repeat = 1 if options.quick else 3
-    with tempfile.TemporaryDirectory() as folder:
+    repeat = options.repeat or (1 if options.quick else 3)
+    rows = []
+    with harness.reporting("bench_diagnosis", options) as out, tempfile.TemporaryDirectory() as folder:
         root = Path(folder)
         (root / "building.al").write_text(domain(AREAS), encoding="utf-8")
         print(f"restaurant scaled to {AREAS} areas; median of {repeat} run(s)")
@@ -56,11 +46,20 @@ def main() -> None:
             result = explain(compiled)
             assert result.status == "explained", result.status
             assert all(len(e.exogenous) == 1 for e in result.explanations)
-            seconds = _timed(lambda: explain(compiled), repeat)
-            consistent = _timed(lambda: history_session(baseline), repeat)
+            # The two sides in turns, so that the machine's load falls on both alike.
+            times = harness.interleave({"explain": lambda: explain(compiled),
+                                        "consistent": lambda: history_session(baseline)}, repeat)
+            seconds, consistent = harness.median(times["explain"]), harness.median(times["consistent"])
             print(f"{steps:>5} {len(result.explanations):>12} {seconds:>10.3f} {consistent:>12.3f} "
                   f"{seconds / consistent:>6.1f}")
+            rows.append({"steps": steps, "explanations": len(result.explanations), "explain": seconds,
+                         "consistent": consistent})
+        last = rows[-1]
+        out.figure("diagnosis as the history grows (no target)", f"explain / consistency check at "
+                   f"{last['steps']} steps", last["explain"] / last["consistent"], "x")
+        out.details["rows"] = rows
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -27,10 +27,10 @@ Targets: under 3 s on the CLI for 10,000 laws; under 300 ms for a re-check.
 
 from __future__ import annotations
 
-import argparse
 import gc
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -43,7 +43,8 @@ from alc.lint.shape import check_singletons, conflicts
 from alc.lint.states import contexts, probe
 from alc.lint.usage import check_declarations
 
-from bench.common import alc_command, provenance
+from bench import harness
+from bench.harness import alc_command
 from bench.gen import domain
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -106,19 +107,20 @@ def recheck(path: Path, semantic: bool, repeat: int, domain_path: Path | None = 
     return statistics.median(runs)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true")
+def main(argv: list[str] | None = None) -> int:
+    parser = harness.options(__doc__.splitlines()[0])
     parser.add_argument("--laws", type=int, default=None)
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     laws = args.laws or (1_000 if args.quick else 10_000)
-    repeat = 1 if args.quick else 3
-    print(provenance())
-    with tempfile.TemporaryDirectory(prefix="alc-bench-lint-") as folder:
+    repeat = args.repeat or (1 if args.quick else 3)
+    at_target = laws == 10_000
+    with harness.reporting("bench_lint", args) as out, \
+            tempfile.TemporaryDirectory(prefix="alc-bench-lint-") as folder:
         big = Path(folder) / "generated.al"
         big.write_text(domain(laws), encoding="utf-8")
         lint_paths([DOMAINS])  # warm the caches of this process for the in-process rows
-        shipped = statistics.median(cli_seconds(DOMAINS) for _ in range(repeat))
+        shipped_runs = [cli_seconds(DOMAINS) for _ in range(repeat)]
+        shipped = statistics.median(shipped_runs)
         found = lint_paths([DOMAINS])
         print(f"alc lint domains/ (CLI, new process): {shipped:.2f} s, {len(found)} diagnostic(s)"
               f" [target {CLI_TARGET:.0f} s: {shipped / CLI_TARGET:.2f}]")
@@ -127,6 +129,10 @@ def main() -> None:
         print(f"alc lint of {laws:,} generated laws (CLI, new process): {generated:.2f} s"
               f" (runs: {', '.join(f'{r:.2f}' for r in runs)})"
               f" [target {CLI_TARGET:.0f} s: {generated / CLI_TARGET:.2f}]")
+        cli = f"alc lint of 10,000 laws in under {CLI_TARGET:g} s"
+        out.figure(cli, f"alc lint, {laws:,} generated laws", generated, "s",
+                   CLI_TARGET if at_target else None, runs)
+        out.figure(cli, "alc lint domains/", shipped, "s", None, shipped_runs)
         print(f"in process, {laws:,} laws, by stage:")
         by_stage = stages(big)
         for name, value in by_stage.items():
@@ -134,7 +140,9 @@ def main() -> None:
         # The parse is the least any lint does, and moves with the machine's speed:
         # the CLI against it is a figure that runs at other moments can compare.
         print(f"  CLI / parse in this run: {generated / by_stage['parse']:.2f}x")
+        out.details["stages"] = by_stage
         print("re-check of one edited file (lint_source), median of", repeat)
+        server = f"lint's re-check of one edited file in under {SERVER_TARGET * 1000:.0f} ms"
         for label, path, domain_path in (("restaurant.al", RESTAURANT, None),
                                          ("return_dish.al", SCENARIO, RESTAURANT),
                                          (f"generated, {laws:,} laws", big, None)):
@@ -142,7 +150,9 @@ def main() -> None:
                 value = recheck(path, semantic, repeat, domain_path)
                 print(f"  {label:<24} semantic={str(semantic):<5} {value * 1000:8.0f} ms"
                       f" [target {SERVER_TARGET * 1000:.0f} ms: {value / SERVER_TARGET:.2f}]")
+                out.figure(server, f"{label}, semantic={semantic}", value, "s", SERVER_TARGET)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -25,7 +25,6 @@ file; the ratios printed are median / target.
 
 from __future__ import annotations
 
-import argparse
 import asyncio
 import gc
 import statistics
@@ -38,6 +37,7 @@ from lsprotocol import types
 from pygls.lsp.client import LanguageClient
 
 from alc.lsp import Source
+from bench import harness
 from bench.gen import domain
 
 TARGET_MS = 300.0
@@ -151,27 +151,33 @@ def _line(label: str, times: list[float]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="1,000 laws, 3 edits of each kind")
+    parser = harness.options(__doc__.splitlines()[0])
     parser.add_argument("--laws", type=int, default=None)
     args = parser.parse_args(argv)
     laws = args.laws or (1_000 if args.quick else 10_000)
-    runs = 3 if args.quick else 9
-    text = domain(laws)
-    print(f"alc lsp: re-checking one edited file of {laws:,} laws "
-          f"({len(text) / 1e6:.2f} MB, {text.count(chr(10)):,} lines); target {TARGET_MS:.0f} ms")
-    print("in process (Source.update + Source.check):")
-    for kind, times in in_process(text, runs).items():
-        print(_line(kind, times))
-    gc.unfreeze()
-    gc.collect()
-    with tempfile.TemporaryDirectory() as folder:
-        path = Path(folder) / f"generated_{laws}.al"
-        path.write_text(text, encoding="utf-8")
-        for pause, label in ((0.1, "typing, 0.1 s apart"), (1.0, "pausing, 1 s apart")):
-            opened, times = asyncio.run(over_stdio(path, text, runs, pause))
-            print(f"over stdio, didChange -> publishDiagnostics ({label}; open took {opened:.0f} ms):")
-            print(_line("law", times))
+    runs = args.repeat or (3 if args.quick else 9)
+    limit = TARGET_MS / 1000 if laws == 10_000 else None
+    target = f"re-check one edited file of 10,000 laws in under {TARGET_MS:.0f} ms"
+    with harness.reporting("bench_lsp", args) as out:
+        text = domain(laws)
+        print(f"alc lsp: re-checking one edited file of {laws:,} laws "
+              f"({len(text) / 1e6:.2f} MB, {text.count(chr(10)):,} lines); target {TARGET_MS:.0f} ms")
+        print("in process (Source.update + Source.check):")
+        for kind, times in in_process(text, runs).items():
+            print(_line(kind, times))
+            out.figure(target, f"in process, {kind} edit", statistics.median(times) / 1000, "s", limit,
+                       [t / 1000 for t in times])
+        gc.unfreeze()
+        gc.collect()
+        with tempfile.TemporaryDirectory() as folder:
+            path = Path(folder) / f"generated_{laws}.al"
+            path.write_text(text, encoding="utf-8")
+            for pause, label in ((0.1, "typing, 0.1 s apart"), (1.0, "pausing, 1 s apart")):
+                opened, times = asyncio.run(over_stdio(path, text, runs, pause))
+                print(f"over stdio, didChange -> publishDiagnostics ({label}; open took {opened:.0f} ms):")
+                print(_line("law", times))
+                out.figure(target, f"over stdio, a law, {label}", statistics.median(times) / 1000, "s", limit,
+                           [t / 1000 for t in times])
     return 0
 
 

@@ -37,7 +37,6 @@ the goal, or the benchmark fails.
 
 from __future__ import annotations
 
-import argparse
 import gc
 import hashlib
 import re
@@ -55,7 +54,7 @@ from alc.lower import OCCURS
 from alc.pipeline import compile_files
 from alc.solve import Mode, programs_forgotten
 
-from bench.common import provenance
+from bench import harness
 from bench.gen import blocks_scenario
 
 ROOT = Path(__file__).absolute().parent.parent
@@ -688,10 +687,7 @@ def print_sums(sums: dict, family: str) -> None:
 # --- main ---------------------------------------------------------------------------------------
 
 def main(argv: list[str] | None = None) -> int:
-    options = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    options.add_argument("--quick", action="store_true",
-                         help="a tiny run: restaurant and tower5_reverse, once")
-    options.add_argument("--repeat", type=int, help="runs per instance; the median is reported (default 5)")
+    options = harness.options(__doc__.split("\n\n")[0])
     options.add_argument("--generated", type=int, nargs=2, metavar=("BLOCKS", "SEED"), action="append",
                          help="a generated blocks instance, repeatable (default: "
                               + ", ".join(f"{b} {s}" for b, s in GENERATED_BLOCKS) + ")")
@@ -702,28 +698,34 @@ def main(argv: list[str] | None = None) -> int:
                               " hand-written variants")
     args = options.parse_args(argv)
     repeat = args.repeat or (1 if args.quick else 5)
-    print(f"bench_plan: {provenance(clingo)}")
-    print(f"{repeat} run(s) per instance; at most {MAX_STEPS} steps")
-    with tempfile.TemporaryDirectory(prefix="alc-bench-") as folder:
-        generated = [] if args.no_generated else [tuple(g) for g in args.generated or GENERATED_BLOCKS]
-        chosen = instances(Path(folder), args.quick, generated)
-        if args.only:
-            chosen = [i for i in chosen if args.only in i.name]
-        warm_up(chosen[0])
-        rows = []
-        for instance in chosen:
-            row = measure(instance, repeat)
-            report(row)
-            rows.append(row)
-        if args.analyze:
-            sums: dict[str, dict] = {}
+    with harness.reporting("bench_plan", args, clingo) as out:
+        print(f"{repeat} run(s) per instance; at most {MAX_STEPS} steps")
+        with tempfile.TemporaryDirectory(prefix="alc-bench-") as folder:
+            generated = [] if args.no_generated else [tuple(g) for g in args.generated or GENERATED_BLOCKS]
+            chosen = instances(Path(folder), args.quick, generated)
+            if args.only:
+                chosen = [i for i in chosen if args.only in i.name]
+            warm_up(chosen[0])
+            rows = []
             for instance in chosen:
-                analyze(instance, repeat, sums.setdefault(instance.family, {}))
-            for family, family_sums in sums.items():
-                print_sums(family_sums, family)
-    worst = max(rows, key=lambda r: r["ratio"])
-    print(f"worst ratio alc/hand: {worst['ratio']:.2f}x wall ({worst['name']}); target within {TARGET_RATIO}x: "
-          f"{'met' if worst['ratio'] <= TARGET_RATIO else 'NOT met'}")
+                row = measure(instance, repeat)
+                report(row)
+                rows.append(row)
+            if args.analyze:
+                sums: dict[str, dict] = {}
+                for instance in chosen:
+                    analyze(instance, repeat, sums.setdefault(instance.family, {}))
+                for family, family_sums in sums.items():
+                    print_sums(family_sums, family)
+        worst = max(rows, key=lambda r: r["ratio"])
+        print(f"worst ratio alc/hand: {worst['ratio']:.2f}x wall ({worst['name']}); target within {TARGET_RATIO}x: "
+              f"{'met' if worst['ratio'] <= TARGET_RATIO else 'NOT met'}")
+        target = f"alc plan() within {TARGET_RATIO}x of hand-written ASP"
+        for row in rows:
+            out.figure(target, f"{row['name']}, alc / hand-written", row["ratio"], "x", TARGET_RATIO)
+            out.figure(target, f"{row['name']}, cold alc / hand-written", row["cold"] / row["hand"], "x",
+                       TARGET_RATIO)
+        out.details["instances"] = [{k: v for k, v in row.items() if not k.endswith("_plan")} for row in rows]
     return 0
 
 

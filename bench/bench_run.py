@@ -11,20 +11,19 @@ the rest of the plan still reaches the goal), and apart from it the planning
 time, and the largest belief in probabilities and bytes. Sizes whose run does
 not finish within ``--budget`` seconds are reported as such.
 
-    python -m bench.bench_run [--sizes 10 100 1000] [--budget 600] [--json]
+    python -m bench.bench_run [--sizes 10 100 1000] [--budget 600] [--quick] [--json]
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import multiprocessing
+import sys
 import tempfile
 import time
 from pathlib import Path
 
+from bench import harness
 from bench.bench_belief import restaurant
-from bench.common import provenance
 
 TASK_GOAL = "goal\n  has_location(ds1, a3), -in_hand(rob1, ds1).\n"
 
@@ -85,37 +84,45 @@ def bounded(n: int, budget: float) -> dict:
     return queue.get() if not queue.empty() else {"areas": n, "error": "the measuring process died"}
 
 
-def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000])
+def main(argv=None) -> int:
+    parser = harness.options(__doc__.split("\n\n")[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=None, help="areas (default 10 100 1000)")
     parser.add_argument("--budget", type=float, default=600.0, help="seconds allowed for one size")
-    parser.add_argument("--json", action="store_true", help="print the results as JSON")
     options = parser.parse_args(argv)
     import clingo
     import numpy
 
-    rows = [bounded(n, options.budget) for n in options.sizes]
-    if options.json:
-        print(json.dumps({"provenance": provenance(clingo, numpy), "results": rows}, indent=2))
-        return
-    print(provenance(clingo, numpy))
-    print("| areas | outcome | actions | reasoning ms/action | of it: relevance+belief | check | planning s "
-          "| largest belief (probabilities, bytes) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    for row in rows:
-        if "error" in row:
-            print(f"| {row['areas']} | {row['error']} | | | | | | |")
-            continue
-        print(f"| {row['areas']} | {row['outcome']} | {row['actions']} | {row['reasoning_ms_per_action']} | "
-              f"{row['relevance_and_belief_ms_per_action']} | {row['check_ms_per_action']} | "
-              f"{row['planning_seconds']} | {row['largest_belief_probabilities']}, "
-              f"{row['largest_belief_bytes']} |")
-    base = next((r for r in rows if "error" not in r), None)
-    for row in rows:
-        if base is not None and "error" not in row and row is not base:
-            print(f"{row['areas']} areas / {base['areas']} areas, reasoning per action: "
-                  f"{row['reasoning_ms_per_action'] / base['reasoning_ms_per_action']:.2f}x")
+    sizes = options.sizes or ([10] if options.quick else [10, 100, 1000])
+    with harness.reporting("bench_run", options, clingo, numpy) as out:
+        rows = [bounded(n, options.budget) for n in sizes]
+        print("| areas | outcome | actions | reasoning ms/action | of it: relevance+belief | check | planning s "
+              "| largest belief (probabilities, bytes) |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        for row in rows:
+            if "error" in row:
+                print(f"| {row['areas']} | {row['error']} | | | | | | |")
+                continue
+            print(f"| {row['areas']} | {row['outcome']} | {row['actions']} | {row['reasoning_ms_per_action']} | "
+                  f"{row['relevance_and_belief_ms_per_action']} | {row['check_ms_per_action']} | "
+                  f"{row['planning_seconds']} | {row['largest_belief_probabilities']}, "
+                  f"{row['largest_belief_bytes']} |")
+        base = next((r for r in rows if "error" not in r), None)
+        for row in rows:
+            if base is not None and "error" not in row and row is not base:
+                print(f"{row['areas']} areas / {base['areas']} areas, reasoning per action: "
+                      f"{row['reasoning_ms_per_action'] / base['reasoning_ms_per_action']:.2f}x")
+        if base is not None and base["areas"] == 10:
+            out.figure("reasoning per action under 100 ms at 10 areas", "mixed agent, 10 areas",
+                       base["reasoning_ms_per_action"] / 1000, "s", 0.1)
+        largest = next((r for r in rows if r["areas"] == 1000), None)
+        if base is not None and largest is not None:
+            value = (largest["reasoning_ms_per_action"] / base["reasoning_ms_per_action"]
+                     if "error" not in largest else float("inf"))
+            out.figure("reasoning per action at 1,000 areas within 3x of 10 areas",
+                       "1,000 areas / 10 areas", value, "x", 3.0)
+        out.details["results"] = rows
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

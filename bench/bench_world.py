@@ -2,7 +2,7 @@
 
     python -m bench.bench_world            # the shipped restaurant; restaurant_gen at 10 and 100 areas
     python -m bench.bench_world --quick    # the shipped restaurant and 10 areas
-    python -m bench.bench_world --json     # the figures as JSON, with provenance
+    python -m bench.bench_world --json     # the report as JSON, with provenance (bench/harness.py)
 
 For each domain, a world with no motion errors is built (parsing the programs and
 the initial state: ``build``), then the actions of a plan are executed and timed
@@ -13,8 +13,6 @@ repeat a new world.
 
 from __future__ import annotations
 
-import argparse
-import json
 import statistics
 import subprocess
 import sys
@@ -23,8 +21,8 @@ import time
 from pathlib import Path
 from types import MappingProxyType
 
-from bench import restaurant_gen
-from bench.common import alc_command, provenance
+from bench import harness, restaurant_gen
+from bench.harness import alc_command
 
 ROOT = Path(__file__).resolve().parent.parent
 RESTAURANT = ROOT / "domains" / "restaurant"
@@ -70,29 +68,28 @@ def measure(manifest: Path, plan: list[str]) -> dict[str, float]:
     return {"build": build, "first": times[0], "later": statistics.median(times[1:])}
 
 
-def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--json", action="store_true")
-    parser.add_argument("--repeats", type=int, default=3)
+def main(argv=None) -> int:
+    parser = harness.options(__doc__.splitlines()[0])
     args = parser.parse_args(argv)
     import clingo
     import numpy
 
+    repeat = args.repeat or 3
     sizes = [10] if args.quick else [10, 100]
     results = {}
-    with tempfile.TemporaryDirectory() as folder:
-        for name, (manifest, plan) in artifacts(sizes, Path(folder)).items():
-            runs = [measure(manifest, plan) for _ in range(args.repeats)]
-            results[name] = {key: statistics.median(r[key] for r in runs) for key in runs[0]}
-    where = provenance(clingo, numpy)
-    if args.json:
-        print(json.dumps({"provenance": where, "repeats": args.repeats, "seconds": results}, indent=2))
-        return
-    print(where)
-    print(f"{'domain':<28} {'build':>10} {'first':>10} {'later':>10}   (median of {args.repeats}, seconds)")
-    for name, figures in results.items():
-        print(f"{name:<28} {figures['build']:>10.4f} {figures['first']:>10.4f} {figures['later']:>10.4f}")
+    with harness.reporting("bench_world", args, clingo, numpy) as out:
+        with tempfile.TemporaryDirectory() as folder:
+            for name, (manifest, plan) in artifacts(sizes, Path(folder)).items():
+                runs = [measure(manifest, plan) for _ in range(repeat)]
+                results[name] = {key: harness.median([r[key] for r in runs]) for key in runs[0]}
+        print(f"{'domain':<28} {'build':>10} {'first':>10} {'later':>10}   (median of {repeat}, seconds)")
+        for name, figures in results.items():
+            print(f"{name:<28} {figures['build']:>10.4f} {figures['first']:>10.4f} {figures['later']:>10.4f}")
+        for name, figures in results.items():
+            out.figure("the simulated world's transition (no target)", f"{name}, a transition after the first",
+                       figures["later"], "s")
+        out.details["seconds"] = results
+    return 0
 
 
 if __name__ == "__main__":

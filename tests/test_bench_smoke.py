@@ -69,3 +69,35 @@ def test_hand_written_blocks_facts_follow_the_scenario():
     assert "block(b1)." in facts and "block(b5)." in facts
     assert "init(on(b1,b2))." in facts and "init(on(b5,tab))." in facts
     assert "goal(on(b1,tab))." in facts and "goal(on(b5,b4))." in facts
+
+
+def test_a_benchmark_reports_as_json_and_the_table_is_made_from_reports(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "bench.bench_world", "--quick", "--json"],
+                            capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    import json
+
+    report = json.loads(result.stdout)   # the report alone on stdout
+    assert report["format"] == "alc-bench 1" and report["benchmark"] == "bench_world" and report["quick"]
+    assert {"commit", "python", "libraries", "cores", "load", "load_after"} <= set(report["provenance"])
+    assert report["figures"] and all(f["value"] > 0 for f in report["figures"])
+    kept = tmp_path / "bench_world.json"
+    kept.write_text(result.stdout, encoding="utf-8")
+    failed = tmp_path / "bench_x.json"
+    failed.write_text(json.dumps({"benchmark": "bench_x", "command": "x", "failed": "boom", "figures": [],
+                                  "provenance": {}}), encoding="utf-8")
+    table = subprocess.run([sys.executable, "-m", "bench.table", "--from", str(kept), str(failed)],
+                           capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert table.returncode == 1   # a failed benchmark fails the run
+    rows = [line for line in table.stdout.splitlines() if line.startswith("| ")]
+    assert rows[0] == "| target | figure | value | met | command | commit |"
+    assert any("restaurant, a transition after the first" in r for r in rows)
+    assert any("failed: boom" in r for r in rows)
+
+
+def test_interleave_alternates_the_order_of_the_sides():
+    from bench import harness
+
+    order = []
+    harness.interleave({"a": lambda: order.append("a"), "b": lambda: order.append("b")}, 3)
+    assert order == ["a", "b", "b", "a", "a", "b"]
