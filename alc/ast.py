@@ -41,7 +41,7 @@ import operator
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Callable, Iterator, Union
+from typing import Any, Callable, Iterator, Union
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,15 +92,16 @@ def lexable(text: str) -> str:
     return _LONE_CR.sub("\n", text) if "\r" in text else text
 
 
-def position(text, offset: int) -> tuple[int, int]:
+def position(text: str | bytes, offset: int) -> tuple[int, int]:
     """The 1-based line and column of ``offset`` in ``text`` (a str, or bytes where
     the column counts bytes), lines ending at \n: in a text as ``lexable`` gives
     it, where the language server's lines end too."""
-    newline = b"\n" if isinstance(text, bytes) else "\n"
-    return text.count(newline, 0, offset) + 1, offset - text.rfind(newline, 0, offset)
+    if isinstance(text, bytes):
+        return text.count(b"\n", 0, offset) + 1, offset - text.rfind(b"\n", 0, offset)
+    return text.count("\n", 0, offset) + 1, offset - text.rfind("\n", 0, offset)
 
 
-def span_at(path: str, text, offset: int, length: int = 1) -> Span:
+def span_at(path: str, text: str | bytes, offset: int, length: int = 1) -> Span:
     """The span of ``length`` characters (at least one) from ``offset`` in ``text``, on its line."""
     line, column = position(text, offset)
     return Span(path, line, column, line, column + max(1, length))
@@ -308,7 +309,7 @@ class Document:
     items: tuple[Item, ...]
 
 
-def walk(node) -> Iterator:
+def walk(node: Any) -> Iterator[Any]:
     """The node and every node below it, depth first, each before its children
     and children in field order. Any dataclass is a node (an AST node, a
     diagnostic) but a ``Span``, which is a place, not a part; a tuple field's
@@ -330,14 +331,14 @@ def walk(node) -> Iterator:
                 push(value)
 
 
-def transform(node, function: Callable):
+def transform(node: Any, function: Callable[[Any], Any]) -> Any:
     """The node rebuilt bottom up: ``function`` is given every node below it, and
     every ``Span``, once their own parts are rebuilt, and returns what stands in
     its place (the node itself to keep it). A node none of whose parts changed is
     kept, not copied. Any dataclass is a node, as for ``walk``; a tuple of nodes
     gives a tuple. With a stack of its own, not recursion."""
-    done: list = []
-    waiting: list = [(node, False)]
+    done: list[Any] = []
+    waiting: list[tuple[Any, bool]] = [(node, False)]
     pop, push = waiting.pop, waiting.append
     while waiting:
         current, ready = pop()
@@ -352,14 +353,14 @@ def transform(node, function: Callable):
             del done[len(done) - count:]
             done.append(current if all(map(operator.is_, parts, current)) else tuple(parts))
             continue
+        if kind is Span:
+            done.append(function(current))
+            continue
         layout = _LAYOUT.get(kind)
         if layout is None:
             layout = _layout(kind)
         if layout is _VALUE:
             done.append(current)
-            continue
-        if kind is Span:
-            done.append(function(current))
             continue
         nodes, places, spans = layout
         if nodes and not ready:
@@ -385,7 +386,7 @@ def transform(node, function: Callable):
     return done[0]
 
 
-def variables(node) -> list[Variable]:
+def variables(node: Any) -> list[Variable]:
     """Every variable occurrence below a term, atom, literal or comparison, in order."""
     return [n for n in walk(node) if type(n) is Variable]
 
@@ -417,11 +418,12 @@ def _children(kind: type) -> tuple[str, ...]:
     return names
 
 
-_VALUE: tuple = ()   # the layout of what is not a node: a plain value
-_LAYOUT: dict[type, tuple] = {}
+_Layout = tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]]
+_VALUE: _Layout = ((), (), ())   # the layout of what is not a node: a plain value
+_LAYOUT: dict[type, _Layout] = {}
 
 
-def _layout(kind: type) -> tuple:
+def _layout(kind: type) -> _Layout:
     """For ``transform``: the names and places of a dataclass's fields that may
     hold nodes, and the places of those that hold a span; ``_VALUE`` for anything
     that is not a dataclass."""
@@ -430,7 +432,7 @@ def _layout(kind: type) -> tuple:
         if not dataclasses.is_dataclass(kind):
             layout = _VALUE
         elif kind is Span:
-            layout = ((), (), ())
+            layout = ((), (), ())   # a leaf that ``transform`` hands to its function
         else:
             fields = dataclasses.fields(kind)
             holding = set(_children(kind))
@@ -442,7 +444,7 @@ def _layout(kind: type) -> tuple:
     return layout
 
 
-def depth(term) -> int:
+def depth(term: Any) -> int:
     """How deep the operations of a term nest: 0 for a variable, a constant or an
     integer, 1 for `X+1`."""
     deepest, waiting = 0, [(term, 1)]

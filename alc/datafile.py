@@ -13,6 +13,8 @@ from __future__ import annotations
 import json
 import re
 from dataclasses import dataclass
+from types import ModuleType
+from typing import Any
 
 from alc.ast import position
 
@@ -28,7 +30,7 @@ class Problem:
     column: int = 1
 
 
-def decode(text: str, toml: bool):
+def decode(text: str, toml: bool) -> tuple[Any, Problem | None]:
     """``(data, None)``, or ``(None, Problem)`` where the text cannot be read as
     JSON (or TOML, with ``toml``)."""
     deep = too_deep(text, toml)
@@ -57,12 +59,12 @@ def decode(text: str, toml: bool):
         return None, Problem("a number of more than 4,300 digits", line, column)
 
 
-def toml_module():
+def toml_module() -> ModuleType:
     """Python 3.11's tomllib, or the tomli package on 3.10 (ImportError without)."""
     try:
         import tomllib
     except ImportError:
-        import tomli as tomllib
+        import tomli as tomllib  # type: ignore[import-not-found, no-redef]
     return tomllib
 
 

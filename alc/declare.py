@@ -58,7 +58,7 @@ class Declarations:
             return False
         return True
 
-    def misplaced(self, item, role: str) -> bool:
+    def misplaced(self, item: ast.Item, role: str) -> bool:
         """Whether a statement has no place in a file of this role (reported if so)."""
         if role == SCENARIO and isinstance(item, (ast.SortDecl, ast.RangeSort, ast.SignatureDecl)):
             self.diagnostics.report("misplaced-statement", item.span,

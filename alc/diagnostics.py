@@ -16,7 +16,7 @@ from __future__ import annotations
 import difflib
 import json
 from dataclasses import dataclass, field
-from typing import Iterable
+from typing import Any, Iterable, Iterator
 
 from alc.ast import Span, source_lines
 from alc.errors import AlcError
@@ -125,7 +125,7 @@ class Diagnostic:
     message: str
     help: str | None = None
 
-    def sort_key(self):
+    def sort_key(self) -> tuple[str, int, int, str]:
         if self.span is None:
             return ("", 0, 0, self.code)
         return (self.span.path, self.span.line, self.span.column, self.code)
@@ -158,7 +158,7 @@ class Diagnostics:
     def __len__(self) -> int:
         return len(self.items)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Diagnostic]:
         return iter(self.items)
 
 
@@ -208,7 +208,7 @@ def render_all(diagnostics: Iterable[Diagnostic], sources: dict[str, str]) -> st
     return "\n\n".join(render(d, sources) for d in diagnostics)
 
 
-def to_json(diagnostic: Diagnostic) -> dict:
+def to_json(diagnostic: Diagnostic) -> dict[str, Any]:
     """The shape ruff uses: code, name, message, filename, location, end_location."""
     span = diagnostic.span
     return {

@@ -36,7 +36,7 @@ class SolveError(Unfinished):
         super().__init__("; ".join(messages) or "clingo failed")
         self.messages = messages
 
-    def __reduce__(self):   # to cross from lint's worker processes whole
+    def __reduce__(self) -> tuple[type, tuple[list[str]]]:   # to cross from lint's worker processes whole
         return type(self), (self.messages,)
 
 
@@ -48,7 +48,7 @@ class TimeLimit(Unfinished):
         super().__init__("the time limit was reached")
         self.deadline = deadline
 
-    def __reduce__(self):   # to cross from lint's worker processes whole
+    def __reduce__(self) -> tuple[type, tuple[float]]:   # to cross from lint's worker processes whole
         return TimeLimit, (self.deadline,)
 
 

@@ -97,9 +97,9 @@ def _check_statements(text: str) -> None:
     nor where it stands."""
     safe = text.replace(_INCLUDE, _NOT_INCLUDE).encode("ascii", "replace").decode("ascii")
     messages: list[str] = []
-    found: list = []
+    found: list[clingo.ast.AST] = []
 
-    def keep(statement) -> None:
+    def keep(statement: clingo.ast.AST) -> None:
         if statement.ast_type not in ALLOWED and not found:
             found.append(statement)
 

@@ -30,7 +30,7 @@ from lark.lexer import TerminalDef
 TOKEN_SLOTS = frozenset({"type", "start_pos", "value", "line", "column", "end_line", "end_column", "end_pos"})
 
 
-def scanner(lark: Lark) -> Callable[[str], list] | None:
+def scanner(lark: Lark) -> Callable[[str], list[Any] | None] | None:
     """A function that parses a text from ``start`` as ``lark``'s contextual lexer
     and LALR parser do, with the lexing done here: Lark matched each token, and made
     it, in Python, and that was half the parse of a large file. The lexer of the
@@ -53,9 +53,9 @@ def scanner(lark: Lark) -> Callable[[str], list] | None:
         return None
     if set(Token.__slots__) != TOKEN_SLOTS:
         return None
-    by_state: dict[int, tuple] = {}
+    by_state: dict[int, tuple[Any, ...]] = {}
 
-    def lexer(state: int) -> tuple | None:
+    def lexer(state: int) -> tuple[Any, ...] | None:
         """The state's expression, its keywords by the terminal they are spelled
         in, and the terminals it ignores and that may hold a newline."""
         try:
@@ -74,7 +74,7 @@ def scanner(lark: Lark) -> Callable[[str], list] | None:
 
     new = str.__new__
 
-    def run(text: str):
+    def run(text: str) -> list[Any] | None:
         interactive = lark.parse_interactive(text, start="start")
         feed, states = interactive.parser_state.feed_token, interactive.parser_state.state_stack
         line, line_start, position, end, token = 1, 0, 0, len(text), None
@@ -100,13 +100,13 @@ def scanner(lark: Lark) -> Callable[[str], list] | None:
             token.line, token.column = first_line, column
             token.end_line, token.end_column = line, position - line_start + 1
             feed(token)
-        return interactive.feed_eof(token)
+        return interactive.feed_eof(token)  # type: ignore[no-untyped-call, no-any-return]
 
     return run
 
 
 
-def tables(lark: Lark) -> tuple[dict, dict]:
+def tables(lark: Lark) -> tuple[dict[str, Any], dict[int, Any]]:
     """Lark's tables of ``lark`` as plain data (dicts, lists, tuples, strings,
     numbers) and their memo, without the options every load gives again."""
     from lark.lark import _LOAD_ALLOWED_OPTIONS
@@ -117,9 +117,9 @@ def tables(lark: Lark) -> tuple[dict, dict]:
     return data, memo
 
 
-def load_tables(data: dict, memo: dict, transformer: Any) -> Lark:
+def load_tables(data: dict[str, Any], memo: dict[int, Any], transformer: Any) -> Lark:
     """The parser from ``tables``' data, with ``transformer``'s callbacks."""
-    return Lark._load_from_dict(data, memo, transformer=transformer)
+    return Lark._load_from_dict(data, memo, transformer=transformer)  # type: ignore[no-untyped-call, no-any-return]
 
 
 def missing(lark: Lark) -> list[str]:

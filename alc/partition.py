@@ -4,7 +4,7 @@ by state constraints)."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 
 
 class Partition:
@@ -31,7 +31,7 @@ class Partition:
         for name in names:
             self._parent[self.root(name)] = top
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[str]:
         return iter(self._parent)
 
     def classes(self) -> dict[str, set[str]]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import codecs
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from alc import ast
 from alc.check import Model, check
@@ -44,8 +45,9 @@ class Compiled:
         """The ASP texts to load into one clingo control."""
         return [self.domain.text] + ([self.scenario.text] if self.scenario else [])
 
-    def manifest(self) -> dict:
-        scenario = (self.scenario_name, self.scenario) if self.scenario else None
+    def manifest(self) -> dict[str, Any]:
+        name = self.scenario_name
+        scenario = (name, self.scenario) if self.scenario and name is not None else None
         return manifest(self.model, self.name, self.domain, scenario, self.lowered_scenario,
                         self.calibration)
 

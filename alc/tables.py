@@ -22,6 +22,7 @@ import json
 import os
 import stat
 import tempfile
+from typing import Any
 
 from lark import Lark
 
@@ -31,7 +32,7 @@ FORMAT = "alc-lark-tables 1"
 _TUPLE, _PAIRS = "\x00tuple", "\x00pairs"
 
 
-def load(path: str, key: str, transformer) -> Lark | None:
+def load(path: str, key: str, transformer: Any) -> Lark | None:
     """The parser from the tables kept at ``path``, with ``transformer``'s
     callbacks, or None where there is no file with this key that may be trusted."""
     try:
@@ -85,7 +86,7 @@ def _trusted(status: os.stat_result) -> bool:
         not status.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
 
 
-def _encode(value):
+def _encode(value: Any) -> Any:
     if isinstance(value, dict):
         if all(type(name) is str for name in value):
             return {name: _encode(item) for name, item in value.items()}
@@ -99,7 +100,7 @@ def _encode(value):
     raise TypeError(f"Lark's tables hold a {type(value).__name__}, which JSON cannot keep")
 
 
-def _decode(value: dict):
+def _decode(value: dict[str, Any]) -> Any:
     if len(value) == 1:
         if _TUPLE in value:
             return tuple(value[_TUPLE])
