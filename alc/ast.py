@@ -412,10 +412,17 @@ def _children(kind: type) -> tuple[str, ...]:
     names = _CHILDREN.get(kind)
     if names is None:
         fields = dataclasses.fields(kind) if dataclasses.is_dataclass(kind) and kind is not Span else ()
-        names = _CHILDREN[kind] = tuple(
-            f.name for f in reversed(fields)
-            if not isinstance(f.type, str) or not set(re.findall(r"\w+", f.type)) <= _PLAIN)
+        names = _CHILDREN[kind] = tuple(f.name for f in reversed(fields) if _may_hold_nodes(f.type))
     return names
+
+
+def _may_hold_nodes(annotation: Any) -> bool:
+    """Whether a field so annotated may hold a node: its annotation is a string
+    (``from __future__ import annotations``) or a type, other than plain values
+    and spans."""
+    if isinstance(annotation, str):
+        return not set(re.findall(r"\w+", annotation)) <= _PLAIN
+    return annotation not in (str, int, bool, float, Span, type(None))
 
 
 _Layout = tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]]

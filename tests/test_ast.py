@@ -73,3 +73,14 @@ def test_an_offset_is_a_line_and_column_counted_from_one():
     assert ast.position(text.encode(), text.index("place")) == (2, 3)   # bytes: columns in bytes
     assert ast.span_at("t.al", text, text.index("place"), 5) == ast.Span("t.al", 2, 3, 2, 8)
     assert ast.span_at("t.al", text, len(text), 0) == ast.Span("t.al", 3, 1, 3, 2)
+
+
+def test_walk_passes_over_plain_fields_of_any_dataclass():
+    @dataclasses.dataclass
+    class Plain:   # annotations as types, not strings
+        name: str
+        count: int
+        below: object
+
+    inner = Plain("y", 2, None)
+    assert list(ast.walk(Plain("x", 1, inner)))[1:] == [inner]
