@@ -28,14 +28,20 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
     Term          -> Variable | Constant | Integer | BinaryOp
+
+``walk`` (every node below one, in order) and ``transform`` (a node rebuilt
+bottom up) are the one traversal: passes filter ``walk`` by node type, or give
+``transform`` a function of one node, rather than write their own recursion.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import operator
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Union
+from typing import Any, Callable, Iterator, Union
 
 
 @dataclass(frozen=True, slots=True)
@@ -84,6 +90,21 @@ def lexable(text: str) -> str:
     if text.startswith(BOM):
         text = " " + text[1:]
     return _LONE_CR.sub("\n", text) if "\r" in text else text
+
+
+def position(text: str | bytes, offset: int) -> tuple[int, int]:
+    """The 1-based line and column of ``offset`` in ``text`` (a str, or bytes where
+    the column counts bytes), lines ending at \n: in a text as ``lexable`` gives
+    it, where the language server's lines end too."""
+    if isinstance(text, bytes):
+        return text.count(b"\n", 0, offset) + 1, offset - text.rfind(b"\n", 0, offset)
+    return text.count("\n", 0, offset) + 1, offset - text.rfind("\n", 0, offset)
+
+
+def span_at(path: str, text: str | bytes, offset: int, length: int = 1) -> Span:
+    """The span of ``length`` characters (at least one) from ``offset`` in ``text``, on its line."""
+    line, column = position(text, offset)
+    return Span(path, line, column, line, column + max(1, length))
 
 
 def file_name(path: str) -> str:
@@ -288,25 +309,149 @@ class Document:
     items: tuple[Item, ...]
 
 
-def variables(node) -> list[Variable]:
-    """Every variable occurrence below a term, atom, literal or comparison, in order
-    (with a stack of its own: a sum of 1,000 terms is 1,000 operations deep)."""
-    found: list[Variable] = []
+def walk(node: Any) -> Iterator[Any]:
+    """The node and every node below it, depth first, each before its children
+    and children in field order. Any dataclass is a node (an AST node, a
+    diagnostic) but a ``Span``, which is a place, not a part; a tuple field's
+    nodes are children one by one. With a stack of its own, not recursion: a sum
+    of 1,000 terms is 1,000 operations deep."""
     waiting = [node]
+    pop, push, extend = waiting.pop, waiting.append, waiting.extend
     while waiting:
-        node = waiting.pop()
-        if isinstance(node, Variable):
-            found.append(node)
-        elif isinstance(node, (BinaryOp, Comparison)):
-            waiting += (node.right, node.left)
-        elif isinstance(node, Atom):
-            waiting.extend(reversed(node.args))
-        elif isinstance(node, Literal):
-            waiting.append(node.atom)
-    return found
+        node = pop()
+        yield node
+        names = _CHILDREN.get(type(node))
+        if names is None:
+            names = _children(type(node))
+        for name in names:
+            value = getattr(node, name)
+            if type(value) is tuple:
+                extend(reversed(value))
+            elif value is not None:
+                push(value)
 
 
-def depth(term) -> int:
+def transform(node: Any, function: Callable[[Any], Any]) -> Any:
+    """The node rebuilt bottom up: ``function`` is given every node below it, and
+    every ``Span``, once their own parts are rebuilt, and returns what stands in
+    its place (the node itself to keep it). A node none of whose parts changed is
+    kept, not copied. Any dataclass is a node, as for ``walk``; a tuple of nodes
+    gives a tuple. With a stack of its own, not recursion."""
+    done: list[Any] = []
+    waiting: list[tuple[Any, bool]] = [(node, False)]
+    pop, push = waiting.pop, waiting.append
+    while waiting:
+        current, ready = pop()
+        kind = type(current)
+        if kind is tuple:
+            if not ready:
+                push((current, True))
+                waiting.extend([(v, False) for v in reversed(current)])
+                continue
+            count = len(current)
+            parts = done[len(done) - count:]
+            del done[len(done) - count:]
+            done.append(current if all(map(operator.is_, parts, current)) else tuple(parts))
+            continue
+        if kind is Span:
+            done.append(function(current))
+            continue
+        layout = _LAYOUT.get(kind)
+        if layout is None:
+            layout = _layout(kind)
+        if layout is _VALUE:
+            done.append(current)
+            continue
+        nodes, places, spans = layout
+        if nodes and not ready:
+            push((current, True))
+            waiting.extend([(getattr(current, name), False) for name in reversed(nodes)])
+            continue
+        values = list(map(current.__getattribute__, _fields(kind)))
+        changed = False
+        if nodes:
+            count = len(nodes)
+            parts = done[len(done) - count:]
+            del done[len(done) - count:]
+            for index, part in zip(places, parts):
+                if part is not values[index]:
+                    values[index], changed = part, True
+        for index in spans:
+            value = values[index]
+            if value is not None:
+                moved = function(value)
+                if moved is not value:
+                    values[index], changed = moved, True
+        done.append(function(kind(*values) if changed else current))
+    return done[0]
+
+
+def variables(node: Any) -> list[Variable]:
+    """Every variable occurrence below a term, atom, literal or comparison, in order."""
+    return [n for n in walk(node) if type(n) is Variable]
+
+
+_FIELDS: dict[type, tuple[str, ...]] = {}
+_CHILDREN: dict[type, tuple[str, ...]] = {}
+# A field whose annotation names only these holds no node (a Span is a place).
+_PLAIN = frozenset({"str", "int", "bool", "float", "None", "Optional", "Span"})
+
+
+def _fields(kind: type) -> tuple[str, ...]:
+    """The field names of a dataclass (none for a Span, or anything else), found once per type."""
+    names = _FIELDS.get(kind)
+    if names is None:
+        names = _FIELDS[kind] = (tuple(f.name for f in dataclasses.fields(kind))
+                                 if dataclasses.is_dataclass(kind) and kind is not Span else ())
+    return names
+
+
+def _children(kind: type) -> tuple[str, ...]:
+    """The fields of a dataclass that may hold nodes, last first (``walk`` stacks
+    them): those whose annotation is not only plain values and spans."""
+    names = _CHILDREN.get(kind)
+    if names is None:
+        fields = dataclasses.fields(kind) if dataclasses.is_dataclass(kind) and kind is not Span else ()
+        names = _CHILDREN[kind] = tuple(f.name for f in reversed(fields) if _may_hold_nodes(f.type))
+    return names
+
+
+def _may_hold_nodes(annotation: Any) -> bool:
+    """Whether a field so annotated may hold a node: its annotation is a string
+    (``from __future__ import annotations``) or a type, other than plain values
+    and spans."""
+    if isinstance(annotation, str):
+        return not set(re.findall(r"\w+", annotation)) <= _PLAIN
+    return annotation not in (str, int, bool, float, Span, type(None))
+
+
+_Layout = tuple[tuple[str, ...], tuple[int, ...], tuple[int, ...]]
+_VALUE: _Layout = ((), (), ())   # the layout of what is not a node: a plain value
+_LAYOUT: dict[type, _Layout] = {}
+
+
+def _layout(kind: type) -> _Layout:
+    """For ``transform``: the names and places of a dataclass's fields that may
+    hold nodes, and the places of those that hold a span; ``_VALUE`` for anything
+    that is not a dataclass."""
+    layout = _LAYOUT.get(kind)
+    if layout is None:
+        if not dataclasses.is_dataclass(kind):
+            layout = _VALUE
+        elif kind is Span:
+            layout = ((), (), ())   # a leaf that ``transform`` hands to its function
+        else:
+            fields = dataclasses.fields(kind)
+            holding = set(_children(kind))
+            layout = (tuple(f.name for f in fields if f.name in holding),
+                      tuple(i for i, f in enumerate(fields) if f.name in holding),
+                      tuple(i for i, f in enumerate(fields)
+                            if f.name not in holding and isinstance(f.type, str) and "Span" in f.type))
+        _LAYOUT[kind] = layout
+    return layout
+
+
+def depth(term: Any) -> int:
     """How deep the operations of a term nest: 0 for a variable, a constant or an
     integer, 1 for `X+1`."""
     deepest, waiting = 0, [(term, 1)]

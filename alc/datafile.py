@@ -13,6 +13,10 @@ from __future__ import annotations
 import json
 import re
 from dataclasses import dataclass
+from types import ModuleType
+from typing import Any
+
+from alc.ast import position
 
 MAX_NESTING = 64
 _DIGITS = re.compile(r"\d{4301,}")
@@ -26,7 +30,7 @@ class Problem:
     column: int = 1
 
 
-def decode(text: str, toml: bool):
+def decode(text: str, toml: bool) -> tuple[Any, Problem | None]:
     """``(data, None)``, or ``(None, Problem)`` where the text cannot be read as
     JSON (or TOML, with ``toml``)."""
     deep = too_deep(text, toml)
@@ -51,16 +55,16 @@ def decode(text: str, toml: bool):
         # Python's limit on the digits of an integer (the decode errors are
         # ValueErrors too, and are caught above).
         found = _DIGITS.search(text)
-        line, column = _position(text, found.start()) if found else (1, 1)
+        line, column = position(text, found.start()) if found else (1, 1)
         return None, Problem("a number of more than 4,300 digits", line, column)
 
 
-def toml_module():
+def toml_module() -> ModuleType:
     """Python 3.11's tomllib, or the tomli package on 3.10 (ImportError without)."""
     try:
         import tomllib
     except ImportError:
-        import tomli as tomllib
+        import tomli as tomllib  # type: ignore[import-not-found, no-redef]
     return tomllib
 
 
@@ -83,7 +87,7 @@ def too_deep(text: str, toml: bool) -> Problem | None:
         if char in "[{":
             depth += 1
             if depth > MAX_NESTING:
-                line, column = _position(text, index)
+                line, column = position(text, index)
                 return Problem(f"arrays and tables nested more than {MAX_NESTING} deep", line, column)
         elif char in "]}":
             depth = max(0, depth - 1)
@@ -106,8 +110,3 @@ def _string_end(text: str, start: int, quote: str, triple: bool) -> int:
             return index + 1
         index += 1
     return index
-
-
-def _position(text: str, offset: int) -> tuple[int, int]:
-    line = text.count("\n", 0, offset) + 1
-    return line, offset - (text.rfind("\n", 0, offset) + 1) + 1

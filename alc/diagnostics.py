@@ -16,9 +16,10 @@ from __future__ import annotations
 import difflib
 import json
 from dataclasses import dataclass, field
-from typing import Iterable
+from typing import Any, Iterable, Iterator
 
 from alc.ast import Span, source_lines
+from alc.errors import AlcError
 
 ERROR = "error"
 WARNING = "warning"
@@ -124,7 +125,7 @@ class Diagnostic:
     message: str
     help: str | None = None
 
-    def sort_key(self):
+    def sort_key(self) -> tuple[str, int, int, str]:
         if self.span is None:
             return ("", 0, 0, self.code)
         return (self.span.path, self.span.line, self.span.column, self.code)
@@ -157,11 +158,11 @@ class Diagnostics:
     def __len__(self) -> int:
         return len(self.items)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Diagnostic]:
         return iter(self.items)
 
 
-class CompileFailed(Exception):
+class CompileFailed(AlcError):
     """Raised by a pipeline stage that cannot go on; carries what was found."""
 
     def __init__(self, diagnostics: Diagnostics, sources: dict[str, str] | None = None):
@@ -207,7 +208,7 @@ def render_all(diagnostics: Iterable[Diagnostic], sources: dict[str, str]) -> st
     return "\n\n".join(render(d, sources) for d in diagnostics)
 
 
-def to_json(diagnostic: Diagnostic) -> dict:
+def to_json(diagnostic: Diagnostic) -> dict[str, Any]:
     """The shape ruff uses: code, name, message, filename, location, end_location."""
     span = diagnostic.span
     return {

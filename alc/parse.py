@@ -24,7 +24,7 @@ from lark import Lark, Token
 from lark import __version__ as lark_version
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from alc import ast, tables
+from alc import ast, lark_internals, tables
 from alc.diagnostics import Diagnostics
 
 SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
@@ -128,81 +128,8 @@ def _run_fast(text: str, path: str) -> list | None:
             return None
 
 
-@lru_cache(maxsize=1)
-def _tokens(lark: Lark):
-    """A function that parses a text from ``start`` as ``lark``'s contextual lexer
-    and LALR parser do, with the lexing done here: Lark matched each token, and made
-    it, in Python, and that was half the parse of a large file. The lexer of the
-    parser's state (Lark's own, one for each set of terminals a state accepts)
-    matches at the current position with its one regular expression, and a name
-    that spells a keyword of that lexer becomes the keyword, as in Lark; the
-    positions are counted as Lark counts them.
-
-    The lexers are those of ``lark``, whose parse table numbers the states they
-    are kept by, and the tokens go to the same ``lark``: two builds of the parser
-    (a new process, or one loaded from the kept tables) may number the states
-    differently.
-
-    None where this Lark is not built as this expects (its lexers are Lark's
-    internals): ``parse`` then always uses Lark's lexer."""
-    try:
-        from lark.lexer import UnlessCallback
-        lexers = lark.parser.lexer.lexers
-    except (ImportError, AttributeError):
-        return None
-    if set(Token.__slots__) != {"type", "start_pos", "value", "line", "column",
-                                "end_line", "end_column", "end_pos"}:
-        return None
-    by_state: dict[int, tuple] = {}
-
-    def lexer(state: int) -> tuple | None:
-        """The state's expression, its keywords by the terminal they are spelled
-        in, and the terminals it ignores and that may hold a newline."""
-        try:
-            basic = lexers[state]
-            (expression,) = basic.scanner._mres
-            callbacks = basic.callback
-            keywords = {kind: {t.pattern.value: t.name for t in callback.scanner.terminals}
-                        for kind, callback in callbacks.items() if type(callback) is UnlessCallback}
-            if len(keywords) != len(callbacks) or set(callbacks) & basic.ignore_types:
-                return None
-            found = (expression.match, keywords, basic.ignore_types, basic.newline_types)
-        except (AttributeError, KeyError, TypeError, ValueError):
-            return None
-        by_state[state] = found
-        return found
-
-    new = str.__new__
-
-    def run(text: str):
-        interactive = lark.parse_interactive(text, start="start")
-        feed, states = interactive.parser_state.feed_token, interactive.parser_state.state_stack
-        line, line_start, position, end, token = 1, 0, 0, len(text), None
-        while position < end:
-            found = by_state.get(states[-1]) or lexer(states[-1])
-            if found is None:
-                return None
-            match, keywords, ignored, newlines = found
-            matched = match(text, position)
-            if matched is None:
-                return None   # Lark's lexer raises here
-            start, value, kind = position, matched.group(), matched.lastgroup
-            position = matched.end()
-            first_line, column = line, start - line_start + 1
-            if kind in newlines and "\n" in value:
-                line += value.count("\n")
-                line_start = start + value.rindex("\n") + 1
-            if kind in ignored:
-                continue
-            token = new(Token, value)
-            token.type = keywords[kind].get(value, kind) if kind in keywords else kind
-            token.start_pos, token.value, token.end_pos = start, value, position
-            token.line, token.column = first_line, column
-            token.end_line, token.end_column = line, position - line_start + 1
-            feed(token)
-        return interactive.feed_eof(token)
-
-    return run
+# alc's own scan of the tokens, for the parser it feeds (see alc.lark_internals).
+_tokens = lru_cache(maxsize=1)(lark_internals.scanner)
 
 
 @contextmanager
@@ -261,7 +188,7 @@ def _without_forbidden(text: str, path: str, diagnostics: Diagnostics) -> str:
     for match in found:
         char = match.group()
         what = "a NUL character" if char == "\x00" else f"the lone surrogate U+{ord(char):04X}"
-        diagnostics.report("forbidden-character", _span_at(path, text, match.start()),
+        diagnostics.report("forbidden-character", ast.span_at(path, text, match.start()),
                            f"{what}, which no AL file may hold",
                            help="delete it: clingo, which alc compiles to, cannot read it")
     return _FORBIDDEN.sub(" ", text) if found else text
@@ -274,12 +201,6 @@ def parse_literal(text: str, path: str, diagnostics: Diagnostics) -> ast.Literal
     except UnexpectedInput as error:
         _report(error, text, text, path, diagnostics)
         return None
-
-
-def _span_at(path: str, text: str, offset: int, length: int = 1) -> ast.Span:
-    line = text.count("\n", 0, offset) + 1
-    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
-    return ast.Span(path, line, column, line, column + max(1, length))
 
 
 def _token_span(path: str, token: Token) -> ast.Span:
@@ -319,12 +240,12 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     if isinstance(error, UnexpectedCharacters):
         offset = error.pos_in_stream
         if text.startswith(":-", offset) or text.startswith("<-", offset):
-            diagnostics.report("neck-instead-of-if", _span_at(path, text, offset, 2),
+            diagnostics.report("neck-instead-of-if", ast.span_at(path, text, offset, 2),
                                "AL writes `if` between a law's head and its body",
                                help="write `if` instead of `:-`")
         else:
             char = text[offset] if offset < len(text) else ""
-            diagnostics.report("unexpected-character", _span_at(path, text, offset),
+            diagnostics.report("unexpected-character", ast.span_at(path, text, offset),
                                f"unexpected character `{char}`")
         return offset, offset, False
     if isinstance(error, UnexpectedEOF) or (
@@ -332,11 +253,11 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
         offset = _previous_token(attempt, len(attempt)) or 0
         expected = set(_expected(error))
         if "DOT" in expected:
-            diagnostics.report("missing-period", _span_at(path, text, max(offset - 1, 0)),
+            diagnostics.report("missing-period", ast.span_at(path, text, max(offset - 1, 0)),
                                "the last statement does not end with a period",
                                help="end every statement with `.`")
         else:
-            diagnostics.report("unexpected-end", _span_at(path, text, max(offset - 1, 0)),
+            diagnostics.report("unexpected-end", ast.span_at(path, text, max(offset - 1, 0)),
                                "the file ends in the middle of a statement")
         return offset, max(offset - 1, 0), False
     assert isinstance(error, UnexpectedToken)
@@ -345,7 +266,7 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     expected = set(_expected(error))
     neck = _neck(attempt, offset)
     if neck is not None:
-        diagnostics.report("neck-instead-of-if", _span_at(path, text, neck, 2),
+        diagnostics.report("neck-instead-of-if", ast.span_at(path, text, neck, 2),
                            "AL writes `if` between a law's head and its body",
                            help=f"write `if` instead of `{text[neck:neck + 2]}`")
         # Recovery blanks the statement from the `:-` on: left in place, it would
@@ -353,7 +274,7 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
         return offset, neck, False
     previous = _previous_token(attempt, offset)
     if "DOT" in expected and previous is not None and text.count("\n", previous, offset) > 0:
-        diagnostics.report("missing-period", _span_at(path, text, previous - 1),
+        diagnostics.report("missing-period", ast.span_at(path, text, previous - 1),
                            "this statement does not end with a period",
                            help="add `.` at the end of the line")
         return offset, previous - 1, True
@@ -361,7 +282,7 @@ def _report(error: UnexpectedInput, text: str, attempt: str, path: str,
     if keyword is not None:
         start, end = keyword
         word = text[start:end]
-        diagnostics.report("reserved-word", _span_at(path, text, start, end - start),
+        diagnostics.report("reserved-word", ast.span_at(path, text, start, end - start),
                            f"`{word}` is a keyword of AL and cannot be used as a name",
                            help=f"rename it, e.g. `{word}_`")
         return start, start, False

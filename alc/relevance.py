@@ -32,6 +32,7 @@ import clingo
 
 from alc import ast
 from alc.check import Checked, Model
+from alc.errors import NoAnswerSet
 from alc.lower import Block, constraint_block, denial_block, denies_fluents, quote, term_text as _term, vocabulary
 from alc.partition import Partition
 from alc.signature import Predicate
@@ -244,7 +245,7 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     of ``plan`` (a ``PlanResult`` or a sequence of ``Step``): what is relevant in
     some preferred answer set in which the plan's actions, and no other agent
     actions, occur (clingo's brave consequences)."""
-    from alc.solve import Mode, Session
+    from alc.solve import Mode, Session, only_these_actions
 
     steps = list(plan.plans[0]) if hasattr(plan, "plans") and plan.plans else list(plan or [])
     start = compiled.lowered_scenario.current_step if compiled.lowered_scenario else 0
@@ -257,16 +258,8 @@ def ground_relevance(compiled, plan=None) -> list[TransitionRelevance]:
     session.grow(horizon, also=[(PART, [clingo.Number(t)]) for t in range(1, horizon + 1)])
     models = session.models()
     if not models:
-        raise ValueError("no answer set executes the plan from the history")
+        raise NoAnswerSet("no answer set executes the plan from the history")
     return _transitions([symbol for atoms in models for symbol in atoms], horizon)
-
-
-def only_these_actions(actions: list[tuple[str, int]]) -> str:
-    """A program that makes the given agent actions happen at their steps and
-    rules out every other agent action, so that answer sets follow one plan."""
-    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
-    return ("#program base.\n" + facts + "#program step(t).\n"
-            ":- occurs(A, t-1), not hpd(A, t-1), not expl(A, t-1), t > 0.\n")
 
 
 def _transitions(symbols, horizon: int) -> list[TransitionRelevance]:

@@ -22,16 +22,17 @@ import json
 import os
 import stat
 import tempfile
+from typing import Any
 
 from lark import Lark
-from lark.grammar import Rule
-from lark.lexer import TerminalDef
+
+from alc import lark_internals
 
 FORMAT = "alc-lark-tables 1"
 _TUPLE, _PAIRS = "\x00tuple", "\x00pairs"
 
 
-def load(path: str, key: str, transformer) -> Lark | None:
+def load(path: str, key: str, transformer: Any) -> Lark | None:
     """The parser from the tables kept at ``path``, with ``transformer``'s
     callbacks, or None where there is no file with this key that may be trusted."""
     try:
@@ -46,7 +47,7 @@ def load(path: str, key: str, transformer) -> Lark | None:
             kept = json.loads(file.read(), object_hook=_decode)
         if kept.get("key") != key:
             return None
-        return Lark._load_from_dict(kept["data"], kept["memo"], transformer=transformer)
+        return lark_internals.load_tables(kept["data"], kept["memo"], transformer)
     except Exception:  # a damaged or foreign file, or a Lark that loads differently: rebuild
         return None
 
@@ -55,12 +56,8 @@ def save(lark: Lark, path: str, key: str) -> None:
     """Keep ``lark``'s tables at ``path`` (readable and writable by the user
     only), replacing the file at once; nothing where that fails."""
     try:
-        from lark.lark import _LOAD_ALLOWED_OPTIONS
-
-        data, memo = lark.memo_serialize([TerminalDef, Rule])
         # The options given again at every load (the transformer) are not data.
-        data["options"] = {name: value for name, value in data["options"].items()
-                           if name not in _LOAD_ALLOWED_OPTIONS}
+        data, memo = lark_internals.tables(lark)
         text = json.dumps({"key": key, "data": _encode(data), "memo": _encode(memo)},
                           separators=(",", ":"))
     except (ImportError, AttributeError, TypeError, ValueError):
@@ -89,7 +86,7 @@ def _trusted(status: os.stat_result) -> bool:
         not status.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
 
 
-def _encode(value):
+def _encode(value: Any) -> Any:
     if isinstance(value, dict):
         if all(type(name) is str for name in value):
             return {name: _encode(item) for name, item in value.items()}
@@ -103,7 +100,7 @@ def _encode(value):
     raise TypeError(f"Lark's tables hold a {type(value).__name__}, which JSON cannot keep")
 
 
-def _decode(value: dict):
+def _decode(value: dict[str, Any]) -> Any:
     if len(value) == 1:
         if _TUPLE in value:
             return tuple(value[_TUPLE])

@@ -29,15 +29,12 @@ from typing import Iterable, Mapping
 import clingo
 
 from alc import guard
+from alc.errors import NoAnswerSet, SolveError
 from alc.runtime.manifest import Manifest
-from alc.solve import ground_within, solve_within
+from alc.solve import ground_within, only_these_actions, solve_within
 
 VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
 MESSAGE_LIMIT = 20
-
-
-class SolveError(Exception):
-    """clingo refused the programs, or no answer set executes the actions."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -56,14 +53,6 @@ class Transition:
         """The relevant literals the action is expected to change: atom -> new value."""
         return {atom: value for atom, value in self.after.items()
                 if value is not None and self.before.get(atom) != value}
-
-
-def only_these_actions(actions: Iterable[tuple[str, int]]) -> str:
-    """Facts that the actions happen at their steps, and a constraint that no other
-    agent action occurs, so that every answer set follows this one plan."""
-    facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
-    return ("#program base.\n" + facts + "#program step(t).\n"
-            ":- occurs(A, t-1), not hpd(A, t-1), not expl(A, t-1), t > 0.\n")
 
 
 def _readout(manifest: Manifest, sorts: Iterable[str]) -> str:
@@ -112,7 +101,7 @@ def _control(arguments: list[str], texts: list[str]) -> tuple[clingo.Control, li
             guard.check(text)   # alc.guard.Refused: a program with what alc never writes
             control.add("base", [], text)
     except RuntimeError:
-        raise SolveError("; ".join(errors) or "clingo could not parse the programs") from None
+        raise SolveError(errors or ["clingo could not parse the programs"]) from None
     return control, errors
 
 
@@ -120,7 +109,7 @@ def _ground(control: clingo.Control, parts, errors: list[str], deadline: float |
     try:
         ground_within(control, parts, deadline)
     except RuntimeError:
-        raise SolveError("; ".join(errors) or "clingo could not ground the programs") from None
+        raise SolveError(errors or ["clingo could not ground the programs"]) from None
 
 
 def _preferred_models(control: clingo.Control, deadline: float | None = None) -> list[list[clingo.Symbol]]:
@@ -172,7 +161,7 @@ def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
     (see ``answer_sets``), from step 0. alc.solve.TimeLimit if ``deadline`` comes first."""
     horizon, models = answer_sets(manifest, actions, programs, horizon, deadline=deadline)
     if not models:
-        raise SolveError("no answer set executes these actions from the history")
+        raise NoAnswerSet("no answer set executes these actions from the history")
     return [_transition(manifest, models, step) for step in range(horizon)]
 
 
@@ -199,7 +188,7 @@ def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str
     solve_within(control, deadline,
                  on_model=lambda model: last.__setitem__(slice(None), [model.symbols(shown=True)]))
     if not last:
-        raise SolveError("the states contradict the domain's state constraints or statics")
+        raise NoAnswerSet("the states contradict the domain's state constraints or statics")
     return _transition(manifest, last, step)
 
 
