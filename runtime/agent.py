@@ -65,6 +65,7 @@ class Metrics:
     plans: int = 0
     replans: int = 0
     failures: int = 0                # actions taken back as failed without effect
+    checks_skipped: int = 0          # plans kept without a check: the commits were as expected
     largest_belief: int = 0          # the most probabilities one action's belief kept
     world_seconds: float = 0.0
     planning_seconds: float = 0.0
@@ -133,6 +134,9 @@ class Agent:
     committed_scene: dict[str, bool] = field(init=False, default_factory=dict)
     readings: dict[str, int] = field(init=False, default_factory=dict)
     _undone: dict[int, int] = field(init=False, default_factory=dict)
+    # Whether what the last action committed is what every preferred answer set of
+    # the history said it would be (``act``): then the plan still reaches the goal.
+    _confirmed: bool = field(init=False, default=False)
 
     def __post_init__(self):
         if self.policy not in POLICIES:
@@ -204,6 +208,14 @@ class Agent:
         domain has no way to say so: a move that fell short after every attempt):
         it and its commits are taken back and the plan goes on from before it."""
         reason = "no plan yet"
+        confirmed, self._confirmed = self._confirmed, False
+        if self.plan and confirmed:
+            # The plan was found in a preferred answer set of the history, in which
+            # the action it had next happened; every preferred one agreed on what
+            # was then committed, so that answer set is still one of the history's,
+            # and the rest of the plan still reaches the goal in it: no solver call.
+            self.metrics.checks_skipped += 1
+            return Decision(self.plan[0])
         if self.plan:
             remaining = list(self.plan)
             if self._timed("check_seconds", lambda: follows(self.problem(), remaining, **self._deadline())):
@@ -351,6 +363,8 @@ class Agent:
             facts = self._act_probabilistically(action, world, emit, belief, expected)
         self._commit(emit, facts, truth)
         self.history.act(action, facts)
+        self._confirmed = bool(self.plan) and self.plan[0] == action and all(
+            transition.after.get(atom) is value for atom, value in map(_fact_atom, facts))
         self.plan = self.plan[1:] if self.plan else self.plan
 
     def _act_probabilistically(self, action, world, emit, belief: Belief, expected: dict) -> tuple[str, ...]:
@@ -428,6 +442,7 @@ class Agent:
         if facts:
             self._commit(emit, tuple(facts), truth)
             self.history.observe(facts)
+            self._confirmed = False   # what was seen may not be what the plan's answer set says
             if self.artifact.restoring:
                 found = self._timed("diagnosis_seconds", lambda: diagnose(self.problem(), **self._deadline()))
                 alternatives = self.explanations(found) if found is not None else []
