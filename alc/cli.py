@@ -217,12 +217,15 @@ def _expl_text(atom: str) -> str:
 
 
 def _unexplainable(compiled: Compiled, scenario: Path, format: Format,
-                   deadline: Optional[float] = None) -> None:
+                   deadline: Optional[float] = None, spans=None) -> None:
+    """P102 at each record no explanation reconciles (``spans``, found here unless
+    given)."""
     from alc.explain import conflicts
 
     diagnostics = Diagnostics()
-    with _clingo_errors(compiled, format):
-        spans = conflicts(compiled, deadline)
+    if spans is None:
+        with _clingo_errors(compiled, format):
+            spans = conflicts(compiled, deadline)
     start = compiled.lowered_scenario.current_step
     if not spans:
         diagnostics.report("inconsistent-history", None,
@@ -252,35 +255,55 @@ def explain_command(
     compiled = _compile(domain, scenario, format)
     with _clingo_errors(compiled, format):
         result = explain(compiled, every, semantics.value, deadline)
+    if result.status == "unexplainable" and format is Format.json:
+        # One document, as for any other outcome: the records in conflict are its
+        # `conflicts` (each where it stands in the scenario), and the exit code says
+        # that nothing explains the history.
+        typer.echo(json.dumps(result.to_json(), indent=2))
+        raise typer.Exit(1)
     if result.status == "unexplainable":
-        _unexplainable(compiled, scenario, format, deadline)
+        _unexplainable(compiled, scenario, format, deadline, result.conflicts)
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
         return
+    for line in explanation_lines(result):
+        typer.echo(line)
+
+
+def explanation_lines(result) -> list[str]:
+    """The text of `alc explain`: every explanation its JSON lists. The defaults
+    that do not hold in all of them are noted once, after them; those that do not
+    hold in some only are part of each explanation where they do not."""
+    explanations = result.explanations
+    common = set.intersection(*(set(e.defaults) for e in explanations)) if explanations else set()
+    step, count = result.current_step, len(explanations)
+    if result.status == "consistent" and count <= 1:
+        return [f"the history up to step {step} is consistent: nothing to explain"] + _defaults_note(common)
     if result.status == "consistent":
-        typer.echo(f"the history up to step {result.current_step} is consistent: nothing to explain")
-        _print_defaults(result.explanations)
-        return
-    kind = "explanation" if result.mode == "all" else "minimal explanation"
-    count = len(result.explanations)
-    typer.echo(f"{count} {kind}{'s' if count != 1 else ''} of the history up to step {result.current_step}:")
-    for number, explanation in enumerate(result.explanations, start=1):
-        parts = [f"{action} happened at step {step}" for action, step in explanation.exogenous]
+        # Nothing unexpected happened, but the answer sets differ in which defaults
+        # give way: each is an alternative.
+        lines = [f"the history up to step {step} is consistent, with {count} alternative sets of defaults"
+                 " that do not hold:"]
+    else:
+        kind = "explanation" if result.mode == "all" else "minimal explanation"
+        lines = [f"{count} {kind}{'s' if count != 1 else ''} of the history up to step {step}:"]
+    for number, explanation in enumerate(explanations, start=1):
+        parts = [f"{action} happened at step {at}" for action, at in explanation.exogenous]
         parts += [f"{literal} (by {rule})" for rule, literal in explanation.assumptions]
-        typer.echo(f"  {number}. " + ("; ".join(parts) if parts else "nothing unexpected"))
-    _print_defaults(result.explanations)
+        parts += [f"{name} does not hold ({literal})" for name, literal in explanation.defaults
+                  if (name, literal) not in common]
+        if not parts:
+            parts = ["only the defaults noted below do not hold" if explanation.defaults
+                     else "nothing unexpected"]
+        lines.append(f"  {number}. " + "; ".join(parts))
+    return lines + _defaults_note(common)
 
 
-def _print_defaults(explanations) -> None:
-    """Defaults that do not hold in every explanation, as a note."""
-    if not explanations:
-        return
-    common = set(explanations[0].defaults)
-    for explanation in explanations[1:]:
-        common &= set(explanation.defaults)
-    if common:
-        typer.echo("defaults that do not hold: "
-                   + "; ".join(f"{name} ({literal})" for name, literal in sorted(common)))
+def _defaults_note(common) -> list[str]:
+    """The defaults that do not hold in every explanation, as a note."""
+    if not common:
+        return []
+    return ["defaults that do not hold: " + "; ".join(f"{name} ({literal})" for name, literal in sorted(common))]
 
 
 @app.command("query")
@@ -289,7 +312,9 @@ def query_command(
     scenario: Path = ExistingFile,
     literal: str = typer.Argument(..., help="a ground literal, e.g. 'is_open(d2)'; "
                                   "put `--` before a negated one: -- '-in_hand(rob1, ds1)'"),
-    at: Optional[int] = typer.Option(None, "--at", min=0, help="the step (default: the current step)"),
+    at: Optional[int] = typer.Option(None, "--at", min=0, max=MAX_STEPS,
+                                     help="the step of a fluent (default: the current step; a later one: "
+                                          "what holds if nothing more happens)"),
     semantics: Semantics = SemanticsOption,
     format: Format = typer.Option(Format.text, "--format"),
     time_limit: Optional[float] = TimeLimitOption,
@@ -307,11 +332,10 @@ def query_command(
     parsed = parse_literal(literal, "<query>", diagnostics)
     if parsed is None or not check_query(compiled.model, parsed, diagnostics):
         _fail(diagnostics, sources, format)
-    now = compiled.lowered_scenario.current_step
-    if at is not None and at > now:
-        diagnostics.report("step-beyond-history", None,
-                           f"step {at} is beyond the history, which runs up to step {now}",
-                           help="query a step of the history; `alc plan` looks ahead")
+    if at is not None and parsed.atom.name not in {p.name for p in compiled.model.signature.fluents()}:
+        diagnostics.report("step-of-static", parsed.span,
+                           f"`{parsed.atom.name}` is a static: it has one value at every step, and no step to ask at",
+                           help="leave out --at")
         _fail(diagnostics, sources, format)
     with _clingo_errors(compiled, format):
         result = query(compiled, parsed, at, semantics.value, deadline)
@@ -320,11 +344,29 @@ def query_command(
     if format is Format.json:
         typer.echo(json.dumps(result.to_json(), indent=2))
         return
-    where = f" at step {result.step}" if result.step is not None else ""
-    typer.echo(f"{result.literal}{where}: {result.answer}")
-    if result.answer == "unknown":
-        typer.echo(f"  of the {result.answer_sets} distinct value(s) across answer sets, it holds in "
-                   f"{result.holds_in} and its complement in {result.complement_in}")
+    for line in query_lines(result):
+        typer.echo(line)
+
+
+def query_lines(result) -> list[str]:
+    """The text of `alc query`: the answer, and for `unknown` how the answer sets
+    divide."""
+    where = "" if result.step is None else f" at step {result.step}"
+    if result.after:
+        where += f" ({result.after} step{'s' if result.after != 1 else ''} after the history, if nothing more happens)"
+    lines = [f"{result.literal}{where}: {result.answer}"]
+    if result.answer != "unknown":
+        return lines
+    neither = result.answer_sets - result.holds_in - result.complement_in
+    if result.holds_in == 0 and result.complement_in == 0:
+        lines.append("  neither it nor its complement follows: nothing concludes it either way")
+    elif neither:
+        lines.append(f"  of the {result.answer_sets} distinct values across answer sets, it holds in "
+                     f"{result.holds_in}, its complement in {result.complement_in}, and neither in {neither}")
+    else:
+        lines.append(f"  of the {result.answer_sets} distinct values across answer sets, it holds in "
+                     f"{result.holds_in} and its complement in {result.complement_in}")
+    return lines
 
 
 def _print_plans(result) -> None:

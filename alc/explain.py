@@ -18,6 +18,7 @@ import clingo
 
 from alc import ast, history
 from alc.lower import instance_variables, literal_text, term_text
+from alc.names import SETTLING
 from alc.pipeline import Compiled
 from alc.signature import EXOGENOUS
 from alc.history import PROJECTION, Problem, plan_problem
@@ -58,7 +59,8 @@ class ExplainResult:
             "mode": self.mode,
             "current_step": self.current_step,
             "explanations": [e.to_json() for e in self.explanations],
-            "conflicts": [{"path": s.path, "line": s.line, "column": s.column} for s in self.conflicts],
+            "conflicts": [{"path": s.path, "line": s.line, "column": s.column,
+                           "end_line": s.end_line, "end_column": s.end_column} for s in self.conflicts],
             "timing": self.timing.to_json(),
         }
 
@@ -155,11 +157,13 @@ class QueryResult:
     complement_in: int               # where its complement holds
     answer_sets: int
     explained: bool
+    after: int = 0                   # steps after the history's current step (a projection)
 
     def to_json(self) -> dict:
         return {"literal": self.literal, "step": self.step, "answer": self.answer,
                 "holds_in": self.holds_in, "complement_in": self.complement_in,
-                "answer_sets": self.answer_sets, "explained_history": self.explained}
+                "answer_sets": self.answer_sets, "explained_history": self.explained,
+                "steps_after_history": self.after}
 
 
 def query(compiled: Compiled, literal: ast.Literal, step: int | None,
@@ -175,11 +179,17 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
     if literal.atom.name in fluents:
         # States are complete: a fluent is false where it does not hold (and in a
         # framed program -holds is only a falsity some law causes).
-        at = step if step is not None else compiled.lowered_scenario.current_step
+        now = compiled.lowered_scenario.current_step
+        at = step if step is not None else now
         positive = f"holds({atom}, {at})"
         extra = f"#program step(t).\n#project {positive} : t = {at}.\n"
+        if at > now:
+            # Projection: after the history nothing happens that it does not record
+            # (the closed world for actions), so no agent action is chosen either,
+            # as the planner would where the goal does not hold yet.
+            extra += f"#program base.\n{SETTLING}.\n"
     else:
-        at = None
+        now = at = None
         positive = atom
         extra = f"#project {positive}.\n#project -{atom}.\n"
     found = history_session(compiled, semantics, at, extra, beyond_applications=True, deadline=deadline)
@@ -195,7 +205,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         answer = {"true": "false", "false": "true"}.get(answer, answer)
         holds, against = against, holds
     return QueryResult(("-" if literal.negated else "") + atom, at, answer, sum(holds), sum(against),
-                       len(models), session.explaining)
+                       len(models), session.explaining, max(0, at - now) if at is not None else 0)
 
 
 def _same(atom: clingo.Symbol, wanted: clingo.Symbol, negated: bool) -> bool:

@@ -9,3 +9,4 @@ NEVER = "alc_never_"
 APPLICATION = "alc_appl"      # alc_appl(R): CR rule or default instance R is applied
 EXOGENOUS_APPLICATION = "alc_exogenous"   # alc_appl(alc_exogenous(A, I)): A assumed at I
 NOW = "alc_now"               # alc_now(N): the history's current step
+SETTLING = "alc_settling"     # while true, the planner chooses no agent action

@@ -229,8 +229,10 @@ def test_query_errors_are_located():
     bad = run("query", RESTAURANT / "restaurant.al", RESTAURANT / "locked_door.al", "is_opn(d2)")
     assert bad.exit_code == 1 and "C104" in bad.stderr and "did you mean `is_open`" in bad.stderr
     beyond = run("query", RESTAURANT / "restaurant.al", RESTAURANT / "locked_door.al", "is_open(d2)",
-                 "--at", 9)
-    assert beyond.exit_code == 1 and "H102" in beyond.stderr
+                 "--at", 1001)
+    assert beyond.exit_code == 2 and "1000" in beyond.output     # past the 1,000 steps a history may run to
+    static = run("query", TEXTBOOK / "tweety.al", TEXTBOOK / "empty.al", "flies(sam)", "--at", 0)
+    assert static.exit_code == 1 and "<query>:1:1: H105" in static.stderr
     broken = run("query", RESTAURANT / "restaurant.al", RESTAURANT / "locked_door.al", "is_open(d2")
     assert broken.exit_code == 1 and "<query>:1:" in broken.stderr
 
