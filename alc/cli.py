@@ -162,6 +162,13 @@ def _write(compiled: Compiled, folder: Path | None, format: Format) -> list[Path
     return written
 
 
+# The longest plan `alc plan` looks for unless told: five times the 20 it was,
+# which a 33-step problem ran into. It bounds only the search for a goal that no
+# plan reaches (a domain of one range sort searched all 1,000 steps a history may
+# run to in 17 to 23 s, and 100 in 1.1 to 1.4 s); --time-limit bounds any search.
+PLAN_STEPS = 100
+
+
 class Semantics(str, Enum):
     cardinality = "cardinality"
     subset = "subset"
@@ -175,7 +182,9 @@ SemanticsOption = typer.Option(Semantics.cardinality, "--cr-semantics",
 def plan_command(
     domain: Path = ExistingFile,
     scenario: Path = ExistingFile,
-    max_steps: int = typer.Option(20, "--max-steps", min=0, max=MAX_STEPS, help="the longest plan to look for"),
+    max_steps: int = typer.Option(PLAN_STEPS, "--max-steps", min=0, max=MAX_STEPS,
+                                  help=f"the longest plan to look for (at most {MAX_STEPS}); "
+                                       "--time-limit bounds the search by time"),
     all_plans: bool = typer.Option(False, "--all", help="list every distinct shortest plan"),
     concurrent: bool = typer.Option(False, "--concurrent",
                                     help="let several agent actions happen at one step"),

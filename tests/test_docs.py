@@ -10,7 +10,7 @@ The fenced blocks of docs/language.md say what they are in their info string:
         plan=N | plan=none     alc plan finds a shortest plan of N steps (or none)
         plans=M                alc plan --all lists M distinct shortest plans
         concurrent             plan with --concurrent
-        max-steps=K            plan with --max-steps K (default 20)
+        max-steps=K            plan with --max-steps K (default alc plan's, PLAN_STEPS)
         explain=N              alc explain finds N explanations
         explain=consistent     alc explain finds nothing to explain
         all                    explain with --all
@@ -44,7 +44,7 @@ import pytest
 from lark import Lark, Token
 from typer.testing import CliRunner
 
-from alc.cli import app
+from alc.cli import PLAN_STEPS, app
 from alc.diagnostics import CODES, CompileFailed, Diagnostics
 from alc.parse import LARK_OPTIONS, grammar, parse_literal
 from alc.pipeline import compile_files
@@ -227,7 +227,7 @@ def _plan(compiled, block: Block, all_plans: bool):
     from alc.explain import plan_scenario
 
     concurrent, semantics = _mode(block)
-    max_steps = int(block.info.get("max-steps", 20))
+    max_steps = int(block.info.get("max-steps", PLAN_STEPS))
     return plan_scenario(compiled, max_steps, all_plans, not concurrent, semantics)
 
 
