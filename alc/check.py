@@ -123,6 +123,28 @@ def check_query(model: Model, literal: ast.Literal, diagnostics: Diagnostics) ->
     return predicate is not None and len(diagnostics) == before
 
 
+def preference_chain(preferences: list[ast.Preference], start: str, end: str) -> list[str] | None:
+    """The defaults from ``start`` down to ``end`` along ``prefer a over b``
+    (``start`` first, ``end`` last), by a shortest chain; None if none leads there."""
+    below: dict[str, list[str]] = {}
+    for node in preferences:
+        below.setdefault(node.preferred.name, []).append(node.over.name)
+    came = {start: None}
+    queue = [start]
+    for name in queue:
+        if name == end:
+            chain = []
+            while name is not None:
+                chain.append(name)
+                name = came[name]
+            return chain[::-1]
+        for lower in below.get(name, ()):
+            if lower not in came:
+                came[lower] = name
+                queue.append(lower)
+    return None
+
+
 class _Checker(Declarations):
     """The laws and scenario statements, over the signature ``Declarations`` built."""
 
@@ -264,6 +286,15 @@ class _Checker(Declarations):
         if item.preferred.name == item.over.name:
             self.diagnostics.report("undeclared-default", item.over.span,
                                     "a default cannot be preferred over itself")
+            return
+        # Preferences are transitive (alc.lower.preference_closure): one that closes
+        # a cycle would prefer a default over itself.
+        chain = preference_chain([c.node for c in model.preferences], item.over.name, item.preferred.name)
+        if chain is not None:
+            path = " over ".join([item.preferred.name] + chain)
+            self.diagnostics.report("preference-cycle", item.span,
+                                    f"this preference closes a cycle: {path}",
+                                    help="preferences are transitive: drop one of the cycle's")
             return
         model.preferences.append(Checked(item, "preference", (), ()))
 

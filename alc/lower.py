@@ -979,17 +979,62 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
     for checked in filter(ours, model.preferences):
         node = checked.node
         better, worse = defaults[node.preferred.name], defaults[node.over.name]
-        initial = better.initially or worse.initially
-        step = NOW if initial else None
-        in_force = (f"not alc_appl({instance_term(better)})" if better.initially
-                    else f"not {_complement(better.head, None, words)}")
-        body = [f"alc_body({instance_term(worse)})", f"alc_body({instance_term(better)})",
-                f"not alc_ab({instance_term(better)})", in_force]
-        if initial:
-            body.append(f"{NOW} = 0")
-        rule = f"alc_ab({instance_term(worse)}) :- {', '.join(body)}."
-        target = out.restore_initial if initial else out.restore_static
-        target.append(Block(node.span, quote(text, node.span), (rule,)))
+        target = out.restore_initial if better.initially or worse.initially else out.restore_static
+        target.append(Block(node.span, quote(text, node.span), (_preference_rule(better, worse, words),)))
+    for chain in implied_preferences(model, document):
+        better, worse = defaults[chain[0].preferred.name], defaults[chain[-1].over.name]
+        target = out.restore_initial if better.initially or worse.initially else out.restore_static
+        last = next(node for node in reversed(chain) if node.span.path == document.path)
+        texts = {d.path: d.text for d in model.documents}
+        source = " ".join(quote(texts[node.span.path], node.span) for node in chain)
+        target.append(Block(last.span, source, (_preference_rule(better, worse, words),),
+                            tuple(node.span for node in chain if node is not last)))
+
+
+def _preference_rule(better: ast.Default, worse: ast.Default, words: Vocabulary) -> str:
+    """`prefer better over worse`: ``worse`` is blocked wherever ``better`` applies
+    and is in force (its head not known false; for an `initially` default, its CR
+    rule not applied). The instances are related through variables of one name."""
+    in_force = (f"not alc_appl({instance_term(better)})" if better.initially
+                else f"not {_complement(better.head, None, words)}")
+    body = [f"alc_body({instance_term(worse)})", f"alc_body({instance_term(better)})",
+            f"not alc_ab({instance_term(better)})", in_force]
+    if better.initially or worse.initially:
+        body.append(f"{NOW} = 0")
+    return f"alc_ab({instance_term(worse)}) :- {', '.join(body)}."
+
+
+def implied_preferences(model: Model, document: ast.Document) -> list[tuple[ast.Preference, ...]]:
+    """The preferences that transitivity adds (`prefer a over b` and `prefer b over
+    c`: a over c) and that this document's completes: each as its shortest chain of
+    written preferences, in order of the defaults' names. A pair written, or
+    implied by the documents before this one, is left out."""
+    index = [d.path for d in model.documents].index(document.path)
+    earlier = {d.path for d in model.documents[:index]}
+    now = earlier | {document.path}
+    before = _preference_chains([c.node for c in model.preferences if c.node.span.path in earlier])
+    after = _preference_chains([c.node for c in model.preferences if c.node.span.path in now])
+    return [chain for pair, chain in sorted(after.items()) if len(chain) > 1 and pair not in before]
+
+
+def _preference_chains(preferences: list[ast.Preference]) -> dict[tuple[str, str], tuple[ast.Preference, ...]]:
+    """Every (a, c) such that a chain of ``preferences`` leads from a down to c,
+    with a shortest such chain (the check refuses cycles)."""
+    below: dict[str, list[ast.Preference]] = {}
+    for node in preferences:
+        below.setdefault(node.preferred.name, []).append(node)
+    chains = {}
+    for start in sorted(below):
+        queue = [(start, ())]
+        seen = {start}
+        for name, chain in queue:
+            for node in below.get(name, ()):
+                if node.over.name not in seen:
+                    seen.add(node.over.name)
+                    found = chain + (node,)
+                    chains[(start, node.over.name)] = found
+                    queue.append((node.over.name, found))
+    return chains
 
 
 def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str] = frozenset()) -> list[str]:
