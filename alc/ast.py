@@ -27,7 +27,9 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Literal       -> atom: Atom, negated: bool
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
-    Term          -> Variable | Constant | Integer | BinaryOp
+    Term          -> Variable | Constant | Integer | BinaryOp | Absolute
+    BinaryOp      -> op: + - * / \\, left: Term, right: Term
+    Absolute      -> term: Term                          (`|t|`)
 """
 
 from __future__ import annotations
@@ -124,7 +126,15 @@ class BinaryOp:
     right: Term
 
 
-Term = Union[Variable, Constant, Integer, BinaryOp]
+@dataclass(frozen=True, slots=True)
+class Absolute:
+    """`|term|`, the absolute value."""
+
+    span: Span
+    term: Term
+
+
+Term = Union[Variable, Constant, Integer, BinaryOp, Absolute]
 
 
 @dataclass(frozen=True, slots=True)
@@ -299,11 +309,26 @@ def variables(node) -> list[Variable]:
             found.append(node)
         elif isinstance(node, (BinaryOp, Comparison)):
             waiting += (node.right, node.left)
+        elif isinstance(node, Absolute):
+            waiting.append(node.term)
         elif isinstance(node, Atom):
             waiting.extend(reversed(node.args))
         elif isinstance(node, Literal):
             waiting.append(node.atom)
     return found
+
+
+def operands(term) -> tuple:
+    """The terms an operation applies to: both sides of a BinaryOp, the one of an
+    Absolute; none for anything else."""
+    if isinstance(term, BinaryOp):
+        return term.left, term.right
+    if isinstance(term, Absolute):
+        return (term.term,)
+    return ()
+
+
+OPERATIONS = (BinaryOp, Absolute)
 
 
 def depth(term) -> int:
@@ -315,4 +340,7 @@ def depth(term) -> int:
         if isinstance(node, BinaryOp):
             deepest = max(deepest, level)
             waiting += ((node.left, level + 1), (node.right, level + 1))
+        elif isinstance(node, Absolute):
+            deepest = max(deepest, level)
+            waiting.append((node.term, level + 1))
     return deepest

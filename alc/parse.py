@@ -634,6 +634,12 @@ class _Builder:
     add = _binary("+")
     subtract = _binary("-")
     multiply = _binary("*")
+    divide = _binary("/")
+    modulo = _binary("\\")
+
+    def absolute(self, children):
+        open_, inner, close = children
+        return ast.Absolute(self._span(open_, close), _term(inner))
 
     def primary(self, children):
         """Only `( sum )` reaches here; Lark passes a lone primary on as it is."""
