@@ -447,7 +447,7 @@ class _Checker(Declarations):
                     (sig.members(sort) or not sig.is_integer_sort(sort)):
                 self.diagnostics.report("wrong-sort", term.span,
                                         f"{term.value} is not a `{sort}`")
-        elif isinstance(term, ast.BinaryOp):
+        elif isinstance(term, ast.OPERATIONS):
             if ast.depth(term) > MAX_TERM_DEPTH:
                 # Each later stage walks a term by recursion: bounded here, once.
                 self.diagnostics.report("deep-term", term.span,
@@ -459,7 +459,7 @@ class _Checker(Declarations):
             if sort is not None and not sig.is_integer_sort(sort):
                 self.diagnostics.report("arithmetic-on-symbols", term.span,
                                         f"arithmetic gives an integer, but this argument is a `{sort}`")
-            for side in (term.left, term.right):
+            for side in ast.operands(term):
                 self._arith(side, scope)
             if sort is not None:
                 scope.compound.append(Guard(sort, term))
@@ -468,9 +468,9 @@ class _Checker(Declarations):
         if isinstance(term, ast.Constant):
             self.diagnostics.report("arithmetic-on-symbols", term.span,
                                     f"`{term.name}` is a symbol; arithmetic needs integers")
-        elif isinstance(term, ast.BinaryOp):
-            self._arith(term.left, scope)
-            self._arith(term.right, scope)
+        elif isinstance(term, ast.OPERATIONS):
+            for side in ast.operands(term):
+                self._arith(side, scope)
         elif isinstance(term, ast.Variable):
             scope.seen(term)  # a variable only inside arithmetic has no sort: C112, not an unsafe rule
             scope.arithmetic.append(term)
@@ -533,16 +533,30 @@ class _Checker(Declarations):
             waiting = [(term, False)]
             while waiting:   # in post-order, with a stack: terms may nest 100 deep (C138)
                 node, ready = waiting.pop()
-                if isinstance(node, ast.BinaryOp) and not ready:
-                    waiting += ((node, True), (node.right, False), (node.left, False))
+                if isinstance(node, ast.OPERATIONS) and not ready:
+                    waiting += [(node, True)] + [(side, False) for side in reversed(ast.operands(node))]
                     continue
                 if isinstance(node, ast.Integer):   # one beyond them is C136 already
                     values[id(node)] = (node.value, node.value) if node.value in INTEGERS else None
                 elif isinstance(node, ast.Variable):
                     values[id(node)] = bounds.get(node.name)
-                elif isinstance(node, ast.BinaryOp):
-                    left, right = values[id(node.left)], values[id(node.right)]
-                    values[id(node)] = None if left is None or right is None else _apply(node.op, left, right)
+                elif isinstance(node, ast.OPERATIONS):
+                    sides = [values[id(side)] for side in ast.operands(node)]
+                    op = node.op if isinstance(node, ast.BinaryOp) else "||"
+                    if op in ("/", "\\") and sides[1] == (0, 0):
+                        self.diagnostics.report(
+                            "division-by-zero", node.right.span,
+                            "this divides by 0, which leaves the operation undefined at every instance",
+                            help="clingo drops each instance of a rule where a division by 0 stands")
+                        break
+                    if op in ("/", "\\") and None not in sides and _crashes(*sides):
+                        self.diagnostics.report(
+                            "integer-overflow", node.span,
+                            f"this operation can divide {INTEGERS.start} by -1, whose quotient is "
+                            f"{BEYOND_INTEGERS}: clingo would stop with an arithmetic fault",
+                            help="narrow the range sorts of its variables, or change the arithmetic")
+                        break
+                    values[id(node)] = None if None in sides else _apply(op, *sides)
                     found = values[id(node)]
                     if found is not None and (found[0] not in INTEGERS or found[1] not in INTEGERS):
                         low, high = found
@@ -571,14 +585,44 @@ class _Checker(Declarations):
         return None if low is None or low > high else (low, high)
 
 
-def _apply(op: str, left: tuple[int, int], right: tuple[int, int]) -> tuple[int, int]:
-    """The bounds of ``left op right`` for operands within their bounds."""
+def _apply(op: str, left: tuple[int, int], right: tuple[int, int] | None = None) -> tuple[int, int] | None:
+    """The bounds of ``left op right`` (of ``|left|`` for op "||") for operands
+    within their bounds: None where no value is defined (a divisor that can only
+    be 0). Division and remainder are clingo's: the quotient truncated toward
+    zero, and the remainder with the sign of the dividend."""
+    if op == "||":
+        low, high = left
+        return (0 if low <= 0 <= high else min(abs(low), abs(high))), max(abs(low), abs(high))
     if op == "+":
         return left[0] + right[0], left[1] + right[1]
     if op == "-":
         return left[0] - right[1], left[1] - right[0]
-    products = [a * b for a in left for b in right]
-    return min(products), max(products)
+    if op == "*":
+        products = [a * b for a in left for b in right]
+        return min(products), max(products)
+    # A divisor's bounds without 0, in the parts of one sign (where the quotient is
+    # monotone in both operands, so its bounds are at the corners).
+    divisors = [(low, high) for low, high in ((right[0], min(right[1], -1)), (max(right[0], 1), right[1]))
+                if low <= high]
+    if not divisors:
+        return None
+    if op == "/":
+        quotients = [_truncated(a, b) for low, high in divisors for a in left for b in (low, high)]
+        return min(quotients), max(quotients)
+    largest = max(max(abs(low), abs(high)) for low, high in divisors) - 1
+    return (max(left[0], -largest) if left[0] < 0 else 0), (min(left[1], largest) if left[1] > 0 else 0)
+
+
+def _truncated(a: int, b: int) -> int:
+    """clingo's a / b: rounded toward zero (Python's // rounds down)."""
+    quotient = abs(a) // abs(b)
+    return quotient if (a < 0) == (b < 0) else -quotient
+
+
+def _crashes(left: tuple[int, int], right: tuple[int, int]) -> bool:
+    """Whether a division or remainder can be of the least integer by -1, which is
+    an arithmetic fault in clingo, not a value (the remainder too)."""
+    return left[0] <= INTEGERS.start and right[0] <= -1 <= right[1]
 
 
 class _Scope:

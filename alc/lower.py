@@ -738,6 +738,8 @@ def _substitute(literal: ast.Literal, mapping: dict[str, ast.Term]) -> ast.Liter
             return mapping.get(t.name, t)
         if isinstance(t, ast.BinaryOp):
             return ast.BinaryOp(t.span, t.op, term(t.left), term(t.right))
+        if isinstance(t, ast.Absolute):
+            return ast.Absolute(t.span, term(t.term))
         return t
     atom = literal.atom
     return ast.Literal(literal.span, ast.Atom(atom.span, atom.name, tuple(term(a) for a in atom.args)),
@@ -776,6 +778,8 @@ def literal_text(literal: ast.Literal, binding: dict[str, str] | None = None, fl
             return binding.get(t.name, t.name)
         if isinstance(t, ast.BinaryOp):
             return f"({term(t.left)}{t.op}{term(t.right)})"
+        if isinstance(t, ast.Absolute):
+            return f"|{term(t.term)}|"
         return term_text(t)
     atom = literal.atom
     text = f"{atom.name}({','.join(term(a) for a in atom.args)})" if atom.args else atom.name
@@ -1110,4 +1114,6 @@ def term_text(term) -> str:
         return str(term.value)
     if isinstance(term, ast.BinaryOp):
         return f"({term_text(term.left)}{term.op}{term_text(term.right)})"
+    if isinstance(term, ast.Absolute):
+        return f"|{term_text(term.term)}|"
     raise TypeError(f"not a term: {term!r}")

@@ -48,6 +48,8 @@ def _occurs(name: str, term, s: dict) -> bool:
         return term.name == name
     if isinstance(term, ast.BinaryOp):
         return _occurs(name, term.left, s) or _occurs(name, term.right, s)
+    if isinstance(term, ast.Absolute):
+        return _occurs(name, term.term, s)
     return False
 
 
@@ -71,6 +73,8 @@ def _unify(a, b, s: dict) -> dict | None:
     if isinstance(a, ast.BinaryOp) and isinstance(b, ast.BinaryOp) and a.op == b.op:
         s = _unify(a.left, b.left, s)
         return None if s is None else _unify(a.right, b.right, s)
+    if isinstance(a, ast.Absolute) and isinstance(b, ast.Absolute):
+        return _unify(a.term, b.term, s)
     return None  # different kinds of term, or arithmetic we do not evaluate: no claim
 
 
@@ -91,6 +95,8 @@ def substitute(node, s: dict):
         return found if found is node else substitute(found, s)
     if isinstance(node, ast.BinaryOp):
         return replace(node, left=substitute(node.left, s), right=substitute(node.right, s))
+    if isinstance(node, ast.Absolute):
+        return replace(node, term=substitute(node.term, s))
     if isinstance(node, ast.Atom):
         return replace(node, args=tuple(substitute(a, s) for a in node.args))
     if isinstance(node, ast.Literal):
@@ -105,6 +111,8 @@ def rename(node, suffix: str):
         return replace(node, name=node.name + suffix)
     if isinstance(node, (ast.BinaryOp, ast.Comparison)):
         return replace(node, left=rename(node.left, suffix), right=rename(node.right, suffix))
+    if isinstance(node, ast.Absolute):
+        return replace(node, term=rename(node.term, suffix))
     if isinstance(node, ast.Atom):
         return replace(node, args=tuple(rename(a, suffix) for a in node.args))
     if isinstance(node, ast.Literal):

@@ -56,6 +56,8 @@ def constants(item) -> set[str]:
         elif isinstance(t, ast.BinaryOp):
             term(t.left)
             term(t.right)
+        elif isinstance(t, ast.Absolute):
+            term(t.term)
 
     for _, atom in mentions(item):
         for arg in atom.args:

@@ -28,7 +28,7 @@ syn match   alPredicate  "\<[a-z][A-Za-z0-9_]*\>\ze\s*("
 syn match   alLabel      "\<[a-z][A-Za-z0-9_]*\>\ze\s*:[:+-]\@!"
 syn match   alVariable   "\<[A-Z][A-Za-z0-9_]*\>"
 syn match   alNumber     "\<[0-9]\+\>"
-syn match   alOperator   "::\|\.\.\|:+\|!=\|<=\|>=\|[=<>+*-]"
+syn match   alOperator   "::\|\.\.\|:+\|!=\|<=\|>=\|[=<>+*/\\|-]"
 syn match   alNeck       ":-\|<-"
 syn match   alPeriod     "\.\@1<!\.\.\@!"
 

@@ -32,6 +32,7 @@ laws
   impossible put(B, T) if covered(B).
   impossible put(B, T), drop(B).
   false if charge(R, L), L < 1 + 0 * 2 - 1.
+  false if charge(R, L), |L - 3| / 2 > L \ 2.
   guess: heavy(B) :+ box(B).
   drop(B) causes -on(B, T) if tilt(B, D), D > 0, on(B, T).
   charge_up(R) causes charge(R, 3).
