@@ -8,7 +8,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
                    | CausalLaw | StateConstraint | Impossible
                    | InitialFact | Observation | Happening | Goal
     SortDecl      -> names: Ident+, parents: Ident*       (no parents: root sorts)
-    RangeSort     -> name: Ident, low: int, high: int
+    RangeSort     -> name: Ident, low: int, high: int, parents: Ident*
     ObjectDecl    -> names: Ident+, sort: Ident
     SignatureDecl -> kind: static|basic|defined|agent|exogenous, name: Ident, args: Ident*
     CausalLaw     -> action: Atom, head: Literal, body: Condition*
@@ -175,6 +175,7 @@ class RangeSort:
     name: Ident
     low: int
     high: int
+    parents: tuple[Ident, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

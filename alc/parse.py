@@ -553,6 +553,10 @@ class _Builder:
         name, low, high, dot = children
         return ast.RangeSort(self._span(name, dot), name, low, high)
 
+    def range_subsort(self, children):
+        name, low, high, parents, dot = children
+        return ast.RangeSort(self._span(name, dot), name, low, high, parents)
+
     def object_decl(self, children):
         names, sort, dot = children
         return ast.ObjectDecl(self._span(names[0], dot), names, sort)
