@@ -106,8 +106,15 @@ class Declarations:
                     self.diagnostics.report("large-range", item.span,
                                             f"the range has {item.high - item.low + 1:,} values; at most"
                                             f" {RANGE_LIMIT:,} can be ground")
-                if self._claim(item.name):
-                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
+                parents = tuple(p.name for p in item.parents)
+                known = sig.sorts.get(item.name.name)
+                if known is not None and known.range is None and known.parents:
+                    # Placed under a parent by a `::` statement before its range: the
+                    # range completes that sort (sections come in any order).
+                    merged = known.parents + tuple(p for p in parents if p not in known.parents)
+                    sig.sorts[item.name.name] = Sort(known.name, merged, known.span, (item.low, item.high))
+                elif self._claim(item.name):
+                    sig.sorts[item.name.name] = Sort(item.name.name, parents, item.name.span,
                                                      (item.low, item.high))
         for item in document.items:
             if isinstance(item, ast.ObjectDecl):
@@ -120,7 +127,7 @@ class Declarations:
                         item.name.name, item.kind, tuple(a.name for a in item.args), item.name.span)
         self._pending_sort_refs = getattr(self, "_pending_sort_refs", [])
         for item in document.items:
-            if isinstance(item, ast.SortDecl):
+            if isinstance(item, (ast.SortDecl, ast.RangeSort)):
                 self._pending_sort_refs.extend(item.parents)
             elif isinstance(item, ast.ObjectDecl):
                 self._pending_sort_refs.append(item.sort)

@@ -53,6 +53,8 @@ def names_in(node):
             yield "sort", ident.name, ident.span
     elif isinstance(node, ast.RangeSort):
         yield "sort", node.name.name, node.name.span
+        for ident in node.parents:
+            yield "sort", ident.name, ident.span
     elif isinstance(node, ast.ObjectDecl):
         for ident in node.names:
             yield "object", ident.name, ident.span
@@ -221,7 +223,8 @@ def _item_symbols(item, delta: int, entry: Entry) -> list[Symbol]:
         detail = f":: {', '.join(p.name for p in item.parents)}" if item.parents else ""
         return [Symbol(i.name, "sort", detail, span, shift(i.span, delta)) for i in item.names]
     if isinstance(item, ast.RangeSort):
-        return [Symbol(item.name.name, "sort", f"= {item.low}..{item.high}", span,
+        parents = f" :: {', '.join(p.name for p in item.parents)}" if item.parents else ""
+        return [Symbol(item.name.name, "sort", f"= {item.low}..{item.high}{parents}", span,
                        shift(item.name.span, delta))]
     if isinstance(item, ast.ObjectDecl):
         return [Symbol(i.name, "object", f": {item.sort.name}", span, shift(i.span, delta))
