@@ -10,7 +10,8 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     SortDecl      -> names: Ident+, parents: Ident*       (no parents: root sorts)
     RangeSort     -> name: Ident, low: int, high: int, parents: Ident*
     ObjectDecl    -> names: Ident+, sort: Ident
-    SignatureDecl -> kind: static|basic|defined|agent|exogenous, name: Ident, args: Ident*
+    SignatureDecl -> kind: static|basic|defined|agent|exogenous, name: Ident, args: Ident*,
+                     value: Ident?                        (a functional fluent's value sort)
     CausalLaw     -> action: Atom, head: Literal, body: Condition*
     StateConstraint -> head: Literal, body: Condition*    (also static facts and rules)
     Impossible    -> actions: Atom+, body: Condition*
@@ -191,6 +192,7 @@ class SignatureDecl:
     kind: str
     name: Ident
     args: tuple[Ident, ...]
+    value: Ident | None = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -571,6 +571,14 @@ class _Builder:
 
     fluent_decl = action_decl = _kinded
 
+    def functional_decl(self, children):
+        name, args, value, dot = children
+        return ast.SignatureDecl(self._span(name, dot), "static", name, args or (), value)
+
+    def functional_fluent(self, children):
+        kind, decl = children
+        return ast.SignatureDecl(self._span(kind, decl), str(kind), decl.name, decl.args, decl.value)
+
     def causal_law(self, children):
         action, head, body, dot = children
         return ast.CausalLaw(self._span(action, dot), action, head, body or ())
