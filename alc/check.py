@@ -123,6 +123,30 @@ def check_query(model: Model, literal: ast.Literal, diagnostics: Diagnostics) ->
     return predicate is not None and len(diagnostics) == before
 
 
+def functional_law(item: ast.SignatureDecl) -> ast.StateConstraint:
+    """The uniqueness law of a functional fluent, `basic f(s1, .., sn) : v.`:
+    `-f(X1, .., Xn, Y2) if f(X1, .., Xn, Y1), Y1 != Y2.`, at the declaration's
+    place; alc.lower adds that some value holds (``functional_fluents``)."""
+    span = item.span
+    keys = tuple(ast.Variable(span, f"X{i}") for i in range(1, len(item.args) + 1))
+    atom = lambda value: ast.Atom(span, item.name.name, keys + (ast.Variable(span, value),))
+    return ast.StateConstraint(span, ast.Literal(span, atom("Y2"), True),
+                               (ast.Literal(span, atom("Y1"), False),
+                                ast.Comparison(span, "!=", ast.Variable(span, "Y1"), ast.Variable(span, "Y2"))))
+
+
+def functional_fluents(model: Model) -> list[ast.SignatureDecl]:
+    """The domain's functional fluents, as declared (and accepted)."""
+    return [item for item in model.domain.items if isinstance(item, ast.SignatureDecl)
+            and item.value is not None and _declared(item, model.signature)]
+
+
+def _declared(item: ast.SignatureDecl, sig: Signature) -> bool:
+    """Whether the signature holds this declaration (not a duplicate's, C131)."""
+    predicate = sig.predicates.get(item.name.name)
+    return predicate is not None and predicate.span == item.name.span
+
+
 def preference_chain(preferences: list[ast.Preference], start: str, end: str) -> list[str] | None:
     """The defaults from ``start`` down to ``end`` along ``prefer a over b``
     (``start`` first, ``end`` last), by a shortest chain; None if none leads there."""
@@ -153,7 +177,10 @@ class _Checker(Declarations):
     def laws(self, document: ast.Document, role: str, model: Model) -> None:
         pending_preferences: list[ast.Preference] = []
         for item in document.items:
-            if isinstance(item, ast.CausalLaw):
+            if isinstance(item, ast.SignatureDecl):
+                if item.value is not None and role == DOMAIN and _declared(item, self.signature):
+                    self._state_constraint(functional_law(item), model, role)
+            elif isinstance(item, ast.CausalLaw):
                 self._causal_law(item, model, role)
             elif isinstance(item, ast.StateConstraint):
                 self._state_constraint(item, model, role)

@@ -122,9 +122,18 @@ class Declarations:
                     if self._claim(ident, constant=True):
                         sig.constants[ident.name] = Constant(ident.name, item.sort.name, ident.span)
             elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
+                if item.value is not None and item.kind != "basic":
+                    # Its uniqueness law would negate it in a head (C122).
+                    self.diagnostics.report("functional-not-basic", item.value.span,
+                                            f"only a basic fluent can be functional; `{item.name.name}` is {item.kind}",
+                                            help=f"declare the value as an argument: `{item.name.name}(..., "
+                                                 f"{item.value.name})`, and its laws say which one holds")
+                    continue
                 if self._claim(item.name):
+                    # A functional fluent's value is its last argument.
+                    args = item.args + ((item.value,) if item.value is not None else ())
                     sig.predicates[item.name.name] = Predicate(
-                        item.name.name, item.kind, tuple(a.name for a in item.args), item.name.span)
+                        item.name.name, item.kind, tuple(a.name for a in args), item.name.span)
         self._pending_sort_refs = getattr(self, "_pending_sort_refs", [])
         for item in document.items:
             if isinstance(item, (ast.SortDecl, ast.RangeSort)):
@@ -132,7 +141,7 @@ class Declarations:
             elif isinstance(item, ast.ObjectDecl):
                 self._pending_sort_refs.append(item.sort)
             elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
-                self._pending_sort_refs.extend(item.args)
+                self._pending_sort_refs.extend(item.args + ((item.value,) if item.value is not None else ()))
 
     def finish_signature(self) -> None:
         sig = self.signature

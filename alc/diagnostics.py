@@ -72,6 +72,7 @@ _RULES = [
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),
     Rule("C150", "preference-cycle", ERROR, "a preference that, with the others, prefers a default over itself"),
     Rule("C151", "division-by-zero", ERROR, "a division or remainder whose divisor can only be 0"),
+    Rule("C152", "functional-not-basic", ERROR, "a defined fluent declared functional"),
     Rule("H102", "step-beyond-history", ERROR, "retired: a query past the history's current step is a projection now"),
     Rule("H103", "step-limit", ERROR, "a step beyond the 1,000 a history may run to"),
     Rule("H104", "domain-has-errors", ERROR, "a scenario whose domain has errors (the language server)"),

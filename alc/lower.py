@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from alc import ast
-from alc.check import Checked, Guard, Model
+from alc.check import Checked, Guard, Model, functional_fluents
 from alc.names import HOLDS, MOVED, NEVER, OCCURS, UNIQUE  # noqa: F401 (read from here by lint)
 from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
@@ -187,6 +187,8 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
             out.known_false.append(Block(node.span, quote(text, node.span), known))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
+    for item in functional_fluents(model):
+        out.constraints.append(Block(item.span, quote(text, item.span), (_some_value(item, words, sig),)))
     for checked in model.causal_laws:
         node = checked.node
         body = [words.occurs(node.action, BEFORE)] + conditions(node.body, BEFORE, words, words.absent)
@@ -203,6 +205,17 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         out.impossibles.append(_block(checked, text, _rule(
             "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, words.absent, sig, node.actions))))
     return out
+
+
+def _some_value(item: ast.SignatureDecl, words: Vocabulary, sig) -> str:
+    """A functional fluent has a value at every step, for every key (its
+    uniqueness law, ``functional_law``, says at most one):
+    `:- s1(X1), .., #count { Y : f(X1, .., Y) } = 0.`"""
+    sorts = sig.predicates[item.name.name].args[:-1]
+    keys = [ast.Variable(item.span, f"X{i}") for i in range(1, len(sorts) + 1)]
+    value = ast.Literal(item.span, ast.Atom(item.span, item.name.name, (*keys, ast.Variable(item.span, "Y"))), False)
+    guards = [f"{sort}({key.name})" for sort, key in zip(sorts, keys)]
+    return f":- {', '.join(guards + [f'#count {{ Y : {words.holds(value, NOW)} }} = 0'])}."
 
 
 def vocabulary(model: Model, indexed: bool = True, framed: bool = False) -> Vocabulary:

@@ -61,7 +61,7 @@ def names_in(node):
         yield "sort", node.sort.name, node.sort.span
     elif isinstance(node, ast.SignatureDecl):
         yield "predicate", node.name.name, node.name.span
-        for ident in node.args:
+        for ident in node.args + ((node.value,) if node.value is not None else ()):
             yield "sort", ident.name, ident.span
     elif isinstance(node, ast.Preference):
         yield "rule", node.preferred.name, node.preferred.span
@@ -232,6 +232,7 @@ def _item_symbols(item, delta: int, entry: Entry) -> list[Symbol]:
     if isinstance(item, ast.SignatureDecl):
         kind = "static" if item.kind == "static" else "fluent" if item.kind in ("basic", "defined") else "action"
         args = f"({', '.join(a.name for a in item.args)})" if item.args else ""
+        args += f" : {item.value.name}" if item.value is not None else ""
         return [Symbol(item.name.name, kind, f"{KIND_WORDS[item.kind]}{args}", span,
                        shift(item.name.span, delta))]
     words = LAW_WORDS.get(type(item), "statement")
