@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from alc import ast
+from alc import ast, intervals
 from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
 from alc.diagnostics import Diagnostics, suggest
 from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, INTEGERS, STATIC, Predicate, Signature
@@ -576,14 +576,14 @@ class _Checker(Declarations):
                             "this divides by 0, which leaves the operation undefined at every instance",
                             help="clingo drops each instance of a rule where a division by 0 stands")
                         break
-                    if op in ("/", "\\") and None not in sides and _crashes(*sides):
+                    if op in ("/", "\\") and None not in sides and intervals.faults(*sides):
                         self.diagnostics.report(
                             "integer-overflow", node.span,
                             f"this operation can divide {INTEGERS.start} by -1, whose quotient is "
                             f"{BEYOND_INTEGERS}: clingo would stop with an arithmetic fault",
                             help="narrow the range sorts of its variables, or change the arithmetic")
                         break
-                    values[id(node)] = None if None in sides else _apply(op, *sides)
+                    values[id(node)] = None if None in sides else intervals.bounds(op, *sides)
                     found = values[id(node)]
                     if found is not None and (found[0] not in INTEGERS or found[1] not in INTEGERS):
                         low, high = found
@@ -610,46 +610,6 @@ class _Checker(Declarations):
             low = this[0] if low is None else max(low, this[0])
             high = this[1] if high is None else min(high, this[1])
         return None if low is None or low > high else (low, high)
-
-
-def _apply(op: str, left: tuple[int, int], right: tuple[int, int] | None = None) -> tuple[int, int] | None:
-    """The bounds of ``left op right`` (of ``|left|`` for op "||") for operands
-    within their bounds: None where no value is defined (a divisor that can only
-    be 0). Division and remainder are clingo's: the quotient truncated toward
-    zero, and the remainder with the sign of the dividend."""
-    if op == "||":
-        low, high = left
-        return (0 if low <= 0 <= high else min(abs(low), abs(high))), max(abs(low), abs(high))
-    if op == "+":
-        return left[0] + right[0], left[1] + right[1]
-    if op == "-":
-        return left[0] - right[1], left[1] - right[0]
-    if op == "*":
-        products = [a * b for a in left for b in right]
-        return min(products), max(products)
-    # A divisor's bounds without 0, in the parts of one sign (where the quotient is
-    # monotone in both operands, so its bounds are at the corners).
-    divisors = [(low, high) for low, high in ((right[0], min(right[1], -1)), (max(right[0], 1), right[1]))
-                if low <= high]
-    if not divisors:
-        return None
-    if op == "/":
-        quotients = [_truncated(a, b) for low, high in divisors for a in left for b in (low, high)]
-        return min(quotients), max(quotients)
-    largest = max(max(abs(low), abs(high)) for low, high in divisors) - 1
-    return (max(left[0], -largest) if left[0] < 0 else 0), (min(left[1], largest) if left[1] > 0 else 0)
-
-
-def _truncated(a: int, b: int) -> int:
-    """clingo's a / b: rounded toward zero (Python's // rounds down)."""
-    quotient = abs(a) // abs(b)
-    return quotient if (a < 0) == (b < 0) else -quotient
-
-
-def _crashes(left: tuple[int, int], right: tuple[int, int]) -> bool:
-    """Whether a division or remainder can be of the least integer by -1, which is
-    an arithmetic fault in clingo, not a value (the remainder too)."""
-    return left[0] <= INTEGERS.start and right[0] <= -1 <= right[1]
 
 
 class _Scope:

@@ -9,7 +9,7 @@ import clingo
 import pytest
 from typer.testing import CliRunner
 
-from alc.check import _apply
+from alc.intervals import bounds
 from alc.cli import app
 from alc.diagnostics import CompileFailed
 from alc.pipeline import compile_files
@@ -36,7 +36,7 @@ def test_the_bounds_hold_clingos_values(op, left, right):
     # Tight for the quotient and the absolute value, whose bounds C139 reads; the
     # remainder's within both the dividend's and the divisor's, which never overflow.
     values = clingo_values(op, range(left[0], left[1] + 1), range(right[0], right[1] + 1))
-    low, high = _apply(op, left, right)
+    low, high = bounds(op, left, right)
     assert low <= min(values) and max(values) <= high
     if op != "\\":
         assert (low, high) == (min(values), max(values))
