@@ -2,7 +2,6 @@
 semantics, C139's bounds over them, C151, and a clock domain checked against the
 textbook's encoding of it solved by clingo directly."""
 
-import itertools
 import json
 
 import clingo

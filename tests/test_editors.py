@@ -173,6 +173,7 @@ VIM_EXPECTED = [
     ("domain.al", "start: initially on(B, T)", "initially", "alSection"),
     ("domain.al", "prefer light over start.", "over", "alKeyword"),
     ("domain.al", "T = rob1.", "rob1", "alName"),
+    ("domain.al", "basic aimed : box.", "aimed", "alName"),      # a functional fluent, not a label
     ("domain.al", "T = rob1.", ".", "alPeriod"),
     ("domain.al", "%* Every construct", "Every", "alBlockComment"),
     ("domain.al", "grammars must give each", "grammars", "alBlockComment"),

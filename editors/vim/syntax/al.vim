@@ -25,7 +25,8 @@ syn keyword alBoolean    true false
 
 syn match   alName       "\<[a-z][A-Za-z0-9_]*\>"
 syn match   alPredicate  "\<[a-z][A-Za-z0-9_]*\>\ze\s*("
-syn match   alLabel      "\<[a-z][A-Za-z0-9_]*\>\ze\s*:[:+-]\@!"
+" A functional fluent's name stands before a colon too: `basic on : box.`
+syn match   alLabel      "\%(\<\%(basic\|defined\)\s\+\)\@<!\<[a-z][A-Za-z0-9_]*\>\ze\s*:[:+-]\@!"
 syn match   alVariable   "\<[A-Z][A-Za-z0-9_]*\>"
 syn match   alNumber     "\<[0-9]\+\>"
 syn match   alOperator   "::\|\.\.\|:+\|!=\|<=\|>=\|[=<>+*/\\|-]"

@@ -18,6 +18,8 @@ fluents
   basic on(box, thing).
   basic charge(robot, level).
   defined covered(thing).
+  basic aimed : box.
+  basic stacked(box) : thing.
 
 actions
   agent put(box, thing).
