@@ -8,9 +8,10 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
                    | CausalLaw | StateConstraint | Impossible
                    | InitialFact | Observation | Happening | Goal
     SortDecl      -> names: Ident+, parents: Ident*       (no parents: root sorts)
-    RangeSort     -> name: Ident, low: int, high: int
+    RangeSort     -> name: Ident, low: int, high: int, parents: Ident*
     ObjectDecl    -> names: Ident+, sort: Ident
-    SignatureDecl -> kind: static|basic|defined|agent|exogenous, name: Ident, args: Ident*
+    SignatureDecl -> kind: static|basic|defined|agent|exogenous, name: Ident, args: Ident*,
+                     value: Ident?                        (a functional fluent's value sort)
     CausalLaw     -> action: Atom, head: Literal, body: Condition*
     StateConstraint -> head: Literal, body: Condition*    (also static facts and rules)
     Impossible    -> actions: Atom+, body: Condition*
@@ -27,7 +28,9 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Literal       -> atom: Atom, negated: bool
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
-    Term          -> Variable | Constant | Integer | BinaryOp
+    Term          -> Variable | Constant | Integer | BinaryOp | Absolute
+    BinaryOp      -> op: + - * / \\, left: Term, right: Term
+    Absolute      -> term: Term                          (`|t|`)
 
 ``walk`` (every node below one, in order) and ``transform`` (a node rebuilt
 bottom up) are the one traversal: passes filter ``walk`` by node type, or give
@@ -145,7 +148,15 @@ class BinaryOp:
     right: Term
 
 
-Term = Union[Variable, Constant, Integer, BinaryOp]
+@dataclass(frozen=True, slots=True)
+class Absolute:
+    """`|term|`, the absolute value."""
+
+    span: Span
+    term: Term
+
+
+Term = Union[Variable, Constant, Integer, BinaryOp, Absolute]
 
 
 @dataclass(frozen=True, slots=True)
@@ -186,6 +197,7 @@ class RangeSort:
     name: Ident
     low: int
     high: int
+    parents: tuple[Ident, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -201,6 +213,7 @@ class SignatureDecl:
     kind: str
     name: Ident
     args: tuple[Ident, ...]
+    value: Ident | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -391,6 +404,19 @@ def variables(node: Any) -> list[Variable]:
     return [n for n in walk(node) if type(n) is Variable]
 
 
+def operands(term) -> tuple:
+    """The terms an operation applies to: both sides of a BinaryOp, the one of an
+    Absolute; none for anything else."""
+    if isinstance(term, BinaryOp):
+        return term.left, term.right
+    if isinstance(term, Absolute):
+        return (term.term,)
+    return ()
+
+
+OPERATIONS = (BinaryOp, Absolute)
+
+
 _FIELDS: dict[type, tuple[str, ...]] = {}
 _CHILDREN: dict[type, tuple[str, ...]] = {}
 # A field whose annotation names only these holds no node (a Span is a place).
@@ -460,4 +486,7 @@ def depth(term: Any) -> int:
         if isinstance(node, BinaryOp):
             deepest = max(deepest, level)
             waiting += ((node.left, level + 1), (node.right, level + 1))
+        elif isinstance(node, Absolute):
+            deepest = max(deepest, level)
+            waiting.append((node.term, level + 1))
     return deepest

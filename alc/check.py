@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from alc import ast
+from alc import ast, intervals
 from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
 from alc.diagnostics import Diagnostics, suggest
 from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, INTEGERS, STATIC, Predicate, Signature
@@ -123,6 +123,52 @@ def check_query(model: Model, literal: ast.Literal, diagnostics: Diagnostics) ->
     return predicate is not None and len(diagnostics) == before
 
 
+def functional_law(item: ast.SignatureDecl) -> ast.StateConstraint:
+    """The uniqueness law of a functional fluent, `basic f(s1, .., sn) : v.`:
+    `-f(X1, .., Xn, Y2) if f(X1, .., Xn, Y1), Y1 != Y2.`, at the declaration's
+    place; alc.lower adds that some value holds (``functional_fluents``)."""
+    span = item.span
+    keys = tuple(ast.Variable(span, f"X{i}") for i in range(1, len(item.args) + 1))
+    atom = lambda value: ast.Atom(span, item.name.name, keys + (ast.Variable(span, value),))
+    return ast.StateConstraint(span, ast.Literal(span, atom("Y2"), True),
+                               (ast.Literal(span, atom("Y1"), False),
+                                ast.Comparison(span, "!=", ast.Variable(span, "Y1"), ast.Variable(span, "Y2"))))
+
+
+def functional_fluents(model: Model) -> list[ast.SignatureDecl]:
+    """The domain's functional fluents, as declared (and accepted)."""
+    return [item for item in model.domain.items if isinstance(item, ast.SignatureDecl)
+            and item.value is not None and _declared(item, model.signature)]
+
+
+def _declared(item: ast.SignatureDecl, sig: Signature) -> bool:
+    """Whether the signature holds this declaration (not a duplicate's, C131)."""
+    predicate = sig.predicates.get(item.name.name)
+    return predicate is not None and predicate.span == item.name.span
+
+
+def preference_chain(preferences: list[ast.Preference], start: str, end: str) -> list[str] | None:
+    """The defaults from ``start`` down to ``end`` along ``prefer a over b``
+    (``start`` first, ``end`` last), by a shortest chain; None if none leads there."""
+    below: dict[str, list[str]] = {}
+    for node in preferences:
+        below.setdefault(node.preferred.name, []).append(node.over.name)
+    came = {start: None}
+    queue = [start]
+    for name in queue:
+        if name == end:
+            chain = []
+            while name is not None:
+                chain.append(name)
+                name = came[name]
+            return chain[::-1]
+        for lower in below.get(name, ()):
+            if lower not in came:
+                came[lower] = name
+                queue.append(lower)
+    return None
+
+
 class _Checker(Declarations):
     """The laws and scenario statements, over the signature ``Declarations`` built."""
 
@@ -131,7 +177,10 @@ class _Checker(Declarations):
     def laws(self, document: ast.Document, role: str, model: Model) -> None:
         pending_preferences: list[ast.Preference] = []
         for item in document.items:
-            if isinstance(item, ast.CausalLaw):
+            if isinstance(item, ast.SignatureDecl):
+                if item.value is not None and role == DOMAIN and _declared(item, self.signature):
+                    self._state_constraint(functional_law(item), model, role)
+            elif isinstance(item, ast.CausalLaw):
                 self._causal_law(item, model, role)
             elif isinstance(item, ast.StateConstraint):
                 self._state_constraint(item, model, role)
@@ -264,6 +313,15 @@ class _Checker(Declarations):
         if item.preferred.name == item.over.name:
             self.diagnostics.report("undeclared-default", item.over.span,
                                     "a default cannot be preferred over itself")
+            return
+        # Preferences are transitive (alc.lower.preference_closure): one that closes
+        # a cycle would prefer a default over itself.
+        chain = preference_chain([c.node for c in model.preferences], item.over.name, item.preferred.name)
+        if chain is not None:
+            path = " over ".join([item.preferred.name] + chain)
+            self.diagnostics.report("preference-cycle", item.span,
+                                    f"this preference closes a cycle: {path}",
+                                    help="preferences are transitive: drop one of the cycle's")
             return
         model.preferences.append(Checked(item, "preference", (), ()))
 
@@ -416,7 +474,7 @@ class _Checker(Declarations):
                     (sig.members(sort) or not sig.is_integer_sort(sort)):
                 self.diagnostics.report("wrong-sort", term.span,
                                         f"{term.value} is not a `{sort}`")
-        elif isinstance(term, ast.BinaryOp):
+        elif isinstance(term, ast.OPERATIONS):
             if ast.depth(term) > MAX_TERM_DEPTH:
                 # Each later stage walks a term by recursion: bounded here, once.
                 self.diagnostics.report("deep-term", term.span,
@@ -428,7 +486,7 @@ class _Checker(Declarations):
             if sort is not None and not sig.is_integer_sort(sort):
                 self.diagnostics.report("arithmetic-on-symbols", term.span,
                                         f"arithmetic gives an integer, but this argument is a `{sort}`")
-            for side in (term.left, term.right):
+            for side in ast.operands(term):
                 self._arith(side, scope)
             if sort is not None:
                 scope.compound.append(Guard(sort, term))
@@ -437,9 +495,9 @@ class _Checker(Declarations):
         if isinstance(term, ast.Constant):
             self.diagnostics.report("arithmetic-on-symbols", term.span,
                                     f"`{term.name}` is a symbol; arithmetic needs integers")
-        elif isinstance(term, ast.BinaryOp):
-            self._arith(term.left, scope)
-            self._arith(term.right, scope)
+        elif isinstance(term, ast.OPERATIONS):
+            for side in ast.operands(term):
+                self._arith(side, scope)
         elif isinstance(term, ast.Variable):
             scope.seen(term)  # a variable only inside arithmetic has no sort: C112, not an unsafe rule
             scope.arithmetic.append(term)
@@ -502,16 +560,30 @@ class _Checker(Declarations):
             waiting = [(term, False)]
             while waiting:   # in post-order, with a stack: terms may nest 100 deep (C138)
                 node, ready = waiting.pop()
-                if isinstance(node, ast.BinaryOp) and not ready:
-                    waiting += ((node, True), (node.right, False), (node.left, False))
+                if isinstance(node, ast.OPERATIONS) and not ready:
+                    waiting += [(node, True)] + [(side, False) for side in reversed(ast.operands(node))]
                     continue
                 if isinstance(node, ast.Integer):   # one beyond them is C136 already
                     values[id(node)] = (node.value, node.value) if node.value in INTEGERS else None
                 elif isinstance(node, ast.Variable):
                     values[id(node)] = bounds.get(node.name)
-                elif isinstance(node, ast.BinaryOp):
-                    left, right = values[id(node.left)], values[id(node.right)]
-                    values[id(node)] = None if left is None or right is None else _apply(node.op, left, right)
+                elif isinstance(node, ast.OPERATIONS):
+                    sides = [values[id(side)] for side in ast.operands(node)]
+                    op = node.op if isinstance(node, ast.BinaryOp) else "||"
+                    if op in ("/", "\\") and sides[1] == (0, 0):
+                        self.diagnostics.report(
+                            "division-by-zero", node.right.span,
+                            "this divides by 0, which leaves the operation undefined at every instance",
+                            help="clingo drops each instance of a rule where a division by 0 stands")
+                        break
+                    if op in ("/", "\\") and None not in sides and intervals.faults(*sides):
+                        self.diagnostics.report(
+                            "integer-overflow", node.span,
+                            f"this operation can divide {INTEGERS.start} by -1, whose quotient is "
+                            f"{BEYOND_INTEGERS}: clingo would stop with an arithmetic fault",
+                            help="narrow the range sorts of its variables, or change the arithmetic")
+                        break
+                    values[id(node)] = None if None in sides else intervals.bounds(op, *sides)
                     found = values[id(node)]
                     if found is not None and (found[0] not in INTEGERS or found[1] not in INTEGERS):
                         low, high = found
@@ -538,16 +610,6 @@ class _Checker(Declarations):
             low = this[0] if low is None else max(low, this[0])
             high = this[1] if high is None else min(high, this[1])
         return None if low is None or low > high else (low, high)
-
-
-def _apply(op: str, left: tuple[int, int], right: tuple[int, int]) -> tuple[int, int]:
-    """The bounds of ``left op right`` for operands within their bounds."""
-    if op == "+":
-        return left[0] + right[0], left[1] + right[1]
-    if op == "-":
-        return left[0] - right[1], left[1] - right[0]
-    products = [a * b for a in left for b in right]
-    return min(products), max(products)
 
 
 class _Scope:

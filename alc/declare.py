@@ -106,8 +106,15 @@ class Declarations:
                     self.diagnostics.report("large-range", item.span,
                                             f"the range has {item.high - item.low + 1:,} values; at most"
                                             f" {RANGE_LIMIT:,} can be ground")
-                if self._claim(item.name):
-                    sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
+                parents = tuple(p.name for p in item.parents)
+                known = sig.sorts.get(item.name.name)
+                if known is not None and known.range is None and known.parents:
+                    # Placed under a parent by a `::` statement before its range: the
+                    # range completes that sort (sections come in any order).
+                    merged = known.parents + tuple(p for p in parents if p not in known.parents)
+                    sig.sorts[item.name.name] = Sort(known.name, merged, known.span, (item.low, item.high))
+                elif self._claim(item.name):
+                    sig.sorts[item.name.name] = Sort(item.name.name, parents, item.name.span,
                                                      (item.low, item.high))
         for item in document.items:
             if isinstance(item, ast.ObjectDecl):
@@ -115,17 +122,26 @@ class Declarations:
                     if self._claim(ident, constant=True):
                         sig.constants[ident.name] = Constant(ident.name, item.sort.name, ident.span)
             elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
+                if item.value is not None and item.kind != "basic":
+                    # Its uniqueness law would negate it in a head (C122).
+                    self.diagnostics.report("functional-not-basic", item.value.span,
+                                            f"only a basic fluent can be functional; `{item.name.name}` is {item.kind}",
+                                            help=f"declare the value as an argument: `{item.name.name}(..., "
+                                                 f"{item.value.name})`, and its laws say which one holds")
+                    continue
                 if self._claim(item.name):
+                    # A functional fluent's value is its last argument.
+                    args = item.args + ((item.value,) if item.value is not None else ())
                     sig.predicates[item.name.name] = Predicate(
-                        item.name.name, item.kind, tuple(a.name for a in item.args), item.name.span)
+                        item.name.name, item.kind, tuple(a.name for a in args), item.name.span)
         self._pending_sort_refs = getattr(self, "_pending_sort_refs", [])
         for item in document.items:
-            if isinstance(item, ast.SortDecl):
+            if isinstance(item, (ast.SortDecl, ast.RangeSort)):
                 self._pending_sort_refs.extend(item.parents)
             elif isinstance(item, ast.ObjectDecl):
                 self._pending_sort_refs.append(item.sort)
             elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
-                self._pending_sort_refs.extend(item.args)
+                self._pending_sort_refs.extend(item.args + ((item.value,) if item.value is not None else ()))
 
     def finish_signature(self) -> None:
         sig = self.signature

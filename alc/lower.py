@@ -19,7 +19,7 @@ import re
 from dataclasses import dataclass, field
 
 from alc import ast
-from alc.check import Checked, Guard, Model
+from alc.check import Checked, Guard, Model, functional_fluents
 from alc.names import AWARE, HOLDS, KNOWN, MOVED, NEVER, OCCURS, SETTLED, UNIQUE, UNSETTLED  # noqa: F401 (read from here by lint)
 from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
@@ -200,6 +200,8 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
             out.constraints.append(_falsity_block(checked, text, words, sig))
             continue
         out.constraints.append(constraint_block(checked, text, words, sig))
+    for item in functional_fluents(model):
+        out.constraints.append(Block(item.span, quote(text, item.span), (_some_value(item, words, sig),)))
     if settling:
         out.known_false[:0] = _known_closure(model, unique, words)
     for checked in model.causal_laws:
@@ -218,6 +220,17 @@ def lower_domain(model: Model, linear_uniqueness: bool = True, indexed: bool = T
         out.impossibles.append(_block(checked, text, _rule(
             "", body + [f"{NOW} > 0"], _safe_guards(checked, node.body, words.absent, sig, node.actions))))
     return out
+
+
+def _some_value(item: ast.SignatureDecl, words: Vocabulary, sig) -> str:
+    """A functional fluent has a value at every step, for every key (its
+    uniqueness law, ``functional_law``, says at most one):
+    `:- s1(X1), .., #count { Y : f(X1, .., Y) } = 0.`"""
+    sorts = sig.predicates[item.name.name].args[:-1]
+    keys = [ast.Variable(item.span, f"X{i}") for i in range(1, len(sorts) + 1)]
+    value = ast.Literal(item.span, ast.Atom(item.span, item.name.name, (*keys, ast.Variable(item.span, "Y"))), False)
+    guards = [f"{sort}({key.name})" for sort, key in zip(sorts, keys)]
+    return f":- {', '.join(guards + [f'#count {{ Y : {words.holds(value, NOW)} }} = 0'])}."
 
 
 def vocabulary(model: Model, indexed: bool = True, framed: bool = False) -> Vocabulary:
@@ -921,6 +934,8 @@ def _substitute(literal: ast.Literal, mapping: dict[str, ast.Term]) -> ast.Liter
             return mapping.get(t.name, t)
         if isinstance(t, ast.BinaryOp):
             return ast.BinaryOp(t.span, t.op, term(t.left), term(t.right))
+        if isinstance(t, ast.Absolute):
+            return ast.Absolute(t.span, term(t.term))
         return t
     atom = literal.atom
     return ast.Literal(literal.span, ast.Atom(atom.span, atom.name, tuple(term(a) for a in atom.args)),
@@ -959,6 +974,8 @@ def literal_text(literal: ast.Literal, binding: dict[str, str] | None = None, fl
             return binding.get(t.name, t.name)
         if isinstance(t, ast.BinaryOp):
             return f"({term(t.left)}{t.op}{term(t.right)})"
+        if isinstance(t, ast.Absolute):
+            return f"|{term(t.term)}|"
         return term_text(t)
     atom = literal.atom
     text = f"{atom.name}({','.join(term(a) for a in atom.args)})" if atom.args else atom.name
@@ -1191,17 +1208,62 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
     for checked in filter(ours, model.preferences):
         node = checked.node
         better, worse = defaults[node.preferred.name], defaults[node.over.name]
-        initial = better.initially or worse.initially
-        step = NOW if initial else None
-        in_force = (f"not alc_appl({instance_term(better)})" if better.initially
-                    else f"not {_complement(better.head, None, words)}")
-        body = [f"alc_body({instance_term(worse)})", f"alc_body({instance_term(better)})",
-                f"not alc_ab({instance_term(better)})", in_force]
-        if initial:
-            body.append(f"{NOW} = 0")
-        rule = f"alc_ab({instance_term(worse)}) :- {', '.join(body)}."
-        target = out.restore_initial if initial else out.restore_static
-        target.append(Block(node.span, quote(text, node.span), (rule,)))
+        target = out.restore_initial if better.initially or worse.initially else out.restore_static
+        target.append(Block(node.span, quote(text, node.span), (_preference_rule(better, worse, words),)))
+    for chain in implied_preferences(model, document):
+        better, worse = defaults[chain[0].preferred.name], defaults[chain[-1].over.name]
+        target = out.restore_initial if better.initially or worse.initially else out.restore_static
+        last = next(node for node in reversed(chain) if node.span.path == document.path)
+        texts = {d.path: d.text for d in model.documents}
+        source = " ".join(quote(texts[node.span.path], node.span) for node in chain)
+        target.append(Block(last.span, source, (_preference_rule(better, worse, words),),
+                            tuple(node.span for node in chain if node is not last)))
+
+
+def _preference_rule(better: ast.Default, worse: ast.Default, words: Vocabulary) -> str:
+    """`prefer better over worse`: ``worse`` is blocked wherever ``better`` applies
+    and is in force (its head not known false; for an `initially` default, its CR
+    rule not applied). The instances are related through variables of one name."""
+    in_force = (f"not alc_appl({instance_term(better)})" if better.initially
+                else f"not {_complement(better.head, None, words)}")
+    body = [f"alc_body({instance_term(worse)})", f"alc_body({instance_term(better)})",
+            f"not alc_ab({instance_term(better)})", in_force]
+    if better.initially or worse.initially:
+        body.append(f"{NOW} = 0")
+    return f"alc_ab({instance_term(worse)}) :- {', '.join(body)}."
+
+
+def implied_preferences(model: Model, document: ast.Document) -> list[tuple[ast.Preference, ...]]:
+    """The preferences that transitivity adds (`prefer a over b` and `prefer b over
+    c`: a over c) and that this document's completes: each as its shortest chain of
+    written preferences, in order of the defaults' names. A pair written, or
+    implied by the documents before this one, is left out."""
+    index = [d.path for d in model.documents].index(document.path)
+    earlier = {d.path for d in model.documents[:index]}
+    now = earlier | {document.path}
+    before = _preference_chains([c.node for c in model.preferences if c.node.span.path in earlier])
+    after = _preference_chains([c.node for c in model.preferences if c.node.span.path in now])
+    return [chain for pair, chain in sorted(after.items()) if len(chain) > 1 and pair not in before]
+
+
+def _preference_chains(preferences: list[ast.Preference]) -> dict[tuple[str, str], tuple[ast.Preference, ...]]:
+    """Every (a, c) such that a chain of ``preferences`` leads from a down to c,
+    with a shortest such chain (the check refuses cycles)."""
+    below: dict[str, list[ast.Preference]] = {}
+    for node in preferences:
+        below.setdefault(node.preferred.name, []).append(node)
+    chains = {}
+    for start in sorted(below):
+        queue = [(start, ())]
+        seen = {start}
+        for name, chain in queue:
+            for node in below.get(name, ()):
+                if node.over.name not in seen:
+                    seen.add(node.over.name)
+                    found = chain + (node,)
+                    chains[(start, node.over.name)] = found
+                    queue.append((node.over.name, found))
+    return chains
 
 
 def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str] = frozenset()) -> list[str]:
@@ -1277,4 +1339,6 @@ def term_text(term) -> str:
         return str(term.value)
     if isinstance(term, ast.BinaryOp):
         return f"({term_text(term.left)}{term.op}{term_text(term.right)})"
+    if isinstance(term, ast.Absolute):
+        return f"|{term_text(term.term)}|"
     raise TypeError(f"not a term: {term!r}")

@@ -13,3 +13,4 @@ KNOWN = "alc_known"           # alc_known(F, 0): F holds at step 0 in every answ
 APPLICATION = "alc_appl"      # alc_appl(R): CR rule or default instance R is applied
 EXOGENOUS_APPLICATION = "alc_exogenous"   # alc_appl(alc_exogenous(A, I)): A assumed at I
 NOW = "alc_now"               # alc_now(N): the history's current step
+SETTLING = "alc_settling"     # while true, the planner chooses no agent action

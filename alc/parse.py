@@ -474,6 +474,10 @@ class _Builder:
         name, low, high, dot = children
         return ast.RangeSort(self._span(name, dot), name, low, high)
 
+    def range_subsort(self, children):
+        name, low, high, parents, dot = children
+        return ast.RangeSort(self._span(name, dot), name, low, high, parents)
+
     def object_decl(self, children):
         names, sort, dot = children
         return ast.ObjectDecl(self._span(names[0], dot), names, sort)
@@ -487,6 +491,14 @@ class _Builder:
         return ast.SignatureDecl(self._span(kind, decl), str(kind), decl.name, decl.args)
 
     fluent_decl = action_decl = _kinded
+
+    def functional_decl(self, children):
+        name, args, value, dot = children
+        return ast.SignatureDecl(self._span(name, dot), "static", name, args or (), value)
+
+    def functional_fluent(self, children):
+        kind, decl = children
+        return ast.SignatureDecl(self._span(kind, decl), str(kind), decl.name, decl.args, decl.value)
 
     def causal_law(self, children):
         action, head, body, dot = children
@@ -555,6 +567,12 @@ class _Builder:
     add = _binary("+")
     subtract = _binary("-")
     multiply = _binary("*")
+    divide = _binary("/")
+    modulo = _binary("\\")
+
+    def absolute(self, children):
+        open_, inner, close = children
+        return ast.Absolute(self._span(open_, close), _term(inner))
 
     def primary(self, children):
         """Only `( sum )` reaches here; Lark passes a lone primary on as it is."""

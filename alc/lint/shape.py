@@ -48,6 +48,8 @@ def _occurs(name: str, term, s: dict) -> bool:
         return term.name == name
     if isinstance(term, ast.BinaryOp):
         return _occurs(name, term.left, s) or _occurs(name, term.right, s)
+    if isinstance(term, ast.Absolute):
+        return _occurs(name, term.term, s)
     return False
 
 
@@ -71,6 +73,8 @@ def _unify(a, b, s: dict) -> dict | None:
     if isinstance(a, ast.BinaryOp) and isinstance(b, ast.BinaryOp) and a.op == b.op:
         s = _unify(a.left, b.left, s)
         return None if s is None else _unify(a.right, b.right, s)
+    if isinstance(a, ast.Absolute) and isinstance(b, ast.Absolute):
+        return _unify(a.term, b.term, s)
     return None  # different kinds of term, or arithmetic we do not evaluate: no claim
 
 

@@ -53,13 +53,15 @@ def names_in(node):
             yield "sort", ident.name, ident.span
     elif isinstance(node, ast.RangeSort):
         yield "sort", node.name.name, node.name.span
+        for ident in node.parents:
+            yield "sort", ident.name, ident.span
     elif isinstance(node, ast.ObjectDecl):
         for ident in node.names:
             yield "object", ident.name, ident.span
         yield "sort", node.sort.name, node.sort.span
     elif isinstance(node, ast.SignatureDecl):
         yield "predicate", node.name.name, node.name.span
-        for ident in node.args:
+        for ident in node.args + ((node.value,) if node.value is not None else ()):
             yield "sort", ident.name, ident.span
     elif isinstance(node, ast.Preference):
         yield "rule", node.preferred.name, node.preferred.span
@@ -221,7 +223,8 @@ def _item_symbols(item, delta: int, entry: Entry) -> list[Symbol]:
         detail = f":: {', '.join(p.name for p in item.parents)}" if item.parents else ""
         return [Symbol(i.name, "sort", detail, span, shift(i.span, delta)) for i in item.names]
     if isinstance(item, ast.RangeSort):
-        return [Symbol(item.name.name, "sort", f"= {item.low}..{item.high}", span,
+        parents = f" :: {', '.join(p.name for p in item.parents)}" if item.parents else ""
+        return [Symbol(item.name.name, "sort", f"= {item.low}..{item.high}{parents}", span,
                        shift(item.name.span, delta))]
     if isinstance(item, ast.ObjectDecl):
         return [Symbol(i.name, "object", f": {item.sort.name}", span, shift(i.span, delta))
@@ -229,6 +232,7 @@ def _item_symbols(item, delta: int, entry: Entry) -> list[Symbol]:
     if isinstance(item, ast.SignatureDecl):
         kind = "static" if item.kind == "static" else "fluent" if item.kind in ("basic", "defined") else "action"
         args = f"({', '.join(a.name for a in item.args)})" if item.args else ""
+        args += f" : {item.value.name}" if item.value is not None else ""
         return [Symbol(item.name.name, kind, f"{KIND_WORDS[item.kind]}{args}", span,
                        shift(item.name.span, delta))]
     words = LAW_WORDS.get(type(item), "statement")
