@@ -37,6 +37,10 @@ def measure(n: int) -> dict:
     with tempfile.TemporaryDirectory() as folder:
         folder = Path(folder)
         domain_text, scenario_text, _ = restaurant(n)
+        # The robot has located nobody yet: left open, every person might be
+        # seated at every table, persons x tables at every planned step.
+        located = "".join(f"  -located(rob1, p{i}).\n" for i in range(1, max(1, n // 4) + 1))
+        scenario_text = scenario_text.replace("initially\n", "initially\n" + located, 1)
         (folder / "restaurant.al").write_text(domain_text, encoding="utf-8")
         (folder / "task.al").write_text(scenario_text + TASK_GOAL, encoding="utf-8")
         started = time.perf_counter()

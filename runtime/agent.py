@@ -2,8 +2,8 @@
 with a belief over its relevant part (Colaco and Sridharan, Sec. 3).
 
 For the next action of its plan the agent takes the action's relevant part of
-the transition from its history (``from_history``), sets the prior from what the
-history says, predicts the outcome, asks the world to execute the action and to
+the transition from its history (``HistorySession``: one a run, grown a step an
+action), sets the prior from what the history says, predicts the outcome, asks the world to execute the action and to
 look for the belief's literals, and updates the belief by Bayes' rule after each
 look, until every literal the action is expected to change is decided (its
 belief, or its complement's, at the commit threshold) or the look limit is
@@ -40,7 +40,7 @@ from alc.runtime.commit import commit
 from alc.runtime.history import History, Record
 from alc.runtime.interface import Looked, World
 from alc.runtime.manifest import Manifest, ManifestError
-from alc.runtime.transition import from_history
+from alc.runtime.transition import HistorySession
 from alc.solve import TimeLimit
 
 MIXED, ASP, GREEDY = "mixed", "asp", "prob"
@@ -137,6 +137,7 @@ class Agent:
     # Whether what the last action committed is what every preferred answer set of
     # the history said it would be (``act``): then the plan still reaches the goal.
     _confirmed: bool = field(init=False, default=False)
+    _session: HistorySession | None = field(init=False, default=None, repr=False)
 
     def __post_init__(self):
         if self.policy not in POLICIES:
@@ -339,10 +340,8 @@ class Agent:
         """Execute ``action`` at the current step, probabilistically (``mixed``) or
         once (``asp``), and commit what was believed to the history."""
         step = self.history.now
-        actions = self.history.actions() + [(action, step)]
         try:
-            transition = self._timed("belief_seconds", lambda: from_history(
-                self.artifact, actions, self.history.programs(), **self._deadline())[step])
+            transition = self._timed("belief_seconds", lambda: self._transition(action, step))
         except (NoAnswerSet, SolveError) as error:
             # decide() found the plan executable: the runtime's reading of the
             # history and the planner's disagree, which is a bug, not bad input.
@@ -366,6 +365,19 @@ class Agent:
         self._confirmed = bool(self.plan) and self.plan[0] == action and all(
             transition.after.get(atom) is value for atom, value in map(_fact_atom, facts))
         self.plan = self.plan[1:] if self.plan else self.plan
+
+    def _transition(self, action: str, step: int):
+        """The relevant part of the next transition, from the run's one session over
+        the history (``HistorySession``), made anew when the history changed
+        otherwise than by the agent's own actions and commits."""
+        history, deadline = self.history, self._deadline()["deadline"]
+        session, self._session = self._session, None   # none while it may be half grown
+        if session is None or not session.follows(history.records, history.assumed, step):
+            session = HistorySession(self.artifact, history.programs(), step, history.records, history.assumed,
+                                     deadline)
+        transition = session.transition(action, deadline)
+        self._session = session
+        return transition
 
     def _act_probabilistically(self, action, world, emit, belief: Belief, expected: dict) -> tuple[str, ...]:
         atoms = belief_atoms(belief)

@@ -30,6 +30,8 @@ import clingo
 
 from alc import guard
 from alc.errors import NoAnswerSet, SolveError
+from alc.names import HOLDS
+from alc.runtime.history import Record
 from alc.runtime.manifest import Manifest
 from alc.solve import ground_within, only_these_actions, solve_within
 
@@ -163,6 +165,89 @@ def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
     if not models:
         raise NoAnswerSet("no answer set executes these actions from the history")
     return [_transition(manifest, models, step) for step in range(horizon)]
+
+
+class HistorySession:
+    """``from_history`` for a run: one control over the history, grown a step at a
+    time, where ``from_history`` grounds the whole history again for each action.
+
+    Made from the history's programs up to its current step; ``transition(action)``
+    grounds the next step with the action happening (an ``hpd`` fact of its own
+    part) and reads the relevant part of that transition as ``from_history``
+    reads it; ``observe(facts)`` adds what was committed about a step already
+    ground as constraints (the ``obs`` facts' own constraints are ground with
+    their step, before the observation was made), ``obs(f, true, i)`` as
+    `:- not alc_holds_f(.., i).`. A history changed otherwise (an action taken
+    back, an explanation assumed) needs a new session (``follows``)."""
+
+    def __init__(self, manifest: Manifest, programs: list[str], now: int, records: Iterable = (),
+                 assumed: Iterable = (), deadline: float | None = None):
+        self.manifest = manifest
+        self.now = now
+        self.records = list(records)      # what the session knows of the history's records
+        self.assumed = list(assumed)
+        self._calls = 0
+        texts = list(programs) + [_readout(manifest, _schema_sorts(manifest))]
+        self.control, self._errors = _control(["--models=0", "--opt-mode=optN", "--enum-mode=brave"], texts)
+        _ground(self.control, [("base", [])], self._errors, deadline)
+        for t in range(now + 1):
+            _ground(self.control, self._parts(t), self._errors, deadline)
+
+    def _parts(self, t: int) -> list:
+        number = [clingo.Number(t)]
+        wanted = ("initial", "history", "cardinality", "interface") if t == 0 else \
+            ("history", "cardinality", "interface")
+        parts = [("step", number)] + [(part, number) for part in wanted if part in self.manifest.parts]
+        if t > 0:
+            parts.append((self.manifest.relevance.part, number))
+        return parts
+
+    def follows(self, records: list, assumed: list, now: int) -> bool:
+        """Whether the session is of this history: the records it knows, then only
+        commits about steps it has ground (which it takes in)."""
+        if assumed != self.assumed or now != self.now or records[:len(self.records)] != self.records:
+            return False
+        new = records[len(self.records):]
+        if any(r.value is None or r.step > self.now for r in new):
+            return False
+        self.observe(new)
+        return True
+
+    def observe(self, records) -> None:
+        """Commits (``Record`` with a value) about ground steps, as constraints."""
+        lines = []
+        for record in records:
+            symbol = clingo.parse_term(record.atom)
+            held = clingo.Function(HOLDS + symbol.name, list(symbol.arguments) + [clingo.Number(record.step)])
+            lines.append(f":- {'not ' if record.value else ''}{held}.")
+            self.records.append(record)
+        if lines:
+            self._add("\n".join(lines) + "\n", [])
+
+    def _add(self, text: str, parts: list, deadline: float | None = None) -> None:
+        self._calls += 1
+        name = f"alc_runtime_session_{self._calls}"
+        guard.check(text)
+        self.control.add(name, [], text)
+        _ground(self.control, [(name, [])] + parts, self._errors, deadline)
+
+    def transition(self, action: str, deadline: float | None = None) -> Transition:
+        """The relevant part of the transition from the current step with ``action``
+        happening; the session (and its history) is then at the next step, the
+        action recorded. NoAnswerSet if no preferred answer set executes it."""
+        step = self.now
+        self._add(f"hpd({action}, {step}).\n", self._parts(step + 1), deadline)
+        self.now = step + 1
+        self.records.append(Record(action, step))
+        models = _preferred_models(self.control, deadline)
+        if not models:
+            raise NoAnswerSet("no answer set executes these actions from the history")
+        candidate = f"{CANDIDATE}_{self._calls}"
+        facts = "".join(f"{candidate}({s.arguments[0]}, {s.arguments[1]}).\n" for s in models[0]
+                        if s.name == self.manifest.relevance.fluent and s.arguments[1] == clingo.Number(step))
+        self._add(facts + _value_rules(candidate), [], deadline)
+        models += _preferred_models(self.control, deadline)
+        return _transition(self.manifest, models, step)
 
 
 def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str],

@@ -136,6 +136,37 @@ def test_from_states_agrees_with_the_history(manifest, transitions):
         {k: v for k, v in first.before.items() if v is not None}
 
 
+def test_a_run_s_one_session_reads_each_transition_as_the_whole_history_does(manifest, transitions):
+    # HistorySession grows one control a step at a time; from_history grounds the
+    # history again for each transition: the same relevant parts and values, with
+    # commits taken in as constraints, including one that decides what the history
+    # left open (located(rob1, p1)), which from_history reads as an obs fact.
+    from alc.runtime.history import Record
+    from alc.runtime.transition import HistorySession
+
+    committed = Record("located(rob1,p1)", 2, False)
+    session = HistorySession(manifest, manifest.programs(), 0)
+    for action, step in PLAN:
+        if step == 2:
+            session.observe([committed])
+        got = session.transition(action)
+        facts = "#program base.\n" + committed.fact() + "\n" if step >= 2 else ""
+        [*_, expected] = runtime.from_history(manifest, PLAN[:step + 1], manifest.programs() + [facts])
+        assert got == expected, action
+        if step < 2:
+            assert got == transitions[step]
+    assert session.now == len(PLAN)
+    with pytest.raises(runtime.NoAnswerSet):
+        HistorySession(manifest, manifest.programs(), 0).transition("move(rob1,a4)")
+    # A commit the history contradicts (the robot holds ds1 from the start) leaves
+    # no answer set for the next transition.
+    contradicted = HistorySession(manifest, manifest.programs(), 0)
+    contradicted.transition("move(rob1,a2)")
+    contradicted.observe([Record("in_hand(rob1,ds1)", 1, False)])
+    with pytest.raises(runtime.NoAnswerSet):
+        contradicted.transition("move(rob1,d2)")
+
+
 def test_actions_that_cannot_happen_are_an_error(manifest):
     with pytest.raises(runtime.NoAnswerSet):
         runtime.from_history(manifest, [("move(rob1,a4)", 0)])
