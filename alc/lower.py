@@ -837,6 +837,16 @@ def _required(model: Model, words: Vocabulary) -> dict[str, list[str]]:
             continue
         if not all(v.name in rename for v in ast.variables(fluents[0])):
             continue
+        # The law applies to every instance of the action only where the fluent's
+        # argument sorts, and the checker's guards, take in all of the action's: in
+        # `impossible go(R, M) if -door_open(M).` with go(robot, place) and
+        # door_open(room), a corridor needs no open door.
+        fluent_sorts = sig.predicates[fluents[0].atom.name].args
+        if not all(not isinstance(arg, ast.Variable) or _implied(sort, arg, known, sig)
+                   for arg, sort in zip(fluents[0].atom.args, fluent_sorts)):
+            continue
+        if not all(isinstance(g.term, ast.Variable) and _implied(g.sort, g.term, known, sig) for g in checked.guards):
+            continue
         needed = _substitute(fluents[0], rename)
         needed = ast.Literal(needed.span, needed.atom, False)
         found.setdefault(action.name, []).append(words.holds(needed, BEFORE))
