@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
@@ -44,6 +45,13 @@ _HISTORY = ("obs", "hpd", "alc_now")
 # the parts of one transition, from a complete state at 0 to the state at 1
 TRANSITION = [("base", []), *((part, [clingo.Number(t)]) for part, t in
                                 (("initial", 0), ("step", 0), ("history", 0), ("step", 1), ("history", 1)))]
+# the parts of a transition from a state given at 0
+TRANSITION_STEPS = [("step", [clingo.Number(0)]), ("step", [clingo.Number(1)]), ("history", [clingo.Number(1)])]
+# Up to this many ground basic fluent atoms, one control serves every transition,
+# an external per atom (the fastest way where they are few: bench/bench_world.py);
+# beyond it, at a thousand places, those externals are millions (10 GB at 1,000
+# areas), and each transition grounds a control of its own from the state's facts.
+EXTERNAL_LIMIT = 200_000
 
 
 @dataclass(frozen=True, slots=True)
@@ -431,10 +439,26 @@ class SimulatedWorld:
         pair of places per thing (1.9 s against 0.7 s at 100 areas)."""
         if self._control is not None:
             return self._control
-        sig = self._program.signature
         lines = ["#program base.",
                  "#external alc_world_holds(F) : fluent(basic, F).",
-                 "#external hpd(A, 0) : action(K, A)."]
+                 "#external hpd(A, 0) : action(K, A).", self._transition_rules()]
+        control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
+        # fluent/2 and action/2 are in signature (manifest 1.5), in base before.
+        signature = [("signature", [])] if "signature" in self.manifest.parts else []
+        _ground(control, messages, [("base", [])] + signature + TRANSITION_STEPS)
+        self._control = control
+        self._externals = {str(a.symbol.arguments[1]): clingo.Function("alc_world_holds", [a.symbol.arguments[1]])
+                           for a in control.symbolic_atoms.by_signature("fluent", 2)
+                           if a.symbol.arguments[0].name == "basic"}
+        self._assigned: frozenset[str] | None = None
+        return control
+
+    def _transition_rules(self) -> str:
+        """The rules of a transition from the state ``alc_world_holds(F)`` and the
+        statics ``alc_world_static(S)``: the state's basic atoms at step 0, nothing
+        else at 0, the world's statics exactly."""
+        sig = self._program.signature
+        lines = []
         for name, (kind, args) in sorted(sig.fluents.items()):
             if kind != "basic":
                 continue
@@ -449,18 +473,33 @@ class SimulatedWorld:
             lines.append(f":- {term}, not alc_world_static({term}).")
             lines.append(f":- alc_world_static({term}), not {term}.")
         lines += [f"#show alc_holds_{name}/{len(args) + 1}." for name, (_, args) in sorted(sig.fluents.items())]
-        control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
-        one = [clingo.Number(1)]
-        # fluent/2 and action/2 are in signature (manifest 1.5), in base before.
-        signature = [("signature", [])] if "signature" in self.manifest.parts else []
-        _ground(control, messages, [("base", [])] + signature
-                + [("step", [clingo.Number(0)]), ("step", one), ("history", one)])
-        self._control = control
-        self._externals = {str(a.symbol.arguments[1]): clingo.Function("alc_world_holds", [a.symbol.arguments[1]])
-                           for a in control.symbolic_atoms.by_signature("fluent", 2)
-                           if a.symbol.arguments[0].name == "basic"}
-        self._assigned: frozenset[str] | None = None
-        return control
+        return "\n".join(lines)
+
+    @functools.cached_property
+    def _ground_basic_atoms(self) -> int:
+        """How many ground basic fluent atoms the domain has (by its sorts)."""
+        sig = self._program.signature
+        return sum(math.prod(len(sig.members.get(sort, ())) for sort in args)
+                   for kind, args in sig.fluents.values() if kind == "basic")
+
+    def _model_of_facts(self, actions: list[str]) -> list[clingo.Symbol] | None:
+        """``_model`` for a domain with too many ground basic atoms for an external
+        each: a new control a transition, the state and the actions as facts. Its
+        grounding follows the state (what holds, not what might), so it grows with
+        the things of the world, not with things times places."""
+        facts = [f"alc_world_holds({atom})." for atom in sorted(self._fluents)
+                 if atom.split("(", 1)[0] in self._basic_names]
+        facts += [f"hpd({action}, 0)." for action in actions]
+        text = "\n".join(["#program base.", self._transition_rules(), *facts]) + "\n"
+        control, messages = self._program.control(["--models=1"], text)
+        _ground(control, messages, [("base", [])] + TRANSITION_STEPS)
+        found: list = []
+        result = control.solve(on_model=lambda model: found.extend(model.symbols(shown=True)))
+        return found if result.satisfiable else None
+
+    @functools.cached_property
+    def _basic_names(self) -> frozenset[str]:
+        return frozenset(name for name, (kind, _) in self._program.signature.fluents.items() if kind == "basic")
 
     def _solve(self, actions: list[str]) -> frozenset[str] | None:
         """The state after ``actions`` happen together in the true state, or None
@@ -471,6 +510,8 @@ class SimulatedWorld:
     def _model(self, actions: list[str]) -> list[clingo.Symbol] | None:
         """The shown atoms of the first answer set in which ``actions`` happen in
         the true state, or None."""
+        if self._ground_basic_atoms > EXTERNAL_LIMIT:
+            return self._model_of_facts(actions)
         control = self._transitions()
         if self._assigned != self._fluents:
             changed = self._externals if self._assigned is None else self._assigned ^ self._fluents

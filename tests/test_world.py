@@ -236,6 +236,20 @@ def _run(manifest: Path, world_file: Path, seed) -> list:
     return out
 
 
+def test_a_transition_from_facts_is_the_transition_from_externals(artifacts, monkeypatch):
+    # Beyond EXTERNAL_LIMIT ground basic atoms each transition grounds a control of
+    # its own from the state's facts: the same run, event for event, either way
+    # (the locked door, the impossible move, the noise of one seed).
+    from alc.runtime import world as world_module
+
+    for name in ("locked_door.toml", "noisy_delivery.toml"):
+        externals = _run(artifacts["return_dish"], WORLDS / name, 3)
+        monkeypatch.setattr(world_module, "EXTERNAL_LIMIT", 0)
+        facts = _run(artifacts["return_dish"], WORLDS / name, 3)
+        monkeypatch.undo()
+        assert facts == externals, name
+
+
 def test_the_same_seed_replays_and_another_seed_differs(artifacts, tmp_path):
     noisy = WORLDS / "noisy_delivery.toml"
     first = _run(artifacts["return_dish"], noisy, 4)
