@@ -39,7 +39,7 @@ def plan_problem(problem: Problem, max_steps: int, all_plans: bool = False, sequ
                  semantics: str = CARDINALITY, deadline: float | None = None) -> PlanResult:
     """Shortest plans from the history's current step, as `alc plan` finds them:
     with the history as recorded, or, if it is inconsistent, explained by a minimal
-    set of exogenous actions (in the same session). Status "inconsistent" if even
+    set of exogenous actions (in a second session, grounded only then). Status "inconsistent" if even
     that fails, or if the domain has no exogenous action to explain it with."""
     mode = Mode(sequential, semantics, None, problem.restoring)
     return plan(list(problem.programs), problem.now, problem.agent_actions, max_steps, all_plans, mode=mode,

@@ -557,8 +557,8 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
     earlier). Returns status
     "inconsistent" when the history up to ``start`` has no answer set in ``mode``,
     or, with a ``fallback`` diagnosis (MINIMAL), not even when it is explained by
-    it: the history is first solved as recorded, and explained in the same
-    session only if it must be.
+    it: the history is first solved as recorded, in a session without the
+    diagnosis, and explained, in a second session, only if it must be.
 
     Each ground call costs gringo something for every rule of its parts, whatever
     the number of steps, so with ``ahead`` the horizon is grounded ahead of the
@@ -582,6 +582,17 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
         mode = replace(mode, diagnosis=fallback)
     else:
         fallback = None
+    recorded = None
+    if fallback is not None:
+        # The history as recorded first, in a session without the diagnosis: it
+        # is explained only where it has no answer set, and grounding what could
+        # explain it costs what the exogenous actions could do at every step of
+        # the history (a person walking to any of a thousand areas), whether it
+        # is needed or not. Where it is, a second session explains it.
+        recorded = plan(programs, start, agent_actions, max_steps, all_plans, mode=replace(mode, diagnosis=None),
+                        ahead=ahead, deadline=deadline)
+        if recorded.status != "inconsistent":
+            return recorded
     # Only what a plan is read from is shown: copying every atom of each model out
     # of clingo cost more than solving a small instance.
     shown = "#show occurs/2.\n#show expl/2.\n" + "".join(
@@ -590,7 +601,8 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
                       extra=shown + (_projection(agent_actions) if all_plans else ""), project=all_plans,
                       only_mode=True, deadline=deadline)
     result = PlanResult("no-plan", start, max_steps)
-    session.as_recorded = fallback is not None
+    if recorded is not None:
+        session.timing.add(recorded.timing)
     limit = start + max_steps
     # The history and the first planned steps in one ground call: each call costs
     # gringo something for every rule of its parts, which on a small domain is
