@@ -23,8 +23,9 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Observation   -> atom: Atom, value: bool, step: int
     Happening     -> atom: Atom, step: int
     Goal          -> body: Condition+
-    Condition     -> Literal | Comparison
+    Condition     -> Literal | Naf | Comparison
     Literal       -> atom: Atom, negated: bool
+    Naf           -> literal: Literal                     (`not l`: default negation)
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
     Term          -> Variable | Constant | Integer | BinaryOp
@@ -149,7 +150,17 @@ class Comparison:
     right: Term
 
 
-Condition = Union[Literal, Comparison]
+@dataclass(frozen=True, slots=True)
+class Naf:
+    """`not l`, default negation: the condition holds where ``l`` is not known to
+    hold. Only statics and sorts keep it after the checks; on a fluent it is the
+    complement of ``l`` (every state is complete), as ``alc.check`` rewrites it."""
+
+    span: Span
+    literal: Literal
+
+
+Condition = Union[Literal, Naf, Comparison]
 
 
 @dataclass(frozen=True, slots=True)
@@ -303,6 +314,8 @@ def variables(node) -> list[Variable]:
             waiting.extend(reversed(node.args))
         elif isinstance(node, Literal):
             waiting.append(node.atom)
+        elif isinstance(node, Naf):
+            waiting.append(node.literal)
     return found
 
 

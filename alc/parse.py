@@ -31,7 +31,7 @@ SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
                     "defaults", "initially", "history", "goal")
 KEYWORDS = frozenset(SECTION_KEYWORDS + (
     "causes", "if", "impossible", "basic", "defined", "agent", "exogenous",
-    "obs", "hpd", "true", "false", "unless", "prefer", "over",
+    "obs", "hpd", "true", "false", "unless", "prefer", "over", "not",
 ))
 MAX_SYNTAX_ERRORS = 50
 
@@ -612,6 +612,10 @@ class _Builder:
     def negative(self, children):
         minus, atom = children
         return ast.Literal(self._span(minus, atom), atom, True)
+
+    def naf(self, children):
+        keyword, literal = children
+        return ast.Naf(self._span(keyword, literal), literal)
 
     def atom(self, children):
         """``name`` with no arguments comes with two placeholders for the missing

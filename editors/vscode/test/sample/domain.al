@@ -18,6 +18,7 @@ fluents
   basic on(box, thing).
   basic charge(robot, level).
   defined covered(thing).
+  defined bare(thing).
 
 actions
   agent put(box, thing).
@@ -28,6 +29,7 @@ laws
   tilt(b1, 1).
   put(B, T) causes on(B, T) if -heavy(B).        % a causal law
   covered(T) if on(B, T).
+  bare(T) if thing(T), not covered(T).          % `not`: default negation
   -on(B, T2) if on(B, T1), T1 != T2.
   impossible put(B, T) if covered(B).
   impossible put(B, T), drop(B).
