@@ -8,7 +8,7 @@ reported; nothing is lowered from a model with errors.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from alc import ast
 from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
@@ -174,13 +174,14 @@ class _Checker(Declarations):
                 self.diagnostics.report("causal-head-not-basic", item.head.span,
                                         f"the head of a causal law must be a basic fluent; `{head.name}` is {what}",
                                         help="make it a basic fluent, or write a state constraint" if head.kind == DEFINED else None)
-        self._body(item.body, scope)
+        self._body(item.body, scope, refuse_naf="a causal law")
         model.causal_laws.append(self._finish(item, "causal", scope))
 
     def _state_constraint(self, item: ast.StateConstraint, model: Model, role: str) -> None:
         scope = _Scope()
         head = self._literal(item.head, "head", scope, binding=False)
-        kinds = self._body(item.body, scope)
+        basic = head is not None and head.kind == BASIC
+        kinds = self._body(item.body, scope, refuse_naf="a state constraint on a basic fluent" if basic else None)
         if head is None:
             return
         if head.kind == STATIC:
@@ -309,17 +310,47 @@ class _Checker(Declarations):
 
     # --- atoms and terms ---------------------------------------------------
 
-    def _body(self, body, scope: "_Scope") -> list[tuple[str, ast.Span]]:
+    def _body(self, body, scope: "_Scope", refuse_naf: str | None = None) -> list[tuple[str, ast.Span]]:
+        """The kinds of the body's literals, with their spans. ``refuse_naf``: the
+        statement `not` may not stand in (C150), in words."""
         kinds = []
         for condition in body:
             if isinstance(condition, ast.Comparison):
                 self._term(condition.left, None, scope)
                 self._term(condition.right, None, scope)
                 continue
-            predicate = self._literal(condition, "body", scope, binding=True)
+            if isinstance(condition, ast.Naf):
+                predicate = self._naf(condition.literal, scope)
+                if refuse_naf is not None and predicate is not None and predicate.is_fluent:
+                    self._refuse_naf(condition, refuse_naf)
+            else:
+                predicate = self._literal(condition, "body", scope, binding=True)
             if predicate is not None:
                 kinds.append((predicate.kind, condition.span))
         return kinds
+
+    def _refuse_naf(self, condition: ast.Naf, where: str) -> None:
+        literal = condition.literal
+        complement = ast.Literal(literal.span, literal.atom, not literal.negated)
+        self.diagnostics.report(
+            "misplaced-default-negation", condition.span,
+            f"`not` on a fluent cannot stand in {where}: AL reads its conditions monotonically, "
+            "and a fluent that holds by the absence of another could undo inertia",
+            help=f"every state is complete, so write the complement, `{_literal_text(complement)}`")
+
+    def _naf(self, literal: ast.Literal, scope: "_Scope"):
+        """The literal under `not`: it binds no variable (the rule's guards give
+        each its sort)."""
+        name = literal.atom.name
+        sig = self.signature
+        if name in sig.sorts:
+            if literal.negated or len(literal.atom.args) != 1:
+                self.diagnostics.report("wrong-arity", literal.span,
+                                        f"the sort `{name}` stands in a body as `{name}(X)`, with one argument and no `-`")
+                return None
+            self._term(literal.atom.args[0], name, scope, binding=False)
+            return Predicate(name, "sort", (name,), sig.sorts[name].span)
+        return self._atom(literal.atom, "condition", scope, binding=False)
 
     def _literal(self, literal: ast.Literal, place: str, scope: "_Scope", binding: bool):
         sig = self.signature
@@ -489,7 +520,7 @@ class _Checker(Declarations):
         guards.extend(scope.compound)
         if scope.terms:
             self._overflow(scope.terms, sorts)
-        return Checked(item, role, tuple(sorted(sorts.items())), tuple(guards))
+        return Checked(_complemented(item, sig), role, tuple(sorted(sorts.items())), tuple(guards))
 
     def _overflow(self, terms: list[ast.BinaryOp], sorts: dict[str, tuple[str, ...]]) -> None:
         """C139 at each operation whose value can leave clingo's 32-bit integers,
@@ -540,6 +571,27 @@ class _Checker(Declarations):
         return None if low is None or low > high else (low, high)
 
 
+def _complemented(item, sig: Signature):
+    """The statement with each `not l` on a fluent replaced by l's complement:
+    every state is complete (awareness at step 0, inertia and the closed world of
+    defined fluents after it), so the two hold in the same states, and the stages
+    after the checks see a literal, as AL writes one. `not` on a static or a sort
+    stays: a static may be neither true nor false."""
+    body = getattr(item, "body", None)
+    if not body or not any(isinstance(c, ast.Naf) for c in body):
+        return item
+
+    def rewrite(condition):
+        if not isinstance(condition, ast.Naf):
+            return condition
+        literal = condition.literal
+        predicate = sig.predicates.get(literal.atom.name)
+        if predicate is None or not predicate.is_fluent:
+            return condition
+        return ast.Literal(condition.span, literal.atom, not literal.negated)
+    return replace(item, body=tuple(rewrite(c) for c in body))
+
+
 def _apply(op: str, left: tuple[int, int], right: tuple[int, int]) -> tuple[int, int]:
     """The bounds of ``left op right`` for operands within their bounds."""
     if op == "+":
@@ -580,6 +632,11 @@ class _Scope:
     def add(self, variable: ast.Variable, sort: str, binding: bool) -> None:
         self.seen(variable)
         self.uses.setdefault(variable.name, []).append((sort, binding, variable))
+
+
+def _literal_text(literal: ast.Literal) -> str:
+    from alc.lower import literal_text   # lowering imports the checks
+    return literal_text(literal)
 
 
 def _kind_words(predicate: Predicate) -> str:

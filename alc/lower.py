@@ -1002,6 +1002,8 @@ def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str]
     for condition in body:
         if isinstance(condition, ast.Comparison):
             out.append(f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}")
+        elif isinstance(condition, ast.Naf):   # on a static or a sort: the checks rewrote a fluent's
+            out.append("not " + conditions((condition.literal,), step, words)[0])
         elif step is not None and condition.negated and condition.atom.name in absent:
             out.append(f"not {words.holds(ast.Literal(condition.span, condition.atom, False), step)}")
         elif step is not None and condition.atom.name in words.fluents:

@@ -220,6 +220,8 @@ def _holds(literal: ast.Literal) -> str:
 def _condition(condition) -> str:
     if isinstance(condition, ast.Comparison):
         return f"{_term(condition.left)} {condition.op} {_term(condition.right)}"
+    if isinstance(condition, ast.Naf):
+        return "not " + _condition(condition.literal)
     return ("-" if condition.negated else "") + _term(condition.atom)
 
 

@@ -313,6 +313,8 @@ def _effect(node: ast.CausalLaw) -> dict:
 def _condition_text(condition) -> str:
     if isinstance(condition, ast.Comparison):
         return f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}"
+    if isinstance(condition, ast.Naf):
+        return "not " + _condition_text(condition.literal)
     return ("-" if condition.negated else "") + term_text(condition.atom)
 
 

@@ -233,7 +233,7 @@ def _occurrences(item):
     for condition in item.body:
         if isinstance(condition, ast.Comparison):
             where = "comparison"
-        elif condition.negated:
+        elif isinstance(condition, ast.Naf) or condition.negated:
             where = "negative"
         else:
             where = "positive"
@@ -272,5 +272,7 @@ def _singletons(item, signature: Signature, diagnostics: Diagnostics) -> None:
                            help=suggest(name, others) or "if it is a typo, write the variable meant")
 
 
-def _text(literal: ast.Literal) -> str:
+def _text(literal) -> str:
+    if isinstance(literal, ast.Naf):
+        return "not " + _text(literal.literal)
     return ("-" if literal.negated else "") + term_text(literal.atom)

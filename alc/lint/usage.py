@@ -42,6 +42,8 @@ def mentions(item):
     for condition in getattr(item, "body", ()):
         if isinstance(condition, ast.Literal):
             yield BODY, condition.atom
+        elif isinstance(condition, ast.Naf):
+            yield BODY, condition.literal.atom
     for literal in getattr(item, "unless", ()):
         yield BODY, literal.atom
 
