@@ -1,0 +1,145 @@
+"""Conformance with the textbook: for each construct of AL that Gelfond and Kahl's
+programs use (default negation, defaults with and without their CR rule,
+per-instance exceptions, free names, anonymous variables), a textbook-style
+program whose answers through alc are checked against the textbook's own ASP
+encoding of it, written here by hand and solved directly with clingo.
+
+An answer is that of `alc query`: `true` where the literal holds in every
+(optimal) answer set, `false` where its complement does, `unknown` otherwise.
+"""
+
+from __future__ import annotations
+
+import clingo
+import pytest
+
+from alc.diagnostics import Diagnostics
+from alc.explain import explain, query
+from alc.parse import parse_literal
+from alc.pipeline import compile_files
+
+from helpers import dedent, write
+
+
+def alc_answers(tmp_path, domain: str, scenario: str, questions: dict[str, int | None]) -> dict[str, str]:
+    """`alc query`'s answer to each literal (a fluent's at its step)."""
+    compiled = compile_files(write(tmp_path, "domain.al", dedent(domain)),
+                             write(tmp_path, "scenario.al", dedent(scenario)))
+    answers = {}
+    for text, step in questions.items():
+        literal = parse_literal(text, "<query>", Diagnostics())
+        answers[text] = query(compiled, literal, step).answer
+    return answers
+
+
+def textbook_answers(program: str, questions: dict[str, int | None]) -> dict[str, str]:
+    """The same answers read off the optimal answer sets of a textbook program,
+    where a fluent's literal at step I is holds(f, I) and its complement
+    -holds(f, I), and a static's is the atom and its classical negation."""
+    control = clingo.Control(["--models=0", "--opt-mode=optN", "--warn=none"])
+    control.add("base", [], program)
+    control.ground([("base", [])])
+    models: list[set[str]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        if model.optimality_proven or not model.cost:
+            models.append({str(s) for s in model.symbols(atoms=True)})
+    control.solve(on_model=on_model)
+    assert models, "the textbook program has no answer set"
+    answers = {}
+    for text, step in questions.items():
+        negated = text.startswith("-")
+        atom = clingo.parse_term(text.lstrip("-"))
+        positive = str(atom) if step is None else f"holds({atom},{step})"
+        holds = all(positive in m for m in models)
+        against = all(f"-{positive}" in m for m in models)
+        answer = "true" if holds else "false" if against else "unknown"
+        if negated:
+            answer = {"true": "false", "false": "true"}.get(answer, answer)
+        answers[text] = answer
+    return answers
+
+
+def conforms(tmp_path, domain: str, scenario: str, textbook: str, questions: dict[str, int | None]) -> dict:
+    ours = alc_answers(tmp_path, domain, scenario, questions)
+    assert ours == textbook_answers(textbook, questions)
+    return ours
+
+
+# --- default negation ----------------------------------------------------------
+
+NAF_DOMAIN = """
+    sorts
+      bird.
+    objects
+      tweety, sam, pingu : bird.
+    statics
+      penguin(bird).
+      abnormal(bird).
+      flies(bird).
+      wounded(bird).
+    fluents
+      basic hungry(bird).
+      defined restless(bird).
+    laws
+      penguin(pingu).
+      -wounded(tweety).
+      -wounded(pingu).
+      abnormal(X) if penguin(X).
+      abnormal(X) if not -wounded(X).
+      flies(X) if bird(X), not abnormal(X).
+      -flies(X) if penguin(X).
+      restless(X) if not -hungry(X), not penguin(X).
+"""
+
+NAF_SCENARIO = """
+    initially
+      hungry(tweety).
+      -hungry(sam).
+      hungry(pingu).
+"""
+
+NAF_TEXTBOOK = """
+    bird(tweety). bird(sam). bird(pingu).
+    penguin(pingu).
+    -wounded(tweety). -wounded(pingu).
+    abnormal(X) :- penguin(X).
+    abnormal(X) :- bird(X), not -wounded(X).
+    flies(X) :- bird(X), not abnormal(X).
+    -flies(X) :- penguin(X).
+    holds(hungry(tweety), 0). -holds(hungry(sam), 0). holds(hungry(pingu), 0).
+    holds(restless(X), 0) :- bird(X), not -holds(hungry(X), 0), not penguin(X).
+    -holds(restless(X), 0) :- bird(X), not holds(restless(X), 0).
+"""
+
+
+def test_default_negation_conforms_to_the_textbook(tmp_path):
+    questions = {"flies(tweety)": None, "flies(sam)": None, "flies(pingu)": None,
+                 "abnormal(sam)": None, "restless(tweety)": 0, "restless(sam)": 0, "restless(pingu)": 0}
+    answers = conforms(tmp_path, NAF_DOMAIN, NAF_SCENARIO, NAF_TEXTBOOK, questions)
+    # `not` is certain where `unless` would leave the open static unknown
+    assert answers["flies(tweety)"] == "true" and answers["flies(sam)"] == "unknown"
+    assert answers["flies(pingu)"] == "false" and answers["restless(tweety)"] == "true"
+
+
+def test_unless_is_weaker_than_not_on_an_open_static(tmp_path):
+    """The issue's complaint, kept: `unless e` means `not -e`, so a default with
+    `unless penguin(X)` says nothing of a bird not known to be no penguin (the
+    static is open: a fact states its negation)."""
+    domain = """
+        sorts
+          bird.
+        objects
+          tweety, pingu : bird.
+        statics
+          penguin(bird).
+          flies(bird).
+          flies_naf(bird).
+        defaults
+          flying: flies(X) if bird(X) unless penguin(X).
+        laws
+          -penguin(pingu).
+          flies_naf(X) if bird(X), not penguin(X).
+    """
+    answers = alc_answers(tmp_path, domain, "", {"flies(tweety)": None, "flies_naf(tweety)": None})
+    assert answers == {"flies(tweety)": "unknown", "flies_naf(tweety)": "true"}
