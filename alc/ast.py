@@ -17,7 +17,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Constraint    -> body: Condition+                     (`false if body.`)
     CrRule        -> name: Ident, initially: bool, head: Literal, body: Condition*
     Default       -> name: Ident, initially: bool, head: Literal, body: Condition*,
-                     unless: Literal*
+                     unless: Literal*, plain: bool  (plain: no CR rule of its own)
     Preference    -> preferred: Ident, over: Ident
     InitialFact   -> literal: Literal
     Observation   -> atom: Atom, value: bool, step: int
@@ -236,7 +236,9 @@ class CrRule:
 @dataclass(frozen=True, slots=True)
 class Default:
     """`name: head if body unless e1 unless e2.`: the head holds when the body does,
-    unless its complement is known or an exception may hold."""
+    unless its complement is known or an exception may hold; it may also be
+    assumed not to hold, at a cost (its CR rule). `plain name: ...` is the
+    textbook's default, defeated by its exceptions only."""
 
     span: Span
     name: Ident
@@ -244,6 +246,7 @@ class Default:
     head: Literal
     body: tuple[Condition, ...]
     unless: tuple[Literal, ...]
+    plain: bool = False
 
 
 @dataclass(frozen=True, slots=True)

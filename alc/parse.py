@@ -31,7 +31,7 @@ SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
                     "defaults", "initially", "history", "goal")
 KEYWORDS = frozenset(SECTION_KEYWORDS + (
     "causes", "if", "impossible", "basic", "defined", "agent", "exogenous",
-    "obs", "hpd", "true", "false", "unless", "prefer", "over", "not",
+    "obs", "hpd", "true", "false", "unless", "prefer", "over", "not", "plain",
 ))
 MAX_SYNTAX_ERRORS = 50
 
@@ -592,6 +592,11 @@ class _Builder:
         name, initially, head, body, *unless, dot = children
         return ast.Default(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
                            initially is not None, head, body or (), tuple(unless))
+
+    def plain_default(self, children):
+        keyword, name, initially, head, body, *unless, dot = children
+        return ast.Default(self._span(keyword, dot), ast.Ident(self._tok(name), str(name)),
+                           initially is not None, head, body or (), tuple(unless), plain=True)
 
     def unless(self, children):
         return children[0]

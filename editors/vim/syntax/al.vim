@@ -18,7 +18,7 @@ syn iskeyword @,48-57,_
 
 " Keywords win over the matches below wherever they stand.
 syn keyword alSection    sorts objects statics fluents actions laws defaults initially history goal
-syn keyword alKeyword    causes if impossible unless prefer over not
+syn keyword alKeyword    causes if impossible unless prefer over not plain
 syn keyword alModifier   basic defined agent exogenous
 syn keyword alBuiltin    obs hpd
 syn keyword alBoolean    true false

@@ -42,3 +42,4 @@ defaults
   light: -heavy(B) if box(B) unless heavy(B).
   start: initially on(B, T) if box(B), T = rob1.
   prefer light over start.
+  plain firm: -heavy(B) if box(B), not tilt(B, 1).   % no CR rule of its own
