@@ -72,8 +72,9 @@ class Model:
 
     @property
     def restoring(self) -> bool:
-        """Whether the program has CR rules or defaults, and so is optimised."""
-        return bool(self.defaults or self.cr_rules)
+        """Whether the program has CR rules or defaults with theirs, and so is
+        optimised (a plain default has no CR rule)."""
+        return bool(self.cr_rules) or any(not c.node.plain for c in self.defaults)
 
     def current_step(self) -> int:
         """The step the history has reached: after its last happening, or at its
@@ -236,6 +237,14 @@ class _Checker(Declarations):
         for literal in getattr(item, "unless", ()):
             self._literal(literal, "body", scope, binding=False)
         if head is None:
+            return
+        if getattr(item, "plain", False) and item.initially:
+            self.diagnostics.report(
+                "plain-initial-default", item.span,
+                "a plain default cannot be about the initial state: awareness gives every fluent it "
+                "leaves open a value at no cost, and one that contradicts the default would defeat it",
+                help="drop `plain`: a default about the initial state keeps its CR rule, so that the "
+                     "answer sets that keep it are preferred")
             return
         if head.kind == STATIC and item.initially:
             self.diagnostics.report(code, item.head.span,

@@ -71,6 +71,7 @@ _RULES = [
     Rule("C141", "invalid-cr-head", ERROR, "a CR rule whose head is not a static or an initial basic fluent"),
     Rule("C142", "undeclared-default", ERROR, "a preference that names no default"),
     Rule("C150", "misplaced-default-negation", ERROR, "`not` in a causal law or in a state constraint on a basic fluent"),
+    Rule("C151", "plain-initial-default", ERROR, "a plain default about the initial state"),
     Rule("H102", "step-beyond-history", ERROR, "a step after the history's current step"),
     Rule("H103", "step-limit", ERROR, "a step beyond the 1,000 a history may run to"),
     Rule("H104", "domain-has-errors", ERROR, "a scenario whose domain has errors (the language server)"),

@@ -913,7 +913,8 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
         alc_body(d(V)) :- b.                      alc_ab(d(V)) :- alc_body(d(V)), not -u.
         h :- alc_body(d(V)), not alc_ab(d(V)), not -h.
     plus the CR rule that may assume its conclusion false: {alc_appl(d(V))} :- alc_body(d(V)).
-    and -h :- alc_appl(d(V)). A CR rule `r: h :+ b.` is {alc_appl(r(V))} :- b. h :- alc_appl(r(V)).
+    and -h :- alc_appl(d(V)); a `plain` default is the textbook's alone, with no CR rule.
+    A CR rule `r: h :+ b.` is {alc_appl(r(V))} :- b. h :- alc_appl(r(V)).
     Applications are minimised (cardinality(t)) or kept subset-minimal (subset(t)).
     On the initial state they sit in step(t) under t = 0, with the fluents at t.
     """
@@ -947,15 +948,17 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
             # `not -h`). On the initial state awareness could pick any value that
             # contradicts it, so there the default holds unless its CR rule is
             # applied, at a cost: answer sets that keep the defaults are preferred.
+            # A plain default, about statics only (alc.check), has no CR rule.
             defeat = f"not {complement}" if not initial else f"not alc_appl({instance})"
             rules.append(f"{head} :- {applied}, not alc_ab({instance}), {defeat}"
                          + "".join(f", {c}" for c in at0) + ".")
             if initial:
                 rules.append(f"alc_defaulted({term_text(node.head.atom)}) :- {applied}, not alc_ab({instance})"
                              + "".join(f", {c}" for c in at0) + ".")
-            rules.append(f"{{ alc_appl({instance}) }} :- {applied}, not alc_ab({instance})"
-                         + "".join(f", {c}" for c in at0) + ".")
-            rules.append(f"{complement} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
+            if not node.plain:
+                rules.append(f"{{ alc_appl({instance}) }} :- {applied}, not alc_ab({instance})"
+                             + "".join(f", {c}" for c in at0) + ".")
+                rules.append(f"{complement} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
         else:
             rules.append(_rule(f"{{ alc_appl({instance}) }}", body + at0, inner))
             rules.append(f"{head} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
@@ -965,6 +968,8 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
                 rules.append(_rule(f"alc_defaulted({term_text(node.head.atom)})", body + at0, inner))
         target = out.restore_initial if initial else out.restore_static
         target.append(Block(node.span, quote(text, node.span), tuple(rules)))
+        if getattr(node, "plain", False):
+            continue   # nothing applied, nothing to minimise
         domain = [f"{sort}({name})" for name, sorts in checked.sorts if name in names for sort in sorts]
         # One ground statement per instance: under t = 0, whether its atoms are in base or step(0).
         condition = ", ".join([f"alc_appl({instance})", f"{NOW} = 0"])

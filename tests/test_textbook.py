@@ -143,3 +143,75 @@ def test_unless_is_weaker_than_not_on_an_open_static(tmp_path):
     """
     answers = alc_answers(tmp_path, domain, "", {"flies(tweety)": None, "flies_naf(tweety)": None})
     assert answers == {"flies(tweety)": "unknown", "flies_naf(tweety)": "true"}
+
+
+# --- plain defaults ------------------------------------------------------------
+
+TV_DOMAIN = """
+    sorts
+      device.
+    objects
+      tv, radio : device.
+    statics
+      broken(device).
+    fluents
+      basic on(device).
+      defined shows(device).
+    actions
+      agent press(device).
+    laws
+      press(X) causes on(X).
+      shows(X) if on(X), -broken(X).
+      fix: broken(X) :+ device(X).
+    defaults
+      plain sound: -broken(X) if device(X).
+"""
+
+TV_SCENARIO = """
+    initially
+      -on(tv).
+    history
+      hpd(press(tv), 0).
+      obs(shows(tv), false, 1).
+"""
+
+# Chapter 5's default with chapter 10's CR rule and the translation of AL of ch. 8:
+# one explanation, fix(tv).
+TV_TEXTBOOK = """
+    device(tv). device(radio). step(0..1).
+    -broken(X) :- device(X), not ab(sound(X)), not broken(X).
+    { appl(fix(X)) } :- device(X).
+    broken(X) :- appl(fix(X)).
+    #minimize { 1, X : appl(fix(X)) }.
+    holds(on(X), I+1) :- occurs(press(X), I), step(I+1).
+    holds(shows(X), I) :- holds(on(X), I), -broken(X).
+    -holds(shows(X), I) :- device(X), step(I), not holds(shows(X), I).
+    holds(on(X), I+1) :- holds(on(X), I), not -holds(on(X), I+1), step(I+1).
+    -holds(on(X), I+1) :- -holds(on(X), I), not holds(on(X), I+1), step(I+1).
+    holds(on(X), 0) | -holds(on(X), 0) :- device(X).
+    -holds(on(tv), 0).
+    occurs(press(tv), 0).
+    :- holds(shows(tv), 1).
+"""
+
+
+def test_a_plain_default_conforms_to_the_textbook(tmp_path):
+    questions = {"broken(tv)": None, "broken(radio)": None, "shows(tv)": 1, "on(radio)": 1, "on(tv)": 1}
+    answers = conforms(tmp_path, TV_DOMAIN, TV_SCENARIO, TV_TEXTBOOK, questions)
+    assert answers["broken(tv)"] == "true" and answers["broken(radio)"] == "false"
+
+
+def test_a_plain_default_is_never_part_of_an_explanation(tmp_path):
+    """With its CR rule the default is a second explanation as cheap as `fix`
+    (the issue's two answers where the textbook has one); plain, it is not."""
+    def explanations(domain):
+        folder = tmp_path / str(len(list(tmp_path.iterdir())))
+        folder.mkdir()
+        compiled = compile_files(write(folder, "tv.al", dedent(domain)),
+                                 write(folder, "screen.al", dedent(TV_SCENARIO)))
+        return [(e.assumptions, e.defaults) for e in explain(compiled).explanations]
+
+    assert explanations(TV_DOMAIN) == [((("fix", "broken(tv)"),), ())]
+    restorable = TV_DOMAIN.replace("plain sound", "sound")
+    assert sorted(explanations(restorable)) == [((), (("sound", "broken(tv)"),)),
+                                                ((("fix", "broken(tv)"),), ())]

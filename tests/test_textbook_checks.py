@@ -94,3 +94,39 @@ def test_misplaced_not_exits_with_1_and_a_location(tmp_path):
     result = runner.invoke(app, ["compile", str(domain), "-o", str(tmp_path / "out")])
     assert result.exit_code == 1
     assert "d.al:16:11: C150" in result.output
+
+
+# --- plain defaults --------------------------------------------------------------
+
+def test_a_plain_default_compiles_to_the_textbook_default_alone(tmp_path):
+    from alc.pipeline import compile_files
+    domain = write(tmp_path, "d.al", SIGNATURE + """
+    defaults
+      plain dp: p(X) if s(X) unless q(X).
+      dq: q(X) if s(X).
+      prefer dp over dq.
+    """)
+    program = compile_files(domain).domain.text
+    rules = [line for line in program.splitlines() if "dp(" in line and not line.startswith("%")]
+    assert rules == [
+        "alc_body(dp(X)) :- s(X).",
+        "alc_ab(dp(X)) :- alc_body(dp(X)), not -q(X).",
+        "p(X) :- alc_body(dp(X)), not alc_ab(dp(X)), not -p(X).",
+        "alc_ab(dq(X)) :- alc_body(dq(X)), alc_body(dp(X)), not alc_ab(dp(X)), not -p(X).",
+    ]
+
+
+def test_a_program_with_plain_defaults_only_is_not_optimised():
+    model, _ = check_text(SIGNATURE + """
+    defaults
+      plain dp: p(X) if s(X).
+    """)
+    assert model.defaults and not model.restoring
+
+
+def test_a_plain_default_about_the_initial_state_is_c151():
+    text = SIGNATURE + """
+    defaults
+      plain df: initially f(X) if s(X).
+    """
+    assert codes(text) == [("C151", "domain.al", *at(text, "plain df"))]
