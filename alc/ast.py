@@ -5,7 +5,8 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
 
     Document      -> path, items: Item*
     Item          -> SortDecl | RangeSort | ObjectDecl | SignatureDecl
-                   | CausalLaw | StateConstraint | Impossible
+                   | CausalLaw | StateConstraint | Impossible | Constraint
+                   | CrRule | Default | Preference | DefaultException
                    | InitialFact | Observation | Happening | Goal
     SortDecl      -> names: Ident+, parents: Ident*       (no parents: root sorts)
     RangeSort     -> name: Ident, low: int, high: int
@@ -19,6 +20,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Default       -> name: Ident, initially: bool, head: Literal, body: Condition*,
                      unless: Literal*, plain: bool  (plain: no CR rule of its own)
     Preference    -> preferred: Ident, over: Ident
+    DefaultException -> instance: Atom, body: Condition*  (`except d(a) if body.`)
     InitialFact   -> literal: Literal
     Observation   -> atom: Atom, value: bool, step: int
     Happening     -> atom: Atom, step: int
@@ -34,7 +36,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Union
 
@@ -103,6 +105,23 @@ class Ident:
 class Variable:
     span: Span
     name: str
+
+
+# `_` in a statement, each occurrence a variable of its own: the checks name them
+# apart (``named_apart``) as `_V1`, `_V2`, ..., which clingo reads as variables and
+# no AL variable can be (they start with an upper-case letter).
+ANONYMOUS = "_"
+ANONYMOUS_PREFIX = "_V"
+
+
+def is_anonymous(name: str) -> bool:
+    """Whether a variable's name is an anonymous variable's, named apart or not."""
+    return name.startswith("_")
+
+
+def shown(name: str) -> str:
+    """A variable's name as its statement writes it: `_` for an anonymous one."""
+    return ANONYMOUS if is_anonymous(name) else name
 
 
 @dataclass(frozen=True, slots=True)
@@ -257,6 +276,17 @@ class Preference:
 
 
 @dataclass(frozen=True, slots=True)
+class DefaultException:
+    """`except d(t1, .., tn) if body.`: the default d does not apply to the instance
+    (its name over the variables of its head and body, in order) where the body
+    holds: the textbook's `ab(d(t1, .., tn)) :- body.`"""
+
+    span: Span
+    instance: Atom
+    body: tuple[Condition, ...]
+
+
+@dataclass(frozen=True, slots=True)
 class InitialFact:
     span: Span
     literal: Literal
@@ -283,11 +313,12 @@ class Goal:
     body: tuple[Condition, ...]
 
 
-Law = Union[CausalLaw, StateConstraint, Impossible, Constraint, CrRule, Default, Preference]
+Law = Union[CausalLaw, StateConstraint, Impossible, Constraint, CrRule, Default, Preference,
+            DefaultException]
 Item = Union[
     SortDecl, RangeSort, ObjectDecl, SignatureDecl, CausalLaw, StateConstraint,
-    Impossible, Constraint, CrRule, Default, Preference, InitialFact, Observation,
-    Happening, Goal,
+    Impossible, Constraint, CrRule, Default, Preference, DefaultException, InitialFact,
+    Observation, Happening, Goal,
 ]
 
 SCENARIO_ITEMS = (InitialFact, Observation, Happening, Goal)
@@ -320,6 +351,67 @@ def variables(node) -> list[Variable]:
         elif isinstance(node, Naf):
             waiting.append(node.literal)
     return found
+
+
+def instance_variables(node) -> list[str]:
+    """The variables that name one ground instance of a default or CR rule: those
+    of its head and body, in order, but not the anonymous ones, whose values the
+    instance leaves open (one instance of `d: p(X) if q(X, _).` for each X, as the
+    textbook's d(X))."""
+    return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in variables(part)
+                              if not is_anonymous(v.name)))
+
+
+def named_apart(item):
+    """The statement with each anonymous variable `_` renamed `_V1`, `_V2`, ...
+    in order: the checks then infer a sort for each, and the program has a
+    variable for each. The statement itself where it has none, or where a term
+    nests deeper than the checks allow (C138), which this walk would recurse into."""
+    parts = _parts(item)
+    if not any(v.name == ANONYMOUS for part in parts for v in variables(part)):
+        return item
+    if any(depth(term) > 100 for part in parts for term in _terms(part)):
+        return item
+    count = 0
+
+    def rename(node):
+        nonlocal count
+        if isinstance(node, Variable):
+            if node.name != ANONYMOUS:
+                return node
+            count += 1
+            return Variable(node.span, f"{ANONYMOUS_PREFIX}{count}")
+        if isinstance(node, tuple):
+            return tuple(rename(child) for child in node)
+        if not hasattr(node, "__dataclass_fields__") or isinstance(node, (Span, Ident)):
+            return node
+        changed = {name: rename(getattr(node, name)) for name in node.__dataclass_fields__ if name != "span"}
+        if all(changed[name] is getattr(node, name) for name in changed):
+            return node
+        return replace(node, **changed)
+
+    return rename(item)
+
+
+def _parts(item) -> list:
+    """The atoms, literals and conditions of a statement, one level down."""
+    found = []
+    for name in getattr(item, "__dataclass_fields__", ()):
+        value = getattr(item, name)
+        for child in value if isinstance(value, tuple) else (value,):
+            if isinstance(child, (Atom, Literal, Naf, Comparison)):
+                found.append(child)
+    return found
+
+
+def _terms(part) -> list:
+    if isinstance(part, Naf):
+        part = part.literal
+    if isinstance(part, Literal):
+        part = part.atom
+    if isinstance(part, Atom):
+        return list(part.args)
+    return [part.left, part.right]
 
 
 def depth(term) -> int:

@@ -31,7 +31,7 @@ SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
                     "defaults", "initially", "history", "goal")
 KEYWORDS = frozenset(SECTION_KEYWORDS + (
     "causes", "if", "impossible", "basic", "defined", "agent", "exogenous",
-    "obs", "hpd", "true", "false", "unless", "prefer", "over", "not", "plain",
+    "obs", "hpd", "true", "false", "unless", "prefer", "over", "not", "plain", "except",
 ))
 MAX_SYNTAX_ERRORS = 50
 
@@ -288,7 +288,7 @@ def _token_span(path: str, token: Token) -> ast.Span:
 
 def _describe(expected: set[str]) -> str:
     names = {
-        "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "INT": "an integer",
+        "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "ANONYMOUS": "a variable", "INT": "an integer",
         "LPAR": "`(`", "RPAR": "`)`", "COMMA": "`,`", "IF": "`if`", "CAUSES": "`causes`",
         "_IF": "`if`", "COLON": "`:`", "COMPARE": "a comparison", "MINUS": "`-`",
         "PLUS": "`+`", "STAR": "`*`", "EQUAL": "`=`",
@@ -598,6 +598,10 @@ class _Builder:
         return ast.Default(self._span(keyword, dot), ast.Ident(self._tok(name), str(name)),
                            initially is not None, head, body or (), tuple(unless), plain=True)
 
+    def exception(self, children):
+        keyword, instance, body, dot = children
+        return ast.DefaultException(self._span(keyword, dot), instance, body or ())
+
     def unless(self, children):
         return children[0]
 
@@ -652,6 +656,10 @@ class _Builder:
     def variable(self, children):
         token = children[0]
         return ast.Variable(self._tok(token), str(token))
+
+    def anonymous(self, children):
+        token = children[0]
+        return ast.Variable(self._tok(token), ast.ANONYMOUS)
 
     def constant(self, children):
         token = children[0]

@@ -18,7 +18,7 @@ syn iskeyword @,48-57,_
 
 " Keywords win over the matches below wherever they stand.
 syn keyword alSection    sorts objects statics fluents actions laws defaults initially history goal
-syn keyword alKeyword    causes if impossible unless prefer over not plain
+syn keyword alKeyword    causes if impossible unless prefer over not plain except
 syn keyword alModifier   basic defined agent exogenous
 syn keyword alBuiltin    obs hpd
 syn keyword alBoolean    true false
@@ -26,7 +26,7 @@ syn keyword alBoolean    true false
 syn match   alName       "\<[a-z][A-Za-z0-9_]*\>"
 syn match   alPredicate  "\<[a-z][A-Za-z0-9_]*\>\ze\s*("
 syn match   alLabel      "\<[a-z][A-Za-z0-9_]*\>\ze\s*:[:+-]\@!"
-syn match   alVariable   "\<[A-Z][A-Za-z0-9_]*\>"
+syn match   alVariable   "\<[A-Z][A-Za-z0-9_]*\>\|\<_\>"
 syn match   alNumber     "\<[0-9]\+\>"
 syn match   alOperator   "::\|\.\.\|:+\|!=\|<=\|>=\|[=<>+*-]"
 syn match   alNeck       ":-\|<-"

@@ -32,6 +32,7 @@ laws
   bare(T) if thing(T), not covered(T).          % `not`: default negation
   -on(B, T2) if on(B, T1), T1 != T2.
   impossible put(B, T) if covered(B).
+  impossible put(B, _) if on(_, B).              % `_`: a variable of its own
   impossible put(B, T), drop(B).
   false if charge(R, L), L < 1 + 0 * 2 - 1.
   guess: heavy(B) :+ box(B).
@@ -43,3 +44,4 @@ defaults
   start: initially on(B, T) if box(B), T = rob1.
   prefer light over start.
   plain firm: -heavy(B) if box(B), not tilt(B, 1).   % no CR rule of its own
+  except firm(b2).                                  % firm does not apply to b2
