@@ -57,6 +57,7 @@ class Model:
     cr_rules: list[Checked] = field(default_factory=list)
     defaults: list[Checked] = field(default_factory=list)
     preferences: list[Checked] = field(default_factory=list)
+    exceptions: list[Checked] = field(default_factory=list)
     initial: list[Checked] = field(default_factory=list)
     observations: list[Checked] = field(default_factory=list)
     happenings: list[Checked] = field(default_factory=list)
@@ -132,6 +133,9 @@ class _Checker(Declarations):
     def laws(self, document: ast.Document, role: str, model: Model) -> None:
         pending_preferences: list[ast.Preference] = []
         for item in document.items:
+            item = ast.named_apart(item)
+            if isinstance(getattr(item, "head", None), ast.Literal) and self._anonymous_head(item.head):
+                continue
             if isinstance(item, ast.CausalLaw):
                 self._causal_law(item, model, role)
             elif isinstance(item, ast.StateConstraint):
@@ -142,7 +146,7 @@ class _Checker(Declarations):
                 self._denial(item, model, role)
             elif isinstance(item, (ast.CrRule, ast.Default)):
                 self._restorable(item, model)
-            elif isinstance(item, ast.Preference):
+            elif isinstance(item, (ast.Preference, ast.DefaultException)):
                 pending_preferences.append(item)
             elif role == SCENARIO and isinstance(item, ast.InitialFact):
                 self._initial(item, model)
@@ -153,7 +157,20 @@ class _Checker(Declarations):
             elif role == SCENARIO and isinstance(item, ast.Goal):
                 self._goal(item, model)
         for item in pending_preferences:
-            self._preference(item, model)
+            if isinstance(item, ast.DefaultException):
+                self._exception(item, model)
+            else:
+                self._preference(item, model)
+
+    def _anonymous_head(self, head: ast.Literal) -> bool:
+        """Whether the head of a law has `_` in it (C152, reported)."""
+        found = [v for v in ast.variables(head) if ast.is_anonymous(v.name)]
+        for variable in found:
+            self.diagnostics.report("anonymous-variable-in-head", variable.span,
+                                    "`_` stands for a variable that occurs nowhere else, so it has no place "
+                                    "in a head: the law would conclude the head for every value",
+                                    help="write a named variable, and say in the body which values it takes")
+        return bool(found)
 
     def _no_fluent_laws_in_scenario(self, item, role: str) -> bool:
         if role == SCENARIO:
@@ -277,6 +294,39 @@ class _Checker(Declarations):
             return
         model.preferences.append(Checked(item, "preference", (), ()))
 
+    def _exception(self, item: ast.DefaultException, model: Model) -> None:
+        """`except d(t1, .., tn) if body.`: d is a default of either file, and the
+        terms are one per variable of its instances, each of that variable's sorts.
+        The body is as the default's: statics, sorts and comparisons, and for a
+        default about the initial state fluents too, read at step 0."""
+        defaults = {c.node.name.name: c for c in model.defaults}
+        instance = item.instance
+        found = defaults.get(instance.name)
+        if found is None:
+            self.diagnostics.report("undeclared-default", instance.span,
+                                    f"`{instance.name}` is not the name of a default",
+                                    help=suggest(instance.name, defaults))
+            return
+        names = ast.instance_variables(found.node)
+        written = "(" + ", ".join(names) + ")" if names else ""
+        if len(instance.args) != len(names):
+            self.diagnostics.report("wrong-arity", instance.span,
+                                    f"the instances of `{instance.name}` are named by {len(names)} term(s), "
+                                    f"its variables in order: `{instance.name}{written}`")
+            return
+        sorts = dict(found.sorts)
+        scope = _Scope()
+        for term, name in zip(instance.args, names):
+            for sort in sorts.get(name, (None,)):
+                self._term(term, sort, scope, binding=False)
+        kinds = self._body(item.body, scope)
+        if not found.node.initially and any(k in (BASIC, DEFINED) for k, _ in kinds):
+            self.diagnostics.report("static-depends-on-fluent", item.span,
+                                    f"`{instance.name}` is a default about a static, so its exceptions cannot "
+                                    "depend on fluents")
+            return
+        model.exceptions.append(self._finish(item, "exception", scope))
+
     def _initial(self, item: ast.InitialFact, model: Model) -> None:
         scope = _Scope()
         if self._ground(item.literal.atom, "an initial fact"):
@@ -312,9 +362,11 @@ class _Checker(Declarations):
     def _ground(self, atom: ast.Atom, what: str) -> bool:
         found = ast.variables(atom)
         for variable in found:
+            name = ast.shown(variable.name)
             self.diagnostics.report("non-ground", variable.span,
-                                    f"{what} names objects, not variables: `{variable.name}` is a variable",
-                                    help=f"write an object constant such as `{variable.name.lower()}`")
+                                    f"{what} names objects, not variables: `{name}` is a variable",
+                                    help=f"write an object constant such as `{name.lower()}`" if name != "_" else
+                                    "write an object constant")
         return not found
 
     # --- atoms and terms ---------------------------------------------------
@@ -503,8 +555,9 @@ class _Checker(Declarations):
                 if name in scope.excused:  # its atom is already reported: do not cascade
                     continue
                 self.diagnostics.report("uninferable-variable", scope.first[name].span,
-                                        f"the sort of `{name}` cannot be inferred: it is not an argument of any static, fluent or action",
-                                        help=f"add a sort condition such as `{next(iter(sorted(sig.sorts)), 'sort')}({name})`")
+                                        f"the sort of `{ast.shown(name)}` cannot be inferred: it is not an argument of any static, fluent or action",
+                                        help="write a named variable that also stands in a literal" if ast.is_anonymous(name) else
+                                        f"add a sort condition such as `{next(iter(sorted(sig.sorts)), 'sort')}({name})`")
                 continue
             declared = frozenset(sort for sort, _, _ in uses if sort in sig.sorts)
             if not declared:
@@ -513,7 +566,7 @@ class _Checker(Declarations):
                 first = scope.first[name]
                 listed = ", ".join(f"`{s}`" for s in sorted(declared))
                 self.diagnostics.report("conflicting-variable-sorts", first.span,
-                                        f"`{name}` is used as {listed}, and nothing belongs to all of them",
+                                        f"`{ast.shown(name)}` is used as {listed}, and nothing belongs to all of them",
                                         help="use a separate variable for each")
                 continue
             minimal = sig.minimal(declared)

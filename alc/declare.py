@@ -13,12 +13,16 @@ from alc.parse import KEYWORDS
 from alc.signature import INTEGERS, RANGE_BOUNDS, RANGE_LIMIT, Constant, Predicate, Signature, Sort, countable
 
 RESERVED_PREFIX = "alc_"
-# Names of the standard translation (the textbook's and the paper's) and of clingo.
-RESERVED_NAMES = frozenset({
-    "holds", "occurs", "obs", "hpd", "fluent", "action", "step", "goal", "success",
-    "expl", "query", "appl", "not", "base", "check", "sequential", "true", "false",
-    "inf", "sup", "ab", "t",
-})
+# The predicates of the textbook's translation that the compiled program writes
+# with their own names (its interface: what readers of an answer set, the history
+# and the planning module look for), by arity. Only sorts and statics are written
+# as the user names them, so only a sort or a static of the same name and arity
+# could be taken for one of them; every other name the compiler invents starts
+# with RESERVED_PREFIX, the step parameter of its parts too (alc.names.STEP).
+RESERVED_NAMES = {
+    ("holds", 2), ("occurs", 2), ("obs", 3), ("hpd", 2), ("fluent", 2), ("action", 2),
+    ("expl", 2), ("step", 1), ("goal", 1), ("success", 1), ("query", 1),
+}
 DOMAIN, SCENARIO = "domain", "scenario"
 
 
@@ -30,26 +34,27 @@ class Declarations:
         self.signature = Signature()
         self.rule_names: dict[str, ast.Span] = {}
 
-    def _allowed(self, ident: ast.Ident) -> bool:
-        """Not a reserved name; reported if it is."""
+    def _allowed(self, ident: ast.Ident, arity: int | None = None) -> bool:
+        """Not a reserved name; reported if it is. ``arity``: that of a sort (1)
+        or a static, which the compiled program writes under the name given."""
         name = ident.name
-        if not (name.startswith(RESERVED_PREFIX) or name in RESERVED_NAMES or name in KEYWORDS):
+        if not (name.startswith(RESERVED_PREFIX) or (name, arity) in RESERVED_NAMES or name in KEYWORDS):
             return True
         if name.startswith(RESERVED_PREFIX):
             why = "the prefix `alc_` is reserved for names the compiler invents"
-        elif name == "t":
-            why = "`t` is the step parameter of the compiled program's parts (`#program step(t).`)"
         elif name in KEYWORDS:
             why = f"`{name}` is a keyword of AL"
         else:
-            why = f"`{name}` is a name of the ASP translation or of clingo"
+            why = (f"the compiled program has a predicate `{name}/{arity}` of its own (the textbook's "
+                   "translation), and a sort or a static is written under the name it is given "
+                   "(a fluent, an action or an object may be named so)")
         self.diagnostics.report("reserved-name", ident.span, f"`{name}` cannot be declared: {why}",
                                 help=f"rename it, e.g. `my_{name}`")
         return False
 
-    def _claim(self, ident: ast.Ident, constant: bool = False) -> bool:
+    def _claim(self, ident: ast.Ident, constant: bool = False, arity: int | None = None) -> bool:
         name = ident.name
-        if not self._allowed(ident):
+        if not self._allowed(ident, arity):
             return False
         previous = self.signature.declared(name, constant)
         if previous is not None:
@@ -89,7 +94,7 @@ class Declarations:
                                                     f"`{ident.name}` is already a subsort of `{repeated[0]}`")
                         merged = known.parents + tuple(p for p in parents if p not in known.parents)
                         sig.sorts[ident.name] = Sort(ident.name, merged, known.span, known.range)
-                    elif self._claim(ident):
+                    elif self._claim(ident, arity=1):
                         sig.sorts[ident.name] = Sort(ident.name, parents, ident.span)
             elif isinstance(item, ast.RangeSort):
                 if item.low not in RANGE_BOUNDS or item.high not in RANGE_BOUNDS:
@@ -106,7 +111,7 @@ class Declarations:
                     self.diagnostics.report("large-range", item.span,
                                             f"the range has {item.high - item.low + 1:,} values; at most"
                                             f" {RANGE_LIMIT:,} can be ground")
-                if self._claim(item.name):
+                if self._claim(item.name, arity=1):
                     sig.sorts[item.name.name] = Sort(item.name.name, (), item.name.span,
                                                      (item.low, item.high))
         for item in document.items:
@@ -115,7 +120,7 @@ class Declarations:
                     if self._claim(ident, constant=True):
                         sig.constants[ident.name] = Constant(ident.name, item.sort.name, ident.span)
             elif isinstance(item, ast.SignatureDecl) and role == DOMAIN:
-                if self._claim(item.name):
+                if self._claim(item.name, arity=len(item.args) if item.kind == "static" else None):
                     sig.predicates[item.name.name] = Predicate(
                         item.name.name, item.kind, tuple(a.name for a in item.args), item.name.span)
         self._pending_sort_refs = getattr(self, "_pending_sort_refs", [])

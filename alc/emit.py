@@ -15,6 +15,7 @@ from alc import __version__
 from alc.ast import file_name
 from alc.check import Model
 from alc.lower import Lowered, instance_variables, literal_text
+from alc.names import STEP
 from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
@@ -23,19 +24,19 @@ MANIFEST_VERSION = "1.4"   # 1.1: belief schemas, calibration, the relevance par
                           # 1.4: reasoning (optimised or not, the CR rules and defaults an explanation names)
 PARTS = [
     {"name": "base", "params": [], "externals": []},
-    {"name": "step", "params": ["t"], "externals": []},
-    {"name": "initial", "params": ["t"], "externals": []},
-    {"name": "history", "params": ["t"], "externals": []},
-    {"name": "sequential", "params": ["t"], "externals": ["alc_settling"]},
-    {"name": "concurrent", "params": ["t"], "externals": ["alc_settling"]},
-    {"name": "check", "params": ["t"], "externals": ["query(t)"]},
-    {"name": "cardinality", "params": ["t"], "externals": []},
-    {"name": "subset", "params": ["t"], "externals": []},
-    {"name": "diagnose", "params": ["t"], "externals": ["alc_as_recorded"]},
-    {"name": "diagnose_all", "params": ["t"], "externals": ["alc_as_recorded"]},
-    {"name": "relevance", "params": ["t"], "externals": []},
-    {"name": "state", "params": ["t"], "externals": []},
-    {"name": "interface", "params": ["t"], "externals": []},
+    {"name": "step", "params": [STEP], "externals": []},
+    {"name": "initial", "params": [STEP], "externals": []},
+    {"name": "history", "params": [STEP], "externals": []},
+    {"name": "sequential", "params": [STEP], "externals": ["alc_settling"]},
+    {"name": "concurrent", "params": [STEP], "externals": ["alc_settling"]},
+    {"name": "check", "params": [STEP], "externals": [f"query({STEP})"]},
+    {"name": "cardinality", "params": [STEP], "externals": []},
+    {"name": "subset", "params": [STEP], "externals": []},
+    {"name": "diagnose", "params": [STEP], "externals": ["alc_as_recorded"]},
+    {"name": "diagnose_all", "params": [STEP], "externals": ["alc_as_recorded"]},
+    {"name": "relevance", "params": [STEP], "externals": []},
+    {"name": "state", "params": [STEP], "externals": []},
+    {"name": "interface", "params": [STEP], "externals": []},
 ]
 
 _ORIGIN = re.compile(r"^% (?P<path>.+?):(?P<line>\d+):(?P<column>\d+): ")

@@ -18,6 +18,7 @@ import clingo
 
 from alc import ast, history
 from alc.lower import instance_variables, literal_text, term_text
+from alc.names import STEP
 from alc.pipeline import Compiled
 from alc.signature import EXOGENOUS
 from alc.history import PROJECTION, Problem, plan_problem
@@ -177,7 +178,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         # framed program -holds is only a falsity some law causes).
         at = step if step is not None else compiled.lowered_scenario.current_step
         positive = f"holds({atom}, {at})"
-        extra = f"#program step(t).\n#project {positive} : t = {at}.\n"
+        extra = f"#program step({STEP}).\n#project {positive} : {STEP} = {at}.\n"
     else:
         at = None
         positive = atom

@@ -2,9 +2,9 @@
 
 Lowering builds ``Block``s: the rules one AL statement becomes, with the statement's
 span, grouped by program part. Templates only lay them out. The step is written
-``t`` inside ``#program step(t).``; the part is grounded for t = 0, 1, 2, ...,
-and every rule of a transition carries ``t > 0`` so that step(0) holds only the
-initial state.
+``alc_t`` inside ``#program step(alc_t).`` (``alc.names.STEP``, so that an object
+may be named `t`); the part is grounded for t = 0, 1, 2, ..., and every rule of a
+transition carries ``alc_t > 0`` so that step(0) holds only the initial state.
 
 Fluents and actions are written as a predicate each (see ``Vocabulary``), and the
 standard axioms (awareness, inertia, closed worlds, the history) are instantiated
@@ -18,11 +18,11 @@ from dataclasses import dataclass, field
 
 from alc import ast
 from alc.check import Checked, Guard, Model
-from alc.names import HOLDS, MOVED, NEVER, OCCURS, UNIQUE  # noqa: F401 (read from here by lint)
+from alc.names import HOLDS, MOVED, NEVER, OCCURS, STEP, UNIQUE  # noqa: F401 (read from here by lint)
 from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
-NOW = "t"
-BEFORE = "t-1"
+NOW = STEP
+BEFORE = f"{STEP}-1"
 
 
 @dataclass(frozen=True, slots=True)
@@ -761,9 +761,7 @@ def history_facts(model: Model) -> list[tuple[Checked, str]]:
     return facts
 
 
-def instance_variables(node) -> list[str]:
-    """The variables that name one ground instance of a default or CR rule."""
-    return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in ast.variables(part)))
+instance_variables = ast.instance_variables
 
 
 def literal_text(literal: ast.Literal, binding: dict[str, str] | None = None, flip: bool = False) -> str:
@@ -850,7 +848,7 @@ def _closed_statics(model: Model, path: str) -> set[str]:
     statics = {p.name for p in model.signature.statics()}
     consulted, open_ = set(), set()
     groups = (model.statics, model.constraints, model.causal_laws, model.impossibles,
-              model.goals, model.denials, model.cr_rules, model.defaults)
+              model.goals, model.denials, model.cr_rules, model.defaults, model.exceptions)
     for group in groups:
         for checked in group:
             node = checked.node
@@ -970,7 +968,8 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
         target.append(Block(node.span, quote(text, node.span), tuple(rules)))
         if getattr(node, "plain", False):
             continue   # nothing applied, nothing to minimise
-        domain = [f"{sort}({name})" for name, sorts in checked.sorts if name in names for sort in sorts]
+        domain = [f"{sort}({name})" for name, sorts in checked.sorts
+                  if name in names and not ast.is_anonymous(name) for sort in sorts]
         # One ground statement per instance: under t = 0, whether its atoms are in base or step(0).
         condition = ", ".join([f"alc_appl({instance})", f"{NOW} = 0"])
         out.minimize.append(Block(node.span, quote(text, node.span),
@@ -981,6 +980,14 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
                                      + (f" : {heuristic_condition}" if heuristic_condition else "")
                                      + ". [1, false]",)))
     defaults = {c.node.name.name: c.node for c in model.defaults}
+    for checked in filter(ours, model.exceptions):
+        # The textbook's `ab(d(t..)) :- body.`, beside the default's own alc_ab rules.
+        node = checked.node
+        initial = defaults[node.instance.name].initially
+        body = conditions(node.body, NOW if initial else None, words) + ([f"{NOW} = 0"] if initial else [])
+        rule = _rule(f"alc_ab({term_text(node.instance)})", body, checked.guards)
+        target = out.restore_initial if initial else out.restore_static
+        target.append(Block(node.span, quote(text, node.span), (rule,)))
     for checked in filter(ours, model.preferences):
         node = checked.node
         better, worse = defaults[node.preferred.name], defaults[node.over.name]

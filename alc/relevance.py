@@ -33,10 +33,11 @@ import clingo
 from alc import ast
 from alc.check import Checked, Model
 from alc.lower import Block, constraint_block, denial_block, denies_fluents, quote, term_text as _term, vocabulary
+from alc.names import STEP
 from alc.partition import Partition
 from alc.signature import Predicate
 
-BEFORE = "t-1"
+BEFORE = f"{STEP}-1"
 CHANGED, CONDITION, MENTIONED = "alc_changed", "alc_condition", "alc_mentioned"
 TRANSITION = "alc_transition"   # alc_transition(I): the template's, for every transition
 RELEVANT_OBJECT, RELEVANT_FLUENT = "alc_relevant_object", "alc_relevant_fluent"
@@ -125,7 +126,7 @@ def lower_relevance(model: Model) -> RelevanceRules:
     actions = []
     for predicate in sorted(sig.actions(), key=lambda p: p.name):
         term, variables = _pattern(predicate)
-        rules = tuple(f"{RELEVANT_OBJECT}({v}, {BEFORE}) :- occurs({term}, {BEFORE}), t > 0."
+        rules = tuple(f"{RELEVANT_OBJECT}({v}, {BEFORE}) :- occurs({term}, {BEFORE}), {STEP} > 0."
                       for v in variables)
         if rules:
             actions.append(Block(None, f"the constants of {predicate.name}", rules))
@@ -167,7 +168,7 @@ def _state(model: Model, fluents: frozenset[str]) -> tuple[tuple[Block, ...], tu
             atom = _term(literal.atom)
             guards = [f"{sort}({v})" for v in sorted({v.name for v in ast.variables(literal)})
                       for sort in sorts.get(v, ())]
-            rule = f"-holds({atom}, t) :- {', '.join(guards + [f'not holds({atom}, t)'])}."
+            rule = f"-holds({atom}, {STEP}) :- {', '.join(guards + [f'not holds({atom}, {STEP})'])}."
             if rule not in seen:
                 seen.add(rule)
                 closure.append(Block(checked.node.span, quote(model.domain.text, checked.node.span), (rule,)))
@@ -205,7 +206,7 @@ def _condition_block(checked: Checked, model: Model, fluents: frozenset[str]) ->
         mentioned = {v.name for c in [*node.actions, literal, *anchors, *filters] for v in ast.variables(c)}
         guards = [f"{sort}({name})" for name in sorted(mentioned) for sort in sorts.get(name, ())]
         rules.append(f"{CONDITION}({_term(literal.atom)}, {BEFORE}) :- "
-                     f"{', '.join(body + guards + ['t > 0'])}.")
+                     f"{', '.join(body + guards + [f'{STEP} > 0'])}.")
     if not rules:
         return None
     return Block(node.span, quote(model.domain.text, node.span), tuple(rules))

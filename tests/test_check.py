@@ -331,8 +331,10 @@ def test_multiple_parents_over_two_statements_are_not_duplicates():
     assert "location(X) :- area(X)." in rules and "place(X) :- area(X)." in rules
 
 
-@pytest.mark.parametrize("name", ["alc_robot", "alc_", "t", "holds", "occurs", "not", "step",
-                                  "success", "query", "fluent", "action"])
+# The compiler's prefix and the keywords name nothing; the textbook's `t`, `holds`,
+# `step`, ... may name a fluent, an action or an object (tests/test_textbook_checks.py),
+# and only a sort or a static of the arity of the program's own is refused.
+@pytest.mark.parametrize("name", ["alc_robot", "alc_", "not", "plain", "except"])
 def test_reserved_names(name):
     for text, where in [
         (f"sorts\n  {name}.\n", (2, 3)),
@@ -449,25 +451,25 @@ def test_uniqueness_law_infers_location_and_guards_it():
     assert guards(law) == [("location", "L2")]
     # A uniqueness law: lowered linearly (some value, at most one, false elsewhere).
     some, elsewhere, at_most_one = lower_domain(model, framed=False).constraints[-1].rules
-    assert some.startswith("alc_unique_0(T, t) :- ") and "alc_holds_has_location(T, L1, t)" in some
-    assert elsewhere.startswith("-alc_holds_has_location(T, L2, t) :- ")
-    assert "location(L2)" in elsewhere and "not alc_holds_has_location(T, L2, t)" in elsewhere
+    assert some.startswith("alc_unique_0(T, alc_t) :- ") and "alc_holds_has_location(T, L1, alc_t)" in some
+    assert elsewhere.startswith("-alc_holds_has_location(T, L2, alc_t) :- ")
+    assert "location(L2)" in elsewhere and "not alc_holds_has_location(T, L2, alc_t)" in elsewhere
     # L1 is bound by the fluent's atom, whose declaration makes it a location already.
-    assert "#count { L1 : alc_holds_has_location(T, L1, t) } > 1" in at_most_one
+    assert "#count { L1 : alc_holds_has_location(T, L1, alc_t) } > 1" in at_most_one
     # Framed and keyed (no law concludes has_location), falsity elsewhere is absence:
     # the old value's inertia stops when another value is caused.
     # The count needs no atom for "some value": the keys range over their sorts.
     framed = lower_domain(model)
     assert framed.constraints[-1].rules == (
-        ":- thing(T), #count { L1 : alc_holds_has_location(T, L1, t) } > 1.",)
+        ":- thing(T), #count { L1 : alc_holds_has_location(T, L1, alc_t) } > 1.",)
     rules = [r for b in framed.inertia for r in b.rules]
     # The atom at t-1 ranges over the declared sorts: no guards, and no condition
     # on the value, whose sort the law does not narrow.
-    assert "alc_holds_has_location(X1, X2, t) :- alc_holds_has_location(X1, X2, t-1); " \
-           "not -alc_holds_has_location(X1, X2, t); not alc_moved_0(X1, t); t > 0." in rules
+    assert "alc_holds_has_location(X1, X2, alc_t) :- alc_holds_has_location(X1, X2, alc_t-1); " \
+           "not -alc_holds_has_location(X1, X2, alc_t); not alc_moved_0(X1, alc_t); alc_t > 0." in rules
     # The textbook rule, as lowered for a law that is not a uniqueness law.
     [rule] = lower_domain(model, linear_uniqueness=False).constraints[-1].rules
-    assert rule.startswith("-alc_holds_has_location(T, L2, t) :- ")
+    assert rule.startswith("-alc_holds_has_location(T, L2, alc_t) :- ")
     body = rule.split(":-", 1)[1]
     assert "location(L2)" in body and "location(L1)" not in body and "thing(T)" not in body
 
@@ -533,7 +535,7 @@ def test_integer_range_with_arithmetic_guards_the_compound_term():
     static = find(model, "statics", last)
     assert guards(static) == [("num", "(X+1)")]
     [rule] = lower_domain(model).causal_laws[-1].rules
-    assert rule.startswith("alc_holds_count((X+1), t) :- ")
+    assert rule.startswith("alc_holds_count((X+1), alc_t) :- ")
     body = rule.split(":-", 1)[1]
     assert "num((X+1))" in body and "num(X)" not in body
 

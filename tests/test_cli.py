@@ -103,7 +103,7 @@ def _check_source_map(folder: Path, domain_text: str) -> None:
     assert mapped
     first, last = mapped[0]["lines"]
     rules = program[first - 1:last]
-    assert any(rule.startswith("-alc_holds_has_location(Th, L2, t)") for rule in rules)
+    assert any(rule.startswith("-alc_holds_has_location(Th, L2, alc_t)") for rule in rules)
 
 
 def test_source_map_with_file_names(tmp_path, monkeypatch):

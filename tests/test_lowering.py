@@ -324,7 +324,7 @@ def test_a_variable_named_only_by_a_negated_defined_fluent_gets_a_sort_guard(tmp
     scenario = tmp_path / "s.al"
     scenario.write_text("initially\n  -g(a). g(b). -f(b).\nhistory\n  hpd(act(a), 0).\n", encoding="utf-8")
     compiled = compile_files(domain, scenario)
-    assert "holds(f(X), t) :- not holds(d(X), t), thing(X)." in compiled.domain.text
+    assert "holds(f(X), alc_t) :- not holds(d(X), alc_t), thing(X)." in compiled.domain.text
     found = {frozenset(a for a in answer if not a.startswith("-"))
              for answer in answer_sets([compiled.domain.text, compiled.scenario.text], 1)}
     assert found == {frozenset({"holds(g(b),0)", "holds(d(b),0)", "holds(f(a),0)",

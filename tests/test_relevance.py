@@ -135,11 +135,11 @@ def test_lifted_relevance_is_the_closure_by_rounds(name, tmp_path):
 
 def test_relevance_part_is_separate_and_after_the_planning_parts(compiled):
     text = compiled.domain.text
-    assert text.count(f"#program {PART}(t).") == 1
-    assert text.index(f"#program {PART}(t).") > text.index("#program check(t).")
-    relevance = text[text.index(f"#program {PART}(t)."):]
+    assert text.count(f"#program {PART}(alc_t).") == 1
+    assert text.index(f"#program {PART}(alc_t).") > text.index("#program check(alc_t).")
+    relevance = text[text.index(f"#program {PART}(alc_t)."):]
     assert "alc_relevant_object" in relevance and "alc_relevant_fluent" in relevance
-    assert "alc_relevant" not in text[:text.index(f"#program {PART}(t).")]
+    assert "alc_relevant" not in text[:text.index(f"#program {PART}(alc_t).")]
     assert any(p["name"] == PART for p in compiled.manifest()["program"]["parts"])
 
 
@@ -149,8 +149,8 @@ def test_executability_rules_carry_their_origin_and_anchor_negative_literals(com
     assert door.span.line > 0
     negated = [r for r in door.rules if r.startswith("alc_condition(is_open(D)")]
     assert len(negated) == 1
-    assert "not holds(is_open(D), t-1)" in negated[0]
-    assert "holds(has_location(R, D), t-1)" in negated[0] and "door(D)" in negated[0]
+    assert "not holds(is_open(D), alc_t-1)" in negated[0]
+    assert "holds(has_location(R, D), alc_t-1)" in negated[0] and "door(D)" in negated[0]
 
 
 def test_planner_does_not_ground_the_relevance_part(compiled):

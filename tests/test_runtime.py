@@ -60,7 +60,7 @@ def test_load_reads_the_schemas_and_programs(manifest):
     assert manifest.version.startswith("1.")
     assert manifest.commit_threshold == 0.85
     assert set(manifest.schemas) >= {"move", "open", "pickup", "putdown"}
-    assert "#program relevance(t)." in manifest.program_text()
+    assert "#program relevance(alc_t)." in manifest.program_text()
     assert len(manifest.programs()) == 2
     move = manifest.schema("move")
     assert [f.kind for f in move.families if f.fluent == "has_location"] == ["categorical"] * 3

@@ -22,12 +22,13 @@ from helpers import dedent, write
 
 
 def alc_answers(tmp_path, domain: str, scenario: str, questions: dict[str, int | None]) -> dict[str, str]:
-    """`alc query`'s answer to each literal (a fluent's at its step)."""
+    """`alc query`'s answer to each literal (a fluent's at its step; `lit@N` asks
+    for a fluent at step N as a second question)."""
     compiled = compile_files(write(tmp_path, "domain.al", dedent(domain)),
                              write(tmp_path, "scenario.al", dedent(scenario)))
     answers = {}
     for text, step in questions.items():
-        literal = parse_literal(text, "<query>", Diagnostics())
+        literal = parse_literal(text.split("@")[0], "<query>", Diagnostics())
         answers[text] = query(compiled, literal, step).answer
     return answers
 
@@ -49,7 +50,7 @@ def textbook_answers(program: str, questions: dict[str, int | None]) -> dict[str
     answers = {}
     for text, step in questions.items():
         negated = text.startswith("-")
-        atom = clingo.parse_term(text.lstrip("-"))
+        atom = clingo.parse_term(text.split("@")[0].lstrip("-"))
         positive = str(atom) if step is None else f"holds({atom},{step})"
         holds = all(positive in m for m in models)
         against = all(f"-{positive}" in m for m in models)
@@ -215,3 +216,160 @@ def test_a_plain_default_is_never_part_of_an_explanation(tmp_path):
     restorable = TV_DOMAIN.replace("plain sound", "sound")
     assert sorted(explanations(restorable)) == [((), (("sound", "broken(tv)"),)),
                                                 ((("fix", "broken(tv)"),), ())]
+
+
+# --- free names ----------------------------------------------------------------
+
+# A block named `t`, a static named `ab`, a default named `ab` too, a fluent named
+# `holds`, a defined fluent `occurs` and an action `step`: none of them a name of
+# the compiler's, so all may be the user's.
+FREE_DOMAIN = """
+    sorts
+      block.
+    objects
+      t, u : block.
+    statics
+      ab(block).
+    fluents
+      basic holds(block).
+      defined occurs(block).
+    actions
+      agent step(block).
+    laws
+      ab(u).
+      step(B) causes holds(B).
+      occurs(B) if holds(B), not ab(B).
+      impossible step(B) if ab(B).
+    defaults
+      plain ab: -ab(B) if block(B).
+"""
+
+FREE_SCENARIO = """
+    initially
+      -holds(t).
+      -holds(u).
+    history
+      hpd(step(t), 0).
+"""
+
+FREE_TEXTBOOK = """
+    block(t). block(u). step(0..1).
+    ab(u).
+    -ab(B) :- block(B), not ab(ab(B)), not ab(B).
+    holds(holds(B), I+1) :- occurs(step(B), I), step(I+1).
+    holds(occurs(B), I) :- holds(holds(B), I), not ab(B).
+    -holds(occurs(B), I) :- block(B), step(I), not holds(occurs(B), I).
+    :- occurs(step(B), I), ab(B).
+    holds(holds(B), I+1) :- holds(holds(B), I), not -holds(holds(B), I+1), step(I+1).
+    -holds(holds(B), I+1) :- -holds(holds(B), I), not holds(holds(B), I+1), step(I+1).
+    -holds(holds(t), 0). -holds(holds(u), 0).
+    occurs(step(t), 0).
+"""
+
+
+def test_free_names_conform_to_the_textbook(tmp_path):
+    questions = {"holds(t)": 1, "holds(u)": 1, "occurs(t)": 1, "occurs(u)": 1, "ab(t)": None, "ab(u)": None}
+    answers = conforms(tmp_path, FREE_DOMAIN, FREE_SCENARIO, FREE_TEXTBOOK, questions)
+    assert answers == {"holds(t)": "true", "holds(u)": "false", "occurs(t)": "true", "occurs(u)": "false",
+                       "ab(t)": "false", "ab(u)": "true"}
+
+
+# --- anonymous variables -------------------------------------------------------
+
+ANON_DOMAIN = """
+    sorts
+      thing.
+      block, table :: thing.
+    objects
+      a, b, c : block.
+      tab : table.
+    fluents
+      basic on(block, thing).
+      defined covered(thing).
+      defined placed(block).
+    actions
+      agent put(block, thing).
+    laws
+      put(B, L) causes on(B, L).
+      -on(B, L2) if on(B, L1), L1 != L2.
+      covered(X) if on(_, X).
+      placed(B) if on(B, _).
+      impossible put(B, _) if covered(B).
+"""
+
+ANON_SCENARIO = """
+    initially
+      on(a, tab).
+      on(b, a).
+      -on(c, tab).
+      -on(c, a).
+      -on(c, b).
+      -on(c, c).
+    history
+      hpd(put(b, tab), 0).
+"""
+
+ANON_TEXTBOOK = """
+    block(a;b;c). table(tab). thing(X) :- block(X). thing(X) :- table(X). step(0..1).
+    holds(on(B, L), I+1) :- occurs(put(B, L), I), step(I+1).
+    -holds(on(B, L2), I) :- holds(on(B, L1), I), thing(L2), L1 != L2.
+    holds(covered(X), I) :- holds(on(Y, X), I).
+    -holds(covered(X), I) :- thing(X), step(I), not holds(covered(X), I).
+    holds(placed(B), I) :- holds(on(B, Y), I).
+    -holds(placed(B), I) :- block(B), step(I), not holds(placed(B), I).
+    :- occurs(put(B, L), I), holds(covered(B), I).
+    holds(on(B, L), I+1) :- holds(on(B, L), I), not -holds(on(B, L), I+1), step(I+1).
+    -holds(on(B, L), I+1) :- -holds(on(B, L), I), not holds(on(B, L), I+1), step(I+1).
+    holds(on(B, L), 0) | -holds(on(B, L), 0) :- block(B), thing(L).
+    holds(on(a, tab), 0). holds(on(b, a), 0).
+    -holds(on(c, tab), 0). -holds(on(c, a), 0). -holds(on(c, b), 0). -holds(on(c, c), 0).
+    occurs(put(b, tab), 0).
+"""
+
+
+def test_anonymous_variables_conform_to_the_textbook(tmp_path):
+    questions = {"covered(a)": 0, "covered(a)@1": 1, "covered(tab)": 1, "placed(b)": 1, "placed(c)": 1,
+                 "on(b, tab)": 1}
+    answers = conforms(tmp_path, ANON_DOMAIN, ANON_SCENARIO, ANON_TEXTBOOK, questions)
+    assert answers["covered(a)"] == "true" and answers["covered(a)@1"] == "false"
+    assert answers["placed(c)"] == "false" and answers["covered(tab)"] == "true"
+
+
+# --- per-instance exceptions -----------------------------------------------------
+
+EXCEPT_DOMAIN = """
+    sorts
+      person.
+    objects
+      mary, john, ann : person.
+    statics
+      likes_tea(person).
+      sick(person).
+    laws
+      sick(john).
+    defaults
+      plain tea: likes_tea(P) if person(P).
+      except tea(mary).
+      except tea(P) if sick(P).
+"""
+
+EXCEPT_TEXTBOOK = """
+    person(mary; john; ann).
+    sick(john).
+    likes_tea(P) :- person(P), not ab(tea(P)), not -likes_tea(P).
+    ab(tea(mary)).
+    ab(tea(P)) :- sick(P).
+"""
+
+
+def test_per_instance_exceptions_conform_to_the_textbook(tmp_path):
+    questions = {"likes_tea(mary)": None, "likes_tea(john)": None, "likes_tea(ann)": None}
+    answers = conforms(tmp_path, EXCEPT_DOMAIN, "", EXCEPT_TEXTBOOK, questions)
+    assert answers == {"likes_tea(mary)": "unknown", "likes_tea(john)": "unknown", "likes_tea(ann)": "true"}
+
+
+def test_an_exception_in_a_scenario_blocks_a_domain_default(tmp_path):
+    domain = EXCEPT_DOMAIN.replace("      except tea(mary).\n", "")
+    answers = alc_answers(tmp_path, domain, "defaults\n  except tea(ann).\n",
+                          {"likes_tea(mary)": None, "likes_tea(ann)": None})
+    assert answers == {"likes_tea(mary)": "true", "likes_tea(ann)": "unknown"}

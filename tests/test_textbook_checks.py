@@ -130,3 +130,181 @@ def test_a_plain_default_about_the_initial_state_is_c151():
       plain df: initially f(X) if s(X).
     """
     assert codes(text) == [("C151", "domain.al", *at(text, "plain df"))]
+
+
+# --- free names ------------------------------------------------------------------
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("name", ["t", "ab", "appl", "holds", "occurs", "step", "query", "fluent",
+                                  "action", "base", "check", "inf", "sup", "success", "expl"])
+def test_a_fluent_an_action_an_object_and_a_rule_may_take_any_name(name):
+    text = f"""
+    sorts
+      s.
+    objects
+      {name} : s.
+    fluents
+      basic {name}(s).
+    defaults
+      {name}: initially {name}(X) if s(X).
+    """
+    assert codes(text) == []
+    action = f"""
+    sorts
+      s.
+    actions
+      agent {name}(s).
+    """
+    assert codes(action) == []
+
+
+@pytest.mark.parametrize("name, arity", [("holds", 1), ("occurs", 3), ("step", 2), ("t", 1), ("ab", 1),
+                                         ("fluent", 1), ("query", 2)])
+def test_a_static_may_take_a_translation_name_of_another_arity(name, arity):
+    args = ", ".join(["s"] * arity)
+    assert codes(f"sorts\n  s.\nstatics\n  {name}({args}).\n") == []
+
+
+@pytest.mark.parametrize("text, where", [
+    ("sorts\n  step.\n", (2, 3)),
+    ("sorts\n  query.\n", (2, 3)),
+    ("sorts\n  s.\nstatics\n  holds(s, s).\n", (4, 3)),
+    ("sorts\n  s.\nstatics\n  expl(s, s).\n", (4, 3)),
+    ("sorts\n  s.\nstatics\n  success(s).\n", (4, 3)),
+    ("sorts\n  alc_s.\n", (2, 3)),
+])
+def test_a_sort_or_static_that_the_program_would_take_for_its_own_is_c132(text, where):
+    _, diagnostics = check_text(text)
+    assert [(d.code, d.span.line, d.span.column) for d in diagnostics] == [("C132", *where)]
+
+
+def test_an_object_named_t_keeps_its_name_in_every_part(tmp_path):
+    from alc.pipeline import compile_files
+    domain = write(tmp_path, "d.al", """
+    sorts
+      s.
+    objects
+      t, u : s.
+    fluents
+      basic f(s).
+    actions
+      agent go(s).
+    laws
+      go(t) causes f(t).
+    """)
+    scenario = write(tmp_path, "sc.al", "initially\n  -f(t).\n  -f(u).\ngoal\n  f(t).\n")
+    compiled = compile_files(domain, scenario)
+    assert "alc_holds_f(t, alc_t) :- alc_occurs_go(t, alc_t-1), alc_t > 0." in compiled.domain.text
+    result = runner.invoke(app, ["plan", str(domain), str(scenario)])
+    assert result.exit_code == 0 and "go(t)" in result.output
+
+
+# --- anonymous variables -----------------------------------------------------------
+
+def test_each_anonymous_variable_is_a_variable_of_its_own():
+    model, diagnostics = check_text(SIGNATURE + """
+    statics
+      r(s, s).
+    laws
+      d(X) if r(X, _), r(_, X).
+    """)
+    assert located(diagnostics) == []
+    [law] = model.constraints
+    names = [v.name for c in law.node.body for v in c.atom.args]
+    assert names == ["X", "_V1", "_V2", "X"]
+
+
+def test_anonymous_variable_in_a_head_is_c152():
+    text = SIGNATURE + """
+    statics
+      r(s, s).
+    laws
+      r(_, a) if p(a).
+    defaults
+      dd: r(X, _) if p(X).
+    """
+    assert codes(text) == [("C152", "domain.al", *at(text, "_, a")), ("C152", "domain.al", *at(text, "_) if p(X)"))]
+
+
+def test_anonymous_variable_in_a_record_is_c135_and_named_as_written():
+    _, diagnostics = check_text(SIGNATURE, "initially\n  f(_).\n")
+    [found] = diagnostics
+    assert (found.code, found.span.line, found.span.column) == ("C135", 2, 5)
+    assert "`_`" in found.message
+
+
+def test_anonymous_variable_only_in_a_comparison_is_c112():
+    text = SIGNATURE + """
+    laws
+      impossible go(X) if X != _.
+    """
+    _, diagnostics = check_text(text)
+    assert [(d.code, d.span.line, d.span.column) for d in diagnostics] == [("C112", *at(text, "_."))]
+    assert "`_`" in diagnostics.items[0].message
+
+
+def test_a_default_instance_leaves_anonymous_variables_out(tmp_path):
+    from alc.pipeline import compile_files
+    domain = write(tmp_path, "d.al", SIGNATURE + """
+    statics
+      r(s, s).
+    defaults
+      dr: p(X) if r(X, _).
+    """)
+    text = compile_files(domain).domain.text
+    assert "alc_body(dr(X)) :- r(X, _V1)." in text
+    assert "#minimize { 1@1, dr(X) : alc_appl(dr(X)), alc_t = 0 }." in text
+
+
+def test_anonymous_variables_are_no_singleton_warning(tmp_path):
+    def lint(body):
+        domain = write(tmp_path, "d.al", SIGNATURE + f"""
+        laws
+          d(X) if f(X), {body}.
+        """)
+        return runner.invoke(app, ["lint", str(domain)]).output
+
+    assert "singleton-variable" in lint("-g(Y)")
+    assert "singleton-variable" not in lint("-g(_)")
+
+
+# --- per-instance exceptions -------------------------------------------------------
+
+EXCEPTIONS = SIGNATURE + """
+    statics
+      r(s, s).
+    defaults
+      dr: p(X) if r(X, Y).
+      df: initially f(X) if s(X).
+"""
+
+
+def test_exceptions_name_a_default_with_one_term_per_instance_variable():
+    text = EXCEPTIONS + """
+      except dr(a, b).
+      except dr(X, _) if q(X).
+      except df(X) if g(X).
+      except dr(a).
+      except nothing(a).
+      except dr(a, c).
+      except dr(X, Y) if f(X).
+    """
+    assert codes(text) == [
+        ("C110", "domain.al", *at(text, "dr(a).")),
+        ("C142", "domain.al", *at(text, "nothing(a)")),
+        ("C105", "domain.al", *at(text, "c).")),
+        ("C121", "domain.al", *at(text, "except dr(X, Y) if f(X)")),
+    ]
+
+
+def test_an_exception_compiles_to_the_textbooks_ab(tmp_path):
+    from alc.pipeline import compile_files
+    domain = write(tmp_path, "d.al", EXCEPTIONS + """
+      except dr(X, _) if q(X).
+      except df(X) if g(X).
+    """)
+    text = compile_files(domain).domain.text
+    assert "alc_ab(dr(X, _V1)) :- q(X), s(_V1)." in text
+    assert "alc_ab(df(X)) :- alc_holds_g(X, alc_t), alc_t = 0." in text

@@ -247,7 +247,7 @@ def _singletons(item, signature: Signature, diagnostics: Diagnostics) -> None:
     for variable, where in _occurrences(item):
         seen.setdefault(variable.name, []).append((variable, where))
     for name, found in seen.items():
-        if len(found) != 1:
+        if len(found) != 1 or ast.is_anonymous(name):   # `_` says it occurs once
             continue
         variable, where = found[0]
         kind, condition = where if isinstance(where, tuple) else (where, None)

@@ -48,6 +48,7 @@ from alc.emit import domain_text
 from alc.lower import (HOLDS, Lowered, Vocabulary, conditions, framing, indexed_atom, instance_term,
                        instance_variables, lower_domain, lower_scenario, quote, relax_laws, term_text,
                        vocabulary)
+from alc.names import STEP
 from alc.partition import Partition
 from alc.signature import BASIC, EXOGENOUS, Signature
 from alc import stop
@@ -149,7 +150,7 @@ def _program(model: Model, lowered, extra: str, scenario: Lowered | None = None)
     if model.has_scenario:
         scenario = scenario or lower_scenario(model)
         parts.append("#program base.\n" + _rules(scenario.sorts + scenario.statics + scenario.restore_static))
-        parts.append("#program initial(t).\n" + _rules(scenario.restore_initial))
+        parts.append(f"#program initial({STEP}).\n" + _rules(scenario.restore_initial))
     if extra:
         parts.append("#program alc_lint.\n" + extra)
     return "\n".join(parts)

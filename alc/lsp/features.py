@@ -21,6 +21,7 @@ KIND_WORDS = {"static": "static", "basic": "basic fluent", "defined": "defined f
 LAW_WORDS = {ast.CausalLaw: "causal law", ast.StateConstraint: "state constraint",
              ast.Impossible: "executability condition", ast.Constraint: "constraint",
              ast.CrRule: "CR rule", ast.Default: "default", ast.Preference: "preference",
+             ast.DefaultException: "exception",
              ast.InitialFact: "initially", ast.Observation: "observation",
              ast.Happening: "happening", ast.Goal: "goal"}
 _VARIABLE = re.compile(r"(?<![A-Za-z0-9_])[A-Z][A-Za-z0-9_]*")
@@ -64,6 +65,14 @@ def names_in(node):
     elif isinstance(node, ast.Preference):
         yield "rule", node.preferred.name, node.preferred.span
         yield "rule", node.over.name, node.over.span
+    elif isinstance(node, ast.DefaultException):
+        s = node.instance.span
+        yield "rule", node.instance.name, ast.Span(s.path, s.line, s.column, s.line,
+                                                   s.column + len(node.instance.name))
+        for term in node.instance.args:
+            yield from names_in(term)
+        for condition in node.body:
+            yield from names_in(condition)
     else:
         for child in walk(node):
             if isinstance(child, (ast.CrRule, ast.Default)):

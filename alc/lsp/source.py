@@ -46,7 +46,7 @@ _NOT_NEWLINE = re.compile(r"[^\n]")
 _NEXT_CHAR = re.compile(r"\s*(\S?)")
 DECLARING = frozenset({"sorts", "statics", "fluents", "actions"})
 CORE = (ast.SortDecl, ast.RangeSort, ast.ObjectDecl, ast.SignatureDecl,
-        ast.CrRule, ast.Default, ast.Preference)
+        ast.CrRule, ast.Default, ast.Preference, ast.DefaultException)
 GROUP = 200  # chunks parsed in one call of the parser, while they parse cleanly
 FREEZE = 2000  # chunks parsed at once past which their objects leave the collector's care
 WHOLE_PARSE = 200_000  # characters up to which a file with a syntax error is checked whole

@@ -39,191 +39,191 @@ action(agent, put(X1, X2)) :- block(X1), thing(X2).
 % blocks.al:47:3: impossible put(B, B).
 alc_never_put(B, B) :- block(B), thing(B).
 
-#program step(t).
+#program step(alc_t).
 
-step(t).
+step(alc_t).
 
 % --- state constraints at step t
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-:- block(B), #count { L1 : alc_holds_on(B, L1, t) } > 1.
+:- block(B), #count { L1 : alc_holds_on(B, L1, alc_t) } > 1.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-:- block(X), #count { B1 : alc_holds_on(B1, X, t) } > 1.
+:- block(X), #count { B1 : alc_holds_on(B1, X, alc_t) } > 1.
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
-alc_holds_covered(X, t) :- alc_holds_on(B, X, t), block(X).
+alc_holds_covered(X, alc_t) :- alc_holds_on(B, X, alc_t), block(X).
 
 % --- constraints: `false if ...`
 
 % --- causal laws: effects of the actions at t-1
 % blocks.al:34:3: put(B, L) causes on(B, L).
-alc_holds_on(B, L, t) :- alc_occurs_put(B, L, t-1), t > 0.
+alc_holds_on(B, L, alc_t) :- alc_occurs_put(B, L, alc_t-1), alc_t > 0.
 
 % --- inertia for basic fluents. Falsity is absence after step 0: a fluent is false
 % at t when it does not hold, and -holds(F, t) is a falsity that a law causes.
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_moved_0(B, t) :- alc_occurs_put(B, L, t-1), t > 0.
+alc_moved_0(B, alc_t) :- alc_occurs_put(B, L, alc_t-1), alc_t > 0.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_moved_1(L, t) :- alc_occurs_put(B, L, t-1), block(L), t > 0.
+alc_moved_1(L, alc_t) :- alc_occurs_put(B, L, alc_t-1), block(L), alc_t > 0.
 % blocks.al:26:9: on
-alc_holds_on(X1, X2, t) :- alc_holds_on(X1, X2, t-1); not -alc_holds_on(X1, X2, t); not alc_moved_0(X1, t); not alc_moved_1(X2, t); t > 0.
+alc_holds_on(X1, X2, alc_t) :- alc_holds_on(X1, X2, alc_t-1); not -alc_holds_on(X1, X2, alc_t); not alc_moved_0(X1, alc_t); not alc_moved_1(X2, alc_t); alc_t > 0.
 
 % --- executability conditions
 % blocks.al:45:3: impossible put(B, L) if covered(B).
-:- alc_occurs_put(B, L, t-1), alc_holds_covered(B, t-1), t > 0.
+:- alc_occurs_put(B, L, alc_t-1), alc_holds_covered(B, alc_t-1), alc_t > 0.
 % blocks.al:46:3: impossible put(B, L) if covered(L).
-:- alc_occurs_put(B, L, t-1), alc_holds_covered(L, t-1), t > 0.
+:- alc_occurs_put(B, L, alc_t-1), alc_holds_covered(L, alc_t-1), alc_t > 0.
 % blocks.al:47:3: impossible put(B, B).
-:- alc_occurs_put(B, B, t-1), t > 0.
+:- alc_occurs_put(B, B, alc_t-1), alc_t > 0.
 % blocks.al:48:3: impossible put(B, L) if on(B, L).
-:- alc_occurs_put(B, L, t-1), alc_holds_on(B, L, t-1), t > 0.
+:- alc_occurs_put(B, L, alc_t-1), alc_holds_on(B, L, alc_t-1), alc_t > 0.
 
 
-#program initial(t).
+#program initial(alc_t).
 % The initial state, grounded with step(0) only (for t = 0): what is observed holds;
 % defaults fill in what is not; awareness gives every other basic fluent a value.
 % --- closed world for defined fluents, for the defaults and CR rules on the initial
 % state (the laws read a defined fluent's falsity as absence)
 % blocks.al:27:11: covered
--alc_holds_covered(X1, t) :- thing(X1), not alc_holds_covered(X1, t), t = 0.
+-alc_holds_covered(X1, alc_t) :- thing(X1), not alc_holds_covered(X1, alc_t), alc_t = 0.
 % --- observations
 % blocks.al:26:9: on
-alc_holds_on(X1, X2, t) :- obs(on(X1, X2), true, t), block(X1), thing(X2), t = 0.
--alc_holds_on(X1, X2, t) :- obs(on(X1, X2), false, t), block(X1), thing(X2), t = 0.
+alc_holds_on(X1, X2, alc_t) :- obs(on(X1, X2), true, alc_t), block(X1), thing(X2), alc_t = 0.
+-alc_holds_on(X1, X2, alc_t) :- obs(on(X1, X2), false, alc_t), block(X1), thing(X2), alc_t = 0.
 % --- defaults and consistency-restoring rules on the initial state
 
 % --- awareness
-alc_observed(F, t) :- obs(F, V, t), t = 0.
+alc_observed(F, alc_t) :- obs(F, V, alc_t), alc_t = 0.
 % what a uniqueness law makes false at step 0: the other values of an observed one
 % (known, so that awareness leaves them alone) and, for a keyed law, of the one that holds
 % blocks.al:37:3: -on(B, L2) if on(B, L1), L1 != L2.
-alc_observed(on(B, L2), t) :- obs(on(B, L1), true, t), thing(L1), thing(L2), L1 != L2, t = 0.
--alc_holds_on(B, L2, t) :- obs(on(B, L1), true, t), thing(L1), thing(L2), L1 != L2, t = 0.
-alc_unique_0(B, t) :- alc_holds_on(B, L1, t), t = 0.
--alc_holds_on(B, L2, t) :- alc_unique_0(B, t), thing(L2), not alc_holds_on(B, L2, t), t = 0.
+alc_observed(on(B, L2), alc_t) :- obs(on(B, L1), true, alc_t), thing(L1), thing(L2), L1 != L2, alc_t = 0.
+-alc_holds_on(B, L2, alc_t) :- obs(on(B, L1), true, alc_t), thing(L1), thing(L2), L1 != L2, alc_t = 0.
+alc_unique_0(B, alc_t) :- alc_holds_on(B, L1, alc_t), alc_t = 0.
+-alc_holds_on(B, L2, alc_t) :- alc_unique_0(B, alc_t), thing(L2), not alc_holds_on(B, L2, alc_t), alc_t = 0.
 % blocks.al:39:3: -on(B2, X) if on(B1, X), B1 != B2, block(X).
-alc_observed(on(B2, X), t) :- obs(on(B1, X), true, t), block(B1), block(B2), block(X), B1 != B2, t = 0.
--alc_holds_on(B2, X, t) :- obs(on(B1, X), true, t), block(B1), block(B2), block(X), B1 != B2, t = 0.
-alc_unique_1(X, t) :- alc_holds_on(B1, X, t), block(X), t = 0.
--alc_holds_on(B2, X, t) :- alc_unique_1(X, t), block(B2), not alc_holds_on(B2, X, t), t = 0.
+alc_observed(on(B2, X), alc_t) :- obs(on(B1, X), true, alc_t), block(B1), block(B2), block(X), B1 != B2, alc_t = 0.
+-alc_holds_on(B2, X, alc_t) :- obs(on(B1, X), true, alc_t), block(B1), block(B2), block(X), B1 != B2, alc_t = 0.
+alc_unique_1(X, alc_t) :- alc_holds_on(B1, X, alc_t), block(X), alc_t = 0.
+-alc_holds_on(B2, X, alc_t) :- alc_unique_1(X, alc_t), block(B2), not alc_holds_on(B2, X, alc_t), alc_t = 0.
 % blocks.al:26:9: on
-alc_holds_on(X1, X2, t) | -alc_holds_on(X1, X2, t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), t), t = 0.
+alc_holds_on(X1, X2, alc_t) | -alc_holds_on(X1, X2, alc_t) :- block(X1), thing(X2), not alc_defaulted(on(X1, X2)), not alc_observed(on(X1, X2), alc_t), alc_t = 0.
 
-#program history(t).
+#program history(alc_t).
 % The history at step t: what happened at t-1 occurred; observations are reality
 % checks. Grounded for every step that has records; a planner may leave it out
 % after the current step, where there are none.
 % blocks.al:26:9: on
-:- obs(on(X1, X2), true, t), not alc_holds_on(X1, X2, t).
-:- obs(on(X1, X2), false, t), alc_holds_on(X1, X2, t).
+:- obs(on(X1, X2), true, alc_t), not alc_holds_on(X1, X2, alc_t).
+:- obs(on(X1, X2), false, alc_t), alc_holds_on(X1, X2, alc_t).
 % blocks.al:27:11: covered
-:- obs(covered(X1), true, t), not alc_holds_covered(X1, t).
-:- obs(covered(X1), false, t), alc_holds_covered(X1, t).
+:- obs(covered(X1), true, alc_t), not alc_holds_covered(X1, alc_t).
+:- obs(covered(X1), false, alc_t), alc_holds_covered(X1, alc_t).
 
 % blocks.al:30:9: put
-alc_occurs_put(X1, X2, t-1) :- hpd(put(X1, X2), t-1), t > 0.
+alc_occurs_put(X1, X2, alc_t-1) :- hpd(put(X1, X2), alc_t-1), alc_t > 0.
 
-#program sequential(t).
+#program sequential(alc_t).
 % planning: agent actions from the current step on, until the goal holds, one at
 % each step (an idle step leaves the state as it is, so a shortest plan has none);
 % none while the external alc_settling is true, so that a planner can settle the
 % history with later steps already ground
 #external alc_settling.
-1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2), not alc_never_put(X1, X2) } 1 :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+1 { alc_occurs_put(X1, X2, alc_t-1) : block(X1), thing(X2), not alc_never_put(X1, X2) } 1 :- alc_now(N), alc_t-1 >= N, not goal(alc_t-1), not alc_settling.
 
-#program concurrent(t).
+#program concurrent(alc_t).
 % planning: agent actions from the current step on, until the goal holds, any
 % nonempty set of them at each step (none while alc_settling is true)
 #external alc_settling.
-1 { alc_occurs_put(X1, X2, t-1) : block(X1), thing(X2), not alc_never_put(X1, X2) } :- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+1 { alc_occurs_put(X1, X2, alc_t-1) : block(X1), thing(X2), not alc_never_put(X1, X2) } :- alc_now(N), alc_t-1 >= N, not goal(alc_t-1), not alc_settling.
 
-#program diagnose(t).
+#program diagnose(alc_t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
 % (none while the external alc_as_recorded is true: a solver may try the history
 % as recorded first, and explain it in the same session only if it must)
 #external alc_as_recorded.
 
-#program diagnose_all(t).
+#program diagnose_all(alc_t).
 % every explanation: any exogenous actions before the current step (none while
 % alc_as_recorded is true)
 #external alc_as_recorded.
 
-#program cardinality(t).
+#program cardinality(alc_t).
 % CR rules: the fewest applications restore consistency (the paper's choice)
-#minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
+#minimize { 1@1, alc_exogenous(A, alc_t-1) : alc_appl(alc_exogenous(A, alc_t-1)) }.
 
-#program subset(t).
+#program subset(alc_t).
 % CR rules: subset-minimal applications, as in CR-Prolog
-#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+#heuristic alc_appl(alc_exogenous(A, alc_t-1)) : action(exogenous, A), alc_t > 0. [1, false]
 
-#program check(t).
-#external query(t).
-success(t) :- goal(t).
-:- query(t), not success(t).
+#program check(alc_t).
+#external query(alc_t).
+success(alc_t) :- goal(alc_t).
+:- query(alc_t), not success(alc_t).
 
-#program interface(t).
+#program interface(alc_t).
 % holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
 % closed world for actions) from each action's, for the readers of an answer set
 % (query, the runtime); the planner, explain and lint do not ground this part.
 % blocks.al:26:9: on
-holds(on(X1, X2), t) :- alc_holds_on(X1, X2, t).
--holds(on(X1, X2), t) :- -alc_holds_on(X1, X2, t).
+holds(on(X1, X2), alc_t) :- alc_holds_on(X1, X2, alc_t).
+-holds(on(X1, X2), alc_t) :- -alc_holds_on(X1, X2, alc_t).
 % blocks.al:27:11: covered
-holds(covered(X1), t) :- alc_holds_covered(X1, t).
--holds(covered(X1), t) :- thing(X1), not alc_holds_covered(X1, t).
+holds(covered(X1), alc_t) :- alc_holds_covered(X1, alc_t).
+-holds(covered(X1), alc_t) :- thing(X1), not alc_holds_covered(X1, alc_t).
 
 % blocks.al:30:9: put
-occurs(put(X1, X2), t-1) :- alc_occurs_put(X1, X2, t-1), t > 0.
--occurs(put(X1, X2), t-1) :- block(X1), thing(X2), not alc_occurs_put(X1, X2, t-1), t > 0.
+occurs(put(X1, X2), alc_t-1) :- alc_occurs_put(X1, X2, alc_t-1), alc_t > 0.
+-occurs(put(X1, X2), alc_t-1) :- block(X1), thing(X2), not alc_occurs_put(X1, X2, alc_t-1), alc_t > 0.
 
-#program relevance(t).
+#program relevance(alc_t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading
 % off an answer set: ground this part for t = 1..horizon after step(t). The
 % planner never grounds it.
 
-alc_transition(t-1) :- step(t), t > 0.
+alc_transition(alc_t-1) :- step(alc_t), alc_t > 0.
 
 % Every state is complete (awareness, inertia, closed world), so a fluent that
 % does not hold is false: `not holds` is a lookup, where `-holds` with free
 % arguments would make gringo index every false fluent, once per rule.
 
 % --- (2) fluents whose value differs between the two states
-alc_changed(F, t-1) :- holds(F, t-1), not holds(F, t), t > 0.
-alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
-alc_mentioned(F, t-1) :- alc_changed(F, t-1).
+alc_changed(F, alc_t-1) :- holds(F, alc_t-1), not holds(F, alc_t), alc_t > 0.
+alc_changed(F, alc_t-1) :- holds(F, alc_t), not holds(F, alc_t-1), alc_t > 0.
+alc_mentioned(F, alc_t-1) :- alc_changed(F, alc_t-1).
 
 % --- (3) fluent literals of the executability conditions that hold before the action
 % blocks.al:45:3: impossible put(B, L) if covered(B).
-alc_condition(covered(B), t-1) :- occurs(put(B, L), t-1), holds(covered(B), t-1), block(B), thing(L), t > 0.
+alc_condition(covered(B), alc_t-1) :- occurs(put(B, L), alc_t-1), holds(covered(B), alc_t-1), block(B), thing(L), alc_t > 0.
 % blocks.al:46:3: impossible put(B, L) if covered(L).
-alc_condition(covered(L), t-1) :- occurs(put(B, L), t-1), holds(covered(L), t-1), block(B), thing(L), t > 0.
+alc_condition(covered(L), alc_t-1) :- occurs(put(B, L), alc_t-1), holds(covered(L), alc_t-1), block(B), thing(L), alc_t > 0.
 % blocks.al:48:3: impossible put(B, L) if on(B, L).
-alc_condition(on(B, L), t-1) :- occurs(put(B, L), t-1), holds(on(B, L), t-1), block(B), thing(L), t > 0.
+alc_condition(on(B, L), alc_t-1) :- occurs(put(B, L), alc_t-1), holds(on(B, L), alc_t-1), block(B), thing(L), alc_t > 0.
 
-alc_mentioned(F, t-1) :- alc_condition(F, t-1).
+alc_mentioned(F, alc_t-1) :- alc_condition(F, alc_t-1).
 
 % --- (1) the constants of the actions
 % the constants of put
-alc_relevant_object(X1, t-1) :- occurs(put(X1, X2), t-1), t > 0.
-alc_relevant_object(X2, t-1) :- occurs(put(X1, X2), t-1), t > 0.
+alc_relevant_object(X1, alc_t-1) :- occurs(put(X1, X2), alc_t-1), alc_t > 0.
+alc_relevant_object(X2, alc_t-1) :- occurs(put(X1, X2), alc_t-1), alc_t > 0.
 
 % --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
 % the arguments of covered
-alc_relevant_object(X1, t-1) :- alc_mentioned(covered(X1), t-1).
-alc_relevant_fluent(covered(X1), t-1) :- alc_relevant_object(X1, t-1), fluent(K, covered(X1)).
+alc_relevant_object(X1, alc_t-1) :- alc_mentioned(covered(X1), alc_t-1).
+alc_relevant_fluent(covered(X1), alc_t-1) :- alc_relevant_object(X1, alc_t-1), fluent(K, covered(X1)).
 % the arguments of on
-alc_relevant_object(X1, t-1) :- alc_mentioned(on(X1, X2), t-1).
-alc_relevant_object(X2, t-1) :- alc_mentioned(on(X1, X2), t-1).
-alc_relevant_fluent(on(X1, X2), t-1) :- alc_relevant_object(X1, t-1), alc_relevant_object(X2, t-1), fluent(K, on(X1, X2)).
+alc_relevant_object(X1, alc_t-1) :- alc_mentioned(on(X1, X2), alc_t-1).
+alc_relevant_object(X2, alc_t-1) :- alc_mentioned(on(X1, X2), alc_t-1).
+alc_relevant_fluent(on(X1, X2), alc_t-1) :- alc_relevant_object(X1, alc_t-1), alc_relevant_object(X2, alc_t-1), fluent(K, on(X1, X2)).
 
 
-#program state(t).
+#program state(alc_t).
 % A state given from outside (a runtime's own estimate) as facts holds(F, t) for
 % its true basic fluents: the state constraints with a positive head complete
 % it, and every fluent not derived true is false. Ground it, not step(t), to ask
 % what is relevant between two such states; the planner never grounds it.
 
-step(t).
+step(alc_t).
 % blocks.al:42:3: covered(X) if on(B, X), block(X).
-holds(covered(X), t) :- holds(on(B, X), t), block(X).
+holds(covered(X), alc_t) :- holds(on(B, X), alc_t), block(X).
 
 % --- false: the negative literals the constraints above use
 
@@ -250,19 +250,19 @@ obs(on(a, tab), true, 0).
 % sussman.al:11:3: on(b, tab).
 obs(on(b, tab), true, 0).
 
-#program initial(t).
+#program initial(alc_t).
 
 
-#program step(t).
+#program step(alc_t).
 
 % --- the goal
 % sussman.al:14:3: on(a, b), on(b, c).
-alc_goal(1, t) :- alc_holds_on(a, b, t), alc_holds_on(b, c, t).
+alc_goal(1, alc_t) :- alc_holds_on(a, b, alc_t), alc_holds_on(b, c, alc_t).
 % the goal: every goal statement holds
-goal(t) :- alc_goal(1, t).
+goal(alc_t) :- alc_goal(1, alc_t).
 
 
-#program cardinality(t).
+#program cardinality(alc_t).
 
-#program subset(t).
+#program subset(alc_t).
 

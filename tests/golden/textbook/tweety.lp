@@ -42,9 +42,9 @@ flies(X) :- alc_body(birds_fly(X)), not alc_ab(birds_fly(X)), not -flies(X).
 { alc_appl(birds_fly(X)) } :- alc_body(birds_fly(X)), not alc_ab(birds_fly(X)).
 -flies(X) :- alc_appl(birds_fly(X)).
 
-#program step(t).
+#program step(alc_t).
 
-step(t).
+step(alc_t).
 
 % --- state constraints at step t
 
@@ -58,7 +58,7 @@ step(t).
 % --- executability conditions
 
 
-#program initial(t).
+#program initial(alc_t).
 % The initial state, grounded with step(0) only (for t = 0): what is observed holds;
 % defaults fill in what is not; awareness gives every other basic fluent a value.
 % --- closed world for defined fluents, for the defaults and CR rules on the initial
@@ -67,94 +67,94 @@ step(t).
 % --- defaults and consistency-restoring rules on the initial state
 
 % --- awareness
-alc_observed(F, t) :- obs(F, V, t), t = 0.
+alc_observed(F, alc_t) :- obs(F, V, alc_t), alc_t = 0.
 
-#program history(t).
+#program history(alc_t).
 % The history at step t: what happened at t-1 occurred; observations are reality
 % checks. Grounded for every step that has records; a planner may leave it out
 % after the current step, where there are none.
 
 
-#program sequential(t).
+#program sequential(alc_t).
 % planning: agent actions from the current step on, until the goal holds, one at
 % each step (an idle step leaves the state as it is, so a shortest plan has none);
 % none while the external alc_settling is true, so that a planner can settle the
 % history with later steps already ground
 #external alc_settling.
-:- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+:- alc_now(N), alc_t-1 >= N, not goal(alc_t-1), not alc_settling.
 
-#program concurrent(t).
+#program concurrent(alc_t).
 % planning: agent actions from the current step on, until the goal holds, any
 % nonempty set of them at each step (none while alc_settling is true)
 #external alc_settling.
-:- alc_now(N), t-1 >= N, not goal(t-1), not alc_settling.
+:- alc_now(N), alc_t-1 >= N, not goal(alc_t-1), not alc_settling.
 
-#program diagnose(t).
+#program diagnose(alc_t).
 % minimal explanations: a CR rule per exogenous action and step before the current one
 % (none while the external alc_as_recorded is true: a solver may try the history
 % as recorded first, and explain it in the same session only if it must)
 #external alc_as_recorded.
 
-#program diagnose_all(t).
+#program diagnose_all(alc_t).
 % every explanation: any exogenous actions before the current step (none while
 % alc_as_recorded is true)
 #external alc_as_recorded.
 
-#program cardinality(t).
+#program cardinality(alc_t).
 % CR rules: the fewest applications restore consistency (the paper's choice)
-#minimize { 1@1, alc_exogenous(A, t-1) : alc_appl(alc_exogenous(A, t-1)) }.
+#minimize { 1@1, alc_exogenous(A, alc_t-1) : alc_appl(alc_exogenous(A, alc_t-1)) }.
 % tweety.al:28:3: birds_fly: flies(X) if bird(X) unless penguin(X).
-#minimize { 1@1, birds_fly(X) : alc_appl(birds_fly(X)), t = 0 }.
+#minimize { 1@1, birds_fly(X) : alc_appl(birds_fly(X)), alc_t = 0 }.
 
-#program subset(t).
+#program subset(alc_t).
 % CR rules: subset-minimal applications, as in CR-Prolog
-#heuristic alc_appl(alc_exogenous(A, t-1)) : action(exogenous, A), t > 0. [1, false]
+#heuristic alc_appl(alc_exogenous(A, alc_t-1)) : action(exogenous, A), alc_t > 0. [1, false]
 % tweety.al:28:3: birds_fly: flies(X) if bird(X) unless penguin(X).
-#heuristic alc_appl(birds_fly(X)) : animal(X), t = 0. [1, false]
+#heuristic alc_appl(birds_fly(X)) : animal(X), alc_t = 0. [1, false]
 
-#program check(t).
-#external query(t).
-success(t) :- goal(t).
-:- query(t), not success(t).
+#program check(alc_t).
+#external query(alc_t).
+success(alc_t) :- goal(alc_t).
+:- query(alc_t), not success(alc_t).
 
-#program interface(t).
+#program interface(alc_t).
 % holds/2 and -holds/2 from each fluent's predicate, occurs/2 and -occurs/2 (the
 % closed world for actions) from each action's, for the readers of an answer set
 % (query, the runtime); the planner, explain and lint do not ground this part.
 
 
-#program relevance(t).
+#program relevance(alc_t).
 % Ground relevance (REBA) of the transition from step t-1 to step t, for reading
 % off an answer set: ground this part for t = 1..horizon after step(t). The
 % planner never grounds it.
 
-alc_transition(t-1) :- step(t), t > 0.
+alc_transition(alc_t-1) :- step(alc_t), alc_t > 0.
 
 % Every state is complete (awareness, inertia, closed world), so a fluent that
 % does not hold is false: `not holds` is a lookup, where `-holds` with free
 % arguments would make gringo index every false fluent, once per rule.
 
 % --- (2) fluents whose value differs between the two states
-alc_changed(F, t-1) :- holds(F, t-1), not holds(F, t), t > 0.
-alc_changed(F, t-1) :- holds(F, t), not holds(F, t-1), t > 0.
-alc_mentioned(F, t-1) :- alc_changed(F, t-1).
+alc_changed(F, alc_t-1) :- holds(F, alc_t-1), not holds(F, alc_t), alc_t > 0.
+alc_changed(F, alc_t-1) :- holds(F, alc_t), not holds(F, alc_t-1), alc_t > 0.
+alc_mentioned(F, alc_t-1) :- alc_changed(F, alc_t-1).
 
 % --- (3) fluent literals of the executability conditions that hold before the action
 
-alc_mentioned(F, t-1) :- alc_condition(F, t-1).
+alc_mentioned(F, alc_t-1) :- alc_condition(F, alc_t-1).
 
 % --- (1) the constants of the actions
 
 % --- the arguments of mentioned fluents are relevant; a fluent is relevant when all its arguments are
 
 
-#program state(t).
+#program state(alc_t).
 % A state given from outside (a runtime's own estimate) as facts holds(F, t) for
 % its true basic fluents: the state constraints with a positive head complete
 % it, and every fluent not derived true is false. Ground it, not step(t), to ask
 % what is relevant between two such states; the planner never grounds it.
 
-step(t).
+step(alc_t).
 
 % --- false: the negative literals the constraints above use
 
