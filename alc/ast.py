@@ -16,9 +16,11 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     StateConstraint -> head: Literal, body: Condition*    (also static facts and rules)
     Impossible    -> actions: Atom+, body: Condition*
     Constraint    -> body: Condition+                     (`false if body.`)
-    CrRule        -> name: Ident, initially: bool, head: Literal, body: Condition*
+    CrRule        -> name: Ident, initially: bool, head: Literal, body: Condition*,
+                     params: Term*            (`name(X, Y): ...`: its instances' names)
     Default       -> name: Ident, initially: bool, head: Literal, body: Condition*,
-                     unless: Literal*, plain: bool  (plain: no CR rule of its own)
+                     unless: Literal*, plain: bool, params: Term*
+                     (plain: no CR rule of its own)
     Preference    -> preferred: Ident, over: Ident
     DefaultException -> instance: Atom, body: Condition*  (`except d(a) if body.`)
     InitialFact   -> literal: Literal
@@ -30,7 +32,7 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     Naf           -> literal: Literal                     (`not l`: default negation)
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
-    Term          -> Variable | Constant | Integer | BinaryOp
+    Term          -> Variable | Constant | Integer | BinaryOp | FunctionTerm
 """
 
 from __future__ import annotations
@@ -144,7 +146,17 @@ class BinaryOp:
     right: Term
 
 
-Term = Union[Variable, Constant, Integer, BinaryOp]
+@dataclass(frozen=True, slots=True)
+class FunctionTerm:
+    """`f(t1, .., tn)` where an argument belongs: parsed only for the checks to
+    refuse it (C154), as AL's arguments are objects, integers and variables."""
+
+    span: Span
+    name: str
+    args: tuple[Term, ...]
+
+
+Term = Union[Variable, Constant, Integer, BinaryOp, FunctionTerm]
 
 
 @dataclass(frozen=True, slots=True)
@@ -250,6 +262,7 @@ class CrRule:
     initially: bool
     head: Literal
     body: tuple[Condition, ...]
+    params: tuple[Term, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -266,6 +279,7 @@ class Default:
     body: tuple[Condition, ...]
     unless: tuple[Literal, ...]
     plain: bool = False
+    params: tuple[Term, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -344,7 +358,7 @@ def variables(node) -> list[Variable]:
             found.append(node)
         elif isinstance(node, (BinaryOp, Comparison)):
             waiting += (node.right, node.left)
-        elif isinstance(node, Atom):
+        elif isinstance(node, (Atom, FunctionTerm)):
             waiting.extend(reversed(node.args))
         elif isinstance(node, Literal):
             waiting.append(node.atom)
@@ -357,7 +371,10 @@ def instance_variables(node) -> list[str]:
     """The variables that name one ground instance of a default or CR rule: those
     of its head and body, in order, but not the anonymous ones, whose values the
     instance leaves open (one instance of `d: p(X) if q(X, _).` for each X, as the
-    textbook's d(X))."""
+    textbook's d(X)). A rule named `d(Y, X): ...` gives them in its own order (the
+    checks see that they are the same variables)."""
+    if node.params:
+        return [p.name for p in node.params]
     return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in variables(part)
                               if not is_anonymous(v.name)))
 

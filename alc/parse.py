@@ -583,20 +583,29 @@ class _Builder:
         keyword, body, dot = children
         return ast.Constraint(self._span(keyword, dot), body)
 
+    def rule_name(self, children):
+        return children[0]
+
+    def _rule_ident(self, atom: ast.Atom) -> ast.Ident:
+        """The name of a rule written `d(X, Y)`: the name alone, its span its own."""
+        s = atom.span
+        return ast.Ident(ast.Span(s.path, s.line, s.column, s.line, s.column + len(atom.name)), atom.name)
+
     def cr_rule(self, children):
         name, initially, head, body, dot = children
-        return ast.CrRule(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
-                          initially is not None, head, body or ())
+        return ast.CrRule(self._span(name, dot), self._rule_ident(name),
+                          initially is not None, head, body or (), name.args)
 
     def default_rule(self, children):
         name, initially, head, body, *unless, dot = children
-        return ast.Default(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
-                           initially is not None, head, body or (), tuple(unless))
+        return ast.Default(self._span(name, dot), self._rule_ident(name),
+                           initially is not None, head, body or (), tuple(unless), params=name.args)
 
     def plain_default(self, children):
         keyword, name, initially, head, body, *unless, dot = children
-        return ast.Default(self._span(keyword, dot), ast.Ident(self._tok(name), str(name)),
-                           initially is not None, head, body or (), tuple(unless), plain=True)
+        return ast.Default(self._span(keyword, dot), self._rule_ident(name),
+                           initially is not None, head, body or (), tuple(unless), plain=True,
+                           params=name.args)
 
     def exception(self, children):
         keyword, instance, body, dot = children
@@ -656,6 +665,10 @@ class _Builder:
     def variable(self, children):
         token = children[0]
         return ast.Variable(self._tok(token), str(token))
+
+    def function_term(self, children):
+        name, *args, close = children
+        return ast.FunctionTerm(self._span(name, close), str(name), tuple(_term(a) for a in args))
 
     def anonymous(self, children):
         token = children[0]
