@@ -246,7 +246,7 @@ class _Checker(Declarations):
                                     f"the rule name `{item.name.name}` is already used at {self.rule_names[item.name.name]}")
             return
         self.rule_names[item.name.name] = item.name.span
-        if not self._allowed(item.name):
+        if not self._allowed(item.name) or not self._rule_params(item, kind):
             return
         scope = _Scope()
         head = self._literal(item.head, "head", scope, binding=False)
@@ -279,6 +279,23 @@ class _Checker(Declarations):
             return
         checked = self._finish(item, "default" if kind == "default" else "cr", scope)
         (model.defaults if kind == "default" else model.cr_rules).append(checked)
+
+    def _rule_params(self, item, kind: str) -> bool:
+        """A rule named `d(X, Y)`: its arguments are its instances' variables, each
+        once, in any order (C153 where not)."""
+        if not item.params:
+            return True
+        wanted = ast.instance_variables(replace(item, params=()))
+        names = [p.name for p in item.params if isinstance(p, ast.Variable) and not ast.is_anonymous(p.name)]
+        if len(names) == len(item.params) and len(set(names)) == len(names) and set(names) == set(wanted):
+            return True
+        listed = ", ".join(wanted)
+        self.diagnostics.report(
+            "rule-parameters", item.name.span,
+            f"the arguments of a {kind}'s name are the variables of its head and body, each once: "
+            + (f"here {listed}" if wanted else "it has none"),
+            help=f"write `{item.name.name}({listed})`, in any order" if wanted else f"write `{item.name.name}`")
+        return False
 
     def _preference(self, item: ast.Preference, model: Model) -> None:
         names = {c.node.name.name for c in model.defaults}
@@ -482,6 +499,15 @@ class _Checker(Declarations):
 
     def _term(self, term: ast.Term, sort: str | None, scope: "_Scope", binding: bool = False) -> None:
         sig = self.signature
+        if isinstance(term, ast.FunctionTerm):
+            self.diagnostics.report(
+                "function-term", term.span,
+                f"`{term.name}(..)` is a term with a function symbol: in AL an argument is an object, "
+                "an integer or a variable of the argument's sort, and no sort has terms for members",
+                help="declare objects of a sort for what the term names, or a static or fluent of its own "
+                     "(docs/language.md, \"terms with function symbols\")")
+            scope.seen_all(term)
+            return
         if isinstance(term, ast.Variable):
             if sort is not None:
                 scope.add(term, sort, binding)

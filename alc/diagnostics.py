@@ -73,6 +73,8 @@ _RULES = [
     Rule("C150", "misplaced-default-negation", ERROR, "`not` in a causal law or in a state constraint on a basic fluent"),
     Rule("C151", "plain-initial-default", ERROR, "a plain default about the initial state"),
     Rule("C152", "anonymous-variable-in-head", ERROR, "`_` in the head of a law, a default or a CR rule"),
+    Rule("C153", "rule-parameters", ERROR, "a default or CR rule named over terms that are not its variables"),
+    Rule("C154", "function-term", ERROR, "a term with a function symbol as an argument"),
     Rule("H102", "step-beyond-history", ERROR, "a step after the history's current step"),
     Rule("H103", "step-limit", ERROR, "a step beyond the 1,000 a history may run to"),
     Rule("H104", "domain-has-errors", ERROR, "a scenario whose domain has errors (the language server)"),

@@ -170,6 +170,8 @@ def test_every_construct_of_the_grammar_is_shown():
         name = rule.alias or (None if rule.options.expand1 else origin)
         if name and not name.startswith("_"):
             wanted.add(name)
+    # function_term is parsed only to be refused (C154): an error block shows it
+    wanted -= {"function_term"}
     wanted |= {"BASIC", "DEFINED", "AGENT", "EXOGENOUS", "INITIALLY", "TRUE", "FALSE"}
     wanted |= {f"COMPARE {op}" for op in ("=", "!=", "<", "<=", ">", ">=")}
     seen = set()

@@ -373,3 +373,41 @@ def test_an_exception_in_a_scenario_blocks_a_domain_default(tmp_path):
     answers = alc_answers(tmp_path, domain, "defaults\n  except tea(ann).\n",
                           {"likes_tea(mary)": None, "likes_tea(ann)": None})
     assert answers == {"likes_tea(mary)": "true", "likes_tea(ann)": "unknown"}
+
+
+# --- terms with function symbols: a default named d(X) -----------------------------
+
+NAMED_DOMAIN = """
+    sorts
+      person.
+      dish.
+    objects
+      mary, ann : person.
+      tea, soup : dish.
+    statics
+      likes(person, dish).
+      polite(person).
+    laws
+      polite(mary).
+      polite(ann).
+    defaults
+      plain d(D, P): likes(P, D) if polite(P), dish(D).
+      except d(tea, mary).
+      except d(_, ann) if -polite(mary).
+"""
+
+NAMED_TEXTBOOK = """
+    person(mary; ann). dish(tea; soup).
+    polite(mary). polite(ann).
+    likes(P, D) :- polite(P), dish(D), not ab(d(D, P)), not -likes(P, D).
+    ab(d(tea, mary)).
+    ab(d(D, ann)) :- dish(D), -polite(mary).
+"""
+
+
+def test_a_default_named_over_its_variables_conforms_to_the_textbook(tmp_path):
+    questions = {"likes(mary, tea)": None, "likes(mary, soup)": None, "likes(ann, tea)": None,
+                 "likes(ann, soup)": None}
+    answers = conforms(tmp_path, NAMED_DOMAIN, "", NAMED_TEXTBOOK, questions)
+    assert answers == {"likes(mary, tea)": "unknown", "likes(mary, soup)": "true",
+                       "likes(ann, tea)": "true", "likes(ann, soup)": "true"}

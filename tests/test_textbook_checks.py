@@ -308,3 +308,54 @@ def test_an_exception_compiles_to_the_textbooks_ab(tmp_path):
     text = compile_files(domain).domain.text
     assert "alc_ab(dr(X, _V1)) :- q(X), s(_V1)." in text
     assert "alc_ab(df(X)) :- alc_holds_g(X, alc_t), alc_t = 0." in text
+
+
+# --- terms with function symbols ----------------------------------------------------
+
+def test_a_rule_named_over_its_variables_names_its_instances_in_that_order():
+    model, diagnostics = check_text(SIGNATURE + """
+    statics
+      r(s, s).
+    laws
+      cr(Y, X): r(X, Y) :+ p(X), q(Y).
+    defaults
+      d(Y, X): r(X, Y) if p(X), q(Y).
+      except d(a, b).
+    """)
+    assert located(diagnostics) == []
+    from alc.lower import instance_term
+    assert [instance_term(c.node) for c in model.cr_rules + model.defaults] == ["cr(Y, X)", "d(Y, X)"]
+
+
+def test_a_rule_named_over_other_terms_is_c153():
+    text = SIGNATURE + """
+    statics
+      r(s, s).
+    defaults
+      d1(X): r(X, Y) if p(X), q(Y).
+      d2(a): p(a).
+      d3(X, X): p(X).
+      d4(_): p(X).
+    laws
+      c1(Z): p(X) :+ q(X).
+    """
+    assert [c for c, *_ in codes(text)] == ["C153"] * 5
+    assert codes(text)[0] == ("C153", "domain.al", *at(text, "d1"))
+
+
+def test_a_function_term_as_an_argument_is_c154_where_it_stands():
+    text = SIGNATURE + """
+    laws
+      d(X) if f(g(X)).
+      impossible go(X) if X = h(a, b).
+    """
+    assert codes(text) == [("C154", "domain.al", *at(text, "g(X)")), ("C154", "domain.al", *at(text, "h(a, b)"))]
+    _, diagnostics = check_text(SIGNATURE, "goal\n  f(k(a)).\n")
+    assert [(d.code, d.span.line, d.span.column) for d in diagnostics] == [("C154", 2, 5)]
+
+
+def test_a_function_term_in_a_query_is_c154(tmp_path):
+    domain = write(tmp_path, "d.al", SIGNATURE)
+    scenario = write(tmp_path, "s.al", "initially\n  f(a).\n")
+    result = runner.invoke(app, ["query", str(domain), str(scenario), "f(g(a))"])
+    assert result.exit_code == 1 and "C154" in result.output

@@ -36,6 +36,7 @@ laws
   impossible put(B, T), drop(B).
   false if charge(R, L), L < 1 + 0 * 2 - 1.
   guess: heavy(B) :+ box(B).
+  full(R): initially charge(R, 3) :+ robot(R).   % a CR rule named over its variable
   drop(B) causes -on(B, T) if tilt(B, D), D > 0, on(B, T).
   charge_up(R) causes charge(R, 3).
 
