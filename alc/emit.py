@@ -235,11 +235,14 @@ def reasoning(model: Model) -> dict:
     the program is optimised (it has CR rules or defaults) and, for each CR rule and
     default, how an applied instance `alc_appl(name(x..))` reads in an explanation:
     the literal it concludes (a CR rule) or assumes false (a default) in terms of
-    the instance's variables, in order."""
+    the instance's variables, in order. A plain default is never applied: it is
+    not among them."""
     rules = []
     for kind, items in (("cr_rule", model.cr_rules), ("default", model.defaults)):
         for checked in items:
             node = checked.node
+            if getattr(node, "plain", False):
+                continue
             rules.append({"name": node.name.name, "kind": kind, "variables": instance_variables(node),
                           "explains": literal_text(node.head, flip=kind == "default")})
     return {"restoring": model.restoring, "rules": sorted(rules, key=lambda r: r["name"])}

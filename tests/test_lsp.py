@@ -424,3 +424,24 @@ def test_source_follows_edits_as_the_compiler_does():
         edited = text.replace(old, new)
         source.update(edited)
         assert source.check() == whole(edited, str(RESTAURANT)), (old, new)
+
+
+def test_an_exception_is_checked_with_the_defaults_and_leads_to_its_default(lsp, tmp_path):
+    path = tmp_path / "tea.al"
+    path.write_text(dedent("""
+        sorts
+          person.
+        objects
+          mary : person.
+        statics
+          likes_tea(person).
+        defaults
+          plain tea: likes_tea(P) if person(P).
+          except tea(mary).
+          except coffee(mary).
+    """), encoding="utf-8")
+    found = lsp.open(path)
+    assert [(d.code, d.range.start.line) for d in found] == [("C142", where(path, "except coffee")[0])]
+    line, character = where(path, "except tea(mary)")
+    location = lsp.definition(path, line, character + len("except "))
+    assert location.range.start.line == where(path, "plain tea:")[0]

@@ -359,3 +359,14 @@ def test_a_function_term_in_a_query_is_c154(tmp_path):
     scenario = write(tmp_path, "s.al", "initially\n  f(a).\n")
     result = runner.invoke(app, ["query", str(domain), str(scenario), "f(g(a))"])
     assert result.exit_code == 1 and "C154" in result.output
+
+
+def test_a_plain_default_is_not_among_the_manifests_applicable_rules(tmp_path):
+    from alc.pipeline import compile_files
+    domain = write(tmp_path, "d.al", SIGNATURE + """
+    defaults
+      plain dp: p(X) if s(X).
+      dq: q(X) if s(X).
+    """)
+    reasoning = compile_files(domain).manifest()["reasoning"]
+    assert [r["name"] for r in reasoning["rules"]] == ["dq"]
