@@ -45,4 +45,4 @@ defaults
   start: initially on(B, T) if box(B), T = rob1.
   prefer light over start.
   plain firm: -heavy(B) if box(B), not tilt(B, 1).   % no CR rule of its own
-  except firm(b2).                                  % firm does not apply to b2
+  except firm(b1).                                  % firm does not apply to b1
