@@ -640,7 +640,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
             result.status = "found"
             result.length = horizon - start
             result.plans = sorted(plans, key=lambda p: [(s.step, s.actions) for s in p])
-            result.assumed = sorted({str(a) for a in models[0] if a.name == "expl"})
+            result.assumed = sorted({str(a) for a in models[0] if a.name == "expl" and len(a.arguments) == 2})
             break
     result.timing = session.timing
     return result

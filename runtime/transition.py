@@ -217,7 +217,7 @@ def _transition(manifest: Manifest, models: list[list[clingo.Symbol]], step: int
                 continue
             if len(args) < 2 or args[1].type != clingo.SymbolType.Number or args[1].number != step:
                 continue
-            if symbol.name == "occurs":
+            if symbol.name == "occurs" and len(args) == 2:   # a static may be occurs/3
                 actions.add(str(args[0]))
             elif symbol.name == names.object:
                 objects.add(str(args[0]))
