@@ -8,7 +8,7 @@ reported; nothing is lowered from a model with errors.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from alc import ast, intervals
 from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
@@ -57,6 +57,7 @@ class Model:
     cr_rules: list[Checked] = field(default_factory=list)
     defaults: list[Checked] = field(default_factory=list)
     preferences: list[Checked] = field(default_factory=list)
+    exceptions: list[Checked] = field(default_factory=list)
     initial: list[Checked] = field(default_factory=list)
     observations: list[Checked] = field(default_factory=list)
     happenings: list[Checked] = field(default_factory=list)
@@ -72,8 +73,9 @@ class Model:
 
     @property
     def restoring(self) -> bool:
-        """Whether the program has CR rules or defaults, and so is optimised."""
-        return bool(self.defaults or self.cr_rules)
+        """Whether the program has CR rules or defaults with theirs, and so is
+        optimised (a plain default has no CR rule)."""
+        return bool(self.cr_rules) or any(not c.node.plain for c in self.defaults)
 
     def current_step(self) -> int:
         """The step the history has reached: after its last happening, or at its
@@ -177,6 +179,9 @@ class _Checker(Declarations):
     def laws(self, document: ast.Document, role: str, model: Model) -> None:
         pending_preferences: list[ast.Preference] = []
         for item in document.items:
+            item = ast.named_apart(item)
+            if isinstance(getattr(item, "head", None), ast.Literal) and self._anonymous_head(item.head):
+                continue
             if isinstance(item, ast.SignatureDecl):
                 if item.value is not None and role == DOMAIN and _declared(item, self.signature):
                     self._state_constraint(functional_law(item), model, role)
@@ -190,7 +195,7 @@ class _Checker(Declarations):
                 self._denial(item, model, role)
             elif isinstance(item, (ast.CrRule, ast.Default)):
                 self._restorable(item, model)
-            elif isinstance(item, ast.Preference):
+            elif isinstance(item, (ast.Preference, ast.DefaultException)):
                 pending_preferences.append(item)
             elif role == SCENARIO and isinstance(item, ast.InitialFact):
                 self._initial(item, model)
@@ -201,7 +206,20 @@ class _Checker(Declarations):
             elif role == SCENARIO and isinstance(item, ast.Goal):
                 self._goal(item, model)
         for item in pending_preferences:
-            self._preference(item, model)
+            if isinstance(item, ast.DefaultException):
+                self._exception(item, model)
+            else:
+                self._preference(item, model)
+
+    def _anonymous_head(self, head: ast.Literal) -> bool:
+        """Whether the head of a law has `_` in it (C155, reported)."""
+        found = [v for v in ast.variables(head) if ast.is_anonymous(v.name)]
+        for variable in found:
+            self.diagnostics.report("anonymous-variable-in-head", variable.span,
+                                    "`_` stands for a variable that occurs nowhere else, so it has no place "
+                                    "in a head: the law would conclude the head for every value",
+                                    help="write a named variable, and say in the body which values it takes")
+        return bool(found)
 
     def _no_fluent_laws_in_scenario(self, item, role: str) -> bool:
         if role == SCENARIO:
@@ -223,13 +241,14 @@ class _Checker(Declarations):
                 self.diagnostics.report("causal-head-not-basic", item.head.span,
                                         f"the head of a causal law must be a basic fluent; `{head.name}` is {what}",
                                         help="make it a basic fluent, or write a state constraint" if head.kind == DEFINED else None)
-        self._body(item.body, scope)
+        self._body(item.body, scope, refuse_naf="a causal law")
         model.causal_laws.append(self._finish(item, "causal", scope))
 
     def _state_constraint(self, item: ast.StateConstraint, model: Model, role: str) -> None:
         scope = _Scope()
         head = self._literal(item.head, "head", scope, binding=False)
-        kinds = self._body(item.body, scope)
+        basic = head is not None and head.kind == BASIC
+        kinds = self._body(item.body, scope, refuse_naf="a state constraint on a basic fluent" if basic else None)
         if head is None:
             return
         if head.kind == STATIC:
@@ -276,7 +295,7 @@ class _Checker(Declarations):
                                     f"the rule name `{item.name.name}` is already used at {self.rule_names[item.name.name]}")
             return
         self.rule_names[item.name.name] = item.name.span
-        if not self._allowed(item.name):
+        if not self._allowed(item.name) or not self._rule_params(item, kind):
             return
         scope = _Scope()
         head = self._literal(item.head, "head", scope, binding=False)
@@ -284,6 +303,14 @@ class _Checker(Declarations):
         for literal in getattr(item, "unless", ()):
             self._literal(literal, "body", scope, binding=False)
         if head is None:
+            return
+        if getattr(item, "plain", False) and item.initially:
+            self.diagnostics.report(
+                "plain-initial-default", item.span,
+                "a plain default cannot be about the initial state: awareness gives every fluent it "
+                "leaves open a value at no cost, and one that contradicts the default would defeat it",
+                help="drop `plain`: a default about the initial state keeps its CR rule, so that the "
+                     "answer sets that keep it are preferred")
             return
         if head.kind == STATIC and item.initially:
             self.diagnostics.report(code, item.head.span,
@@ -301,6 +328,23 @@ class _Checker(Declarations):
             return
         checked = self._finish(item, "default" if kind == "default" else "cr", scope)
         (model.defaults if kind == "default" else model.cr_rules).append(checked)
+
+    def _rule_params(self, item, kind: str) -> bool:
+        """A rule named `d(X, Y)`: its arguments are its instances' variables, each
+        once, in any order (C156 where not)."""
+        if not item.params:
+            return True
+        wanted = ast.instance_variables(replace(item, params=()))
+        names = [p.name for p in item.params if isinstance(p, ast.Variable) and not ast.is_anonymous(p.name)]
+        if len(names) == len(item.params) and len(set(names)) == len(names) and set(names) == set(wanted):
+            return True
+        listed = ", ".join(wanted)
+        self.diagnostics.report(
+            "rule-parameters", item.name.span,
+            f"the arguments of a {kind}'s name are the variables of its head and body, each once: "
+            + (f"here {listed}" if wanted else "it has none"),
+            help=f"write `{item.name.name}({listed})`, in any order" if wanted else f"write `{item.name.name}`")
+        return False
 
     def _preference(self, item: ast.Preference, model: Model) -> None:
         names = {c.node.name.name for c in model.defaults}
@@ -324,6 +368,39 @@ class _Checker(Declarations):
                                     help="preferences are transitive: drop one of the cycle's")
             return
         model.preferences.append(Checked(item, "preference", (), ()))
+
+    def _exception(self, item: ast.DefaultException, model: Model) -> None:
+        """`except d(t1, .., tn) if body.`: d is a default of either file, and the
+        terms are one per variable of its instances, each of that variable's sorts.
+        The body is as the default's: statics, sorts and comparisons, and for a
+        default about the initial state fluents too, read at step 0."""
+        defaults = {c.node.name.name: c for c in model.defaults}
+        instance = item.instance
+        found = defaults.get(instance.name)
+        if found is None:
+            self.diagnostics.report("undeclared-default", instance.span,
+                                    f"`{instance.name}` is not the name of a default",
+                                    help=suggest(instance.name, defaults))
+            return
+        names = ast.instance_variables(found.node)
+        written = "(" + ", ".join(names) + ")" if names else ""
+        if len(instance.args) != len(names):
+            self.diagnostics.report("wrong-arity", instance.span,
+                                    f"the instances of `{instance.name}` are named by {len(names)} term(s), "
+                                    f"its variables in order: `{instance.name}{written}`")
+            return
+        sorts = dict(found.sorts)
+        scope = _Scope()
+        for term, name in zip(instance.args, names):
+            for sort in sorts.get(name, (None,)):
+                self._term(term, sort, scope, binding=False)
+        kinds = self._body(item.body, scope)
+        if not found.node.initially and any(k in (BASIC, DEFINED) for k, _ in kinds):
+            self.diagnostics.report("static-depends-on-fluent", item.span,
+                                    f"`{instance.name}` is a default about a static, so its exceptions cannot "
+                                    "depend on fluents")
+            return
+        model.exceptions.append(self._finish(item, "exception", scope))
 
     def _initial(self, item: ast.InitialFact, model: Model) -> None:
         scope = _Scope()
@@ -360,24 +437,56 @@ class _Checker(Declarations):
     def _ground(self, atom: ast.Atom, what: str) -> bool:
         found = ast.variables(atom)
         for variable in found:
+            name = ast.shown(variable.name)
             self.diagnostics.report("non-ground", variable.span,
-                                    f"{what} names objects, not variables: `{variable.name}` is a variable",
-                                    help=f"write an object constant such as `{variable.name.lower()}`")
+                                    f"{what} names objects, not variables: `{name}` is a variable",
+                                    help=f"write an object constant such as `{name.lower()}`" if name != "_" else
+                                    "write an object constant")
         return not found
 
     # --- atoms and terms ---------------------------------------------------
 
-    def _body(self, body, scope: "_Scope") -> list[tuple[str, ast.Span]]:
+    def _body(self, body, scope: "_Scope", refuse_naf: str | None = None) -> list[tuple[str, ast.Span]]:
+        """The kinds of the body's literals, with their spans. ``refuse_naf``: the
+        statement `not` may not stand in (C153), in words."""
         kinds = []
         for condition in body:
             if isinstance(condition, ast.Comparison):
                 self._term(condition.left, None, scope)
                 self._term(condition.right, None, scope)
                 continue
-            predicate = self._literal(condition, "body", scope, binding=True)
+            if isinstance(condition, ast.Naf):
+                predicate = self._naf(condition.literal, scope)
+                if refuse_naf is not None and predicate is not None and predicate.is_fluent:
+                    self._refuse_naf(condition, refuse_naf)
+            else:
+                predicate = self._literal(condition, "body", scope, binding=True)
             if predicate is not None:
                 kinds.append((predicate.kind, condition.span))
         return kinds
+
+    def _refuse_naf(self, condition: ast.Naf, where: str) -> None:
+        literal = condition.literal
+        complement = ast.Literal(literal.span, literal.atom, not literal.negated)
+        self.diagnostics.report(
+            "misplaced-default-negation", condition.span,
+            f"`not` on a fluent cannot stand in {where}: AL reads its conditions monotonically, "
+            "and a fluent that holds by the absence of another could undo inertia",
+            help=f"every state is complete, so write the complement, `{_literal_text(complement)}`")
+
+    def _naf(self, literal: ast.Literal, scope: "_Scope"):
+        """The literal under `not`: it binds no variable (the rule's guards give
+        each its sort)."""
+        name = literal.atom.name
+        sig = self.signature
+        if name in sig.sorts:
+            if literal.negated or len(literal.atom.args) != 1:
+                self.diagnostics.report("wrong-arity", literal.span,
+                                        f"the sort `{name}` stands in a body as `{name}(X)`, with one argument and no `-`")
+                return None
+            self._term(literal.atom.args[0], name, scope, binding=False)
+            return Predicate(name, "sort", (name,), sig.sorts[name].span)
+        return self._atom(literal.atom, "condition", scope, binding=False)
 
     def _literal(self, literal: ast.Literal, place: str, scope: "_Scope", binding: bool):
         sig = self.signature
@@ -448,6 +557,15 @@ class _Checker(Declarations):
 
     def _term(self, term: ast.Term, sort: str | None, scope: "_Scope", binding: bool = False) -> None:
         sig = self.signature
+        if isinstance(term, ast.FunctionTerm):
+            self.diagnostics.report(
+                "function-term", term.span,
+                f"`{term.name}(..)` is a term with a function symbol: in AL an argument is an object, "
+                "an integer or a variable of the argument's sort, and no sort has terms for members",
+                help="declare objects of a sort for what the term names, or a static or fluent of its own "
+                     "(docs/language.md, \"terms with function symbols\")")
+            scope.seen_all(term)
+            return
         if isinstance(term, ast.Variable):
             if sort is not None:
                 scope.add(term, sort, binding)
@@ -521,8 +639,9 @@ class _Checker(Declarations):
                 if name in scope.excused:  # its atom is already reported: do not cascade
                     continue
                 self.diagnostics.report("uninferable-variable", scope.first[name].span,
-                                        f"the sort of `{name}` cannot be inferred: it is not an argument of any static, fluent or action",
-                                        help=f"add a sort condition such as `{next(iter(sorted(sig.sorts)), 'sort')}({name})`")
+                                        f"the sort of `{ast.shown(name)}` cannot be inferred: it is not an argument of any static, fluent or action",
+                                        help="write a named variable that also stands in a literal" if ast.is_anonymous(name) else
+                                        f"add a sort condition such as `{next(iter(sorted(sig.sorts)), 'sort')}({name})`")
                 continue
             declared = frozenset(sort for sort, _, _ in uses if sort in sig.sorts)
             if not declared:
@@ -531,7 +650,7 @@ class _Checker(Declarations):
                 first = scope.first[name]
                 listed = ", ".join(f"`{s}`" for s in sorted(declared))
                 self.diagnostics.report("conflicting-variable-sorts", first.span,
-                                        f"`{name}` is used as {listed}, and nothing belongs to all of them",
+                                        f"`{ast.shown(name)}` is used as {listed}, and nothing belongs to all of them",
                                         help="use a separate variable for each")
                 continue
             minimal = sig.minimal(declared)
@@ -547,7 +666,7 @@ class _Checker(Declarations):
         guards.extend(scope.compound)
         if scope.terms:
             self._overflow(scope.terms, sorts)
-        return Checked(item, role, tuple(sorted(sorts.items())), tuple(guards))
+        return Checked(_complemented(item, sig), role, tuple(sorted(sorts.items())), tuple(guards))
 
     def _overflow(self, terms: list[ast.BinaryOp], sorts: dict[str, tuple[str, ...]]) -> None:
         """C139 at each operation whose value can leave clingo's 32-bit integers,
@@ -612,6 +731,27 @@ class _Checker(Declarations):
         return None if low is None or low > high else (low, high)
 
 
+def _complemented(item, sig: Signature):
+    """The statement with each `not l` on a fluent replaced by l's complement:
+    every state is complete (awareness at step 0, inertia and the closed world of
+    defined fluents after it), so the two hold in the same states, and the stages
+    after the checks see a literal, as AL writes one. `not` on a static or a sort
+    stays: a static may be neither true nor false."""
+    body = getattr(item, "body", None)
+    if not body or not any(isinstance(c, ast.Naf) for c in body):
+        return item
+
+    def rewrite(condition):
+        if not isinstance(condition, ast.Naf):
+            return condition
+        literal = condition.literal
+        predicate = sig.predicates.get(literal.atom.name)
+        if predicate is None or not predicate.is_fluent:
+            return condition
+        return ast.Literal(condition.span, literal.atom, not literal.negated)
+    return replace(item, body=tuple(rewrite(c) for c in body))
+
+
 class _Scope:
     """The variables of one statement: where each is used, and with what sort."""
 
@@ -642,6 +782,11 @@ class _Scope:
     def add(self, variable: ast.Variable, sort: str, binding: bool) -> None:
         self.seen(variable)
         self.uses.setdefault(variable.name, []).append((sort, binding, variable))
+
+
+def _literal_text(literal: ast.Literal) -> str:
+    from alc.lower import literal_text   # lowering imports the checks
+    return literal_text(literal)
 
 
 def _kind_words(predicate: Predicate) -> str:

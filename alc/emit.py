@@ -15,6 +15,7 @@ from alc import __version__
 from alc.ast import file_name
 from alc.check import Model
 from alc.lower import Lowered, instance_variables, literal_text
+from alc.names import STEP
 from alc.schema import manifest_fields
 
 MANIFEST_FORMAT = "alc-manifest"
@@ -25,19 +26,19 @@ MANIFEST_VERSION = "1.5"   # 1.1: belief schemas, calibration, the relevance par
 PARTS = [
     {"name": "base", "params": [], "externals": []},
     {"name": "signature", "params": [], "externals": []},
-    {"name": "step", "params": ["t"], "externals": []},
-    {"name": "initial", "params": ["t"], "externals": []},
-    {"name": "history", "params": ["t"], "externals": []},
-    {"name": "sequential", "params": ["t"], "externals": ["alc_settling"]},
-    {"name": "concurrent", "params": ["t"], "externals": ["alc_settling"]},
-    {"name": "check", "params": ["t"], "externals": ["query(t)"]},
-    {"name": "cardinality", "params": ["t"], "externals": []},
-    {"name": "subset", "params": ["t"], "externals": []},
-    {"name": "diagnose", "params": ["t"], "externals": ["alc_as_recorded"]},
-    {"name": "diagnose_all", "params": ["t"], "externals": ["alc_as_recorded"]},
-    {"name": "relevance", "params": ["t"], "externals": []},
-    {"name": "state", "params": ["t"], "externals": []},
-    {"name": "interface", "params": ["t"], "externals": []},
+    {"name": "step", "params": [STEP], "externals": []},
+    {"name": "initial", "params": [STEP], "externals": []},
+    {"name": "history", "params": [STEP], "externals": []},
+    {"name": "sequential", "params": [STEP], "externals": ["alc_settling"]},
+    {"name": "concurrent", "params": [STEP], "externals": ["alc_settling"]},
+    {"name": "check", "params": [STEP], "externals": [f"query({STEP})"]},
+    {"name": "cardinality", "params": [STEP], "externals": []},
+    {"name": "subset", "params": [STEP], "externals": []},
+    {"name": "diagnose", "params": [STEP], "externals": ["alc_as_recorded"]},
+    {"name": "diagnose_all", "params": [STEP], "externals": ["alc_as_recorded"]},
+    {"name": "relevance", "params": [STEP], "externals": []},
+    {"name": "state", "params": [STEP], "externals": []},
+    {"name": "interface", "params": [STEP], "externals": []},
 ]
 
 _ORIGIN = re.compile(r"^% (?P<path>.+?):(?P<line>\d+):(?P<column>\d+): ")
@@ -236,11 +237,14 @@ def reasoning(model: Model) -> dict:
     the program is optimised (it has CR rules or defaults) and, for each CR rule and
     default, how an applied instance `alc_appl(name(x..))` reads in an explanation:
     the literal it concludes (a CR rule) or assumes false (a default) in terms of
-    the instance's variables, in order."""
+    the instance's variables, in order. A plain default is never applied: it is
+    not among them."""
     rules = []
     for kind, items in (("cr_rule", model.cr_rules), ("default", model.defaults)):
         for checked in items:
             node = checked.node
+            if getattr(node, "plain", False):
+                continue
             rules.append({"name": node.name.name, "kind": kind, "variables": instance_variables(node),
                           "explains": literal_text(node.head, flip=kind == "default")})
     return {"restoring": model.restoring, "rules": sorted(rules, key=lambda r: r["name"])}

@@ -2,9 +2,9 @@
 
 Lowering builds ``Block``s: the rules one AL statement becomes, with the statement's
 span, grouped by program part. Templates only lay them out. The step is written
-``t`` inside ``#program step(t).``; the part is grounded for t = 0, 1, 2, ...,
-and every rule of a transition carries ``t > 0`` so that step(0) holds only the
-initial state.
+``alc_t`` inside ``#program step(alc_t).`` (``alc.names.STEP``, so that an object
+may be named `t`); the part is grounded for t = 0, 1, 2, ..., and every rule of a
+transition carries ``alc_t > 0`` so that step(0) holds only the initial state.
 
 Fluents and actions are written as a predicate each (see ``Vocabulary``), and the
 standard axioms (awareness, inertia, closed worlds, the history) are instantiated
@@ -20,11 +20,11 @@ from dataclasses import dataclass, field
 
 from alc import ast
 from alc.check import Checked, Guard, Model, functional_fluents
-from alc.names import AWARE, HOLDS, KNOWN, MOVED, NEVER, OCCURS, SETTLED, UNIQUE, UNSETTLED  # noqa: F401 (read from here by lint)
+from alc.names import AWARE, HOLDS, KNOWN, MOVED, NEVER, OCCURS, SETTLED, STEP, UNIQUE, UNSETTLED  # noqa: F401 (read from here by lint)
 from alc.signature import AGENT, DEFINED, STATIC, Predicate
 
-NOW = "t"
-BEFORE = "t-1"
+NOW = STEP
+BEFORE = f"{STEP}-1"
 
 
 @dataclass(frozen=True, slots=True)
@@ -959,9 +959,7 @@ def history_facts(model: Model) -> list[tuple[Checked, str]]:
     return facts
 
 
-def instance_variables(node) -> list[str]:
-    """The variables that name one ground instance of a default or CR rule."""
-    return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in ast.variables(part)))
+instance_variables = ast.instance_variables
 
 
 def literal_text(literal: ast.Literal, binding: dict[str, str] | None = None, flip: bool = False) -> str:
@@ -1079,7 +1077,7 @@ def _closed_statics(model: Model, path: str) -> set[str]:
     statics = {p.name for p in model.signature.statics()}
     consulted, open_ = set(), set()
     groups = (model.statics, model.constraints, model.causal_laws, model.impossibles,
-              model.goals, model.denials, model.cr_rules, model.defaults)
+              model.goals, model.denials, model.cr_rules, model.defaults, model.exceptions)
     for group in groups:
         for checked in group:
             node = checked.node
@@ -1142,7 +1140,8 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
         alc_body(d(V)) :- b.                      alc_ab(d(V)) :- alc_body(d(V)), not -u.
         h :- alc_body(d(V)), not alc_ab(d(V)), not -h.
     plus the CR rule that may assume its conclusion false: {alc_appl(d(V))} :- alc_body(d(V)).
-    and -h :- alc_appl(d(V)). A CR rule `r: h :+ b.` is {alc_appl(r(V))} :- b. h :- alc_appl(r(V)).
+    and -h :- alc_appl(d(V)); a `plain` default is the textbook's alone, with no CR rule.
+    A CR rule `r: h :+ b.` is {alc_appl(r(V))} :- b. h :- alc_appl(r(V)).
     Applications are minimised (cardinality(t)) or kept subset-minimal (subset(t)).
     On the initial state they sit in step(t) under t = 0, with the fluents at t.
     """
@@ -1176,15 +1175,17 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
             # `not -h`). On the initial state awareness could pick any value that
             # contradicts it, so there the default holds unless its CR rule is
             # applied, at a cost: answer sets that keep the defaults are preferred.
+            # A plain default, about statics only (alc.check), has no CR rule.
             defeat = f"not {complement}" if not initial else f"not alc_appl({instance})"
             rules.append(f"{head} :- {applied}, not alc_ab({instance}), {defeat}"
                          + "".join(f", {c}" for c in at0) + ".")
             if initial:
                 rules.append(f"alc_defaulted({term_text(node.head.atom)}) :- {applied}, not alc_ab({instance})"
                              + "".join(f", {c}" for c in at0) + ".")
-            rules.append(f"{{ alc_appl({instance}) }} :- {applied}, not alc_ab({instance})"
-                         + "".join(f", {c}" for c in at0) + ".")
-            rules.append(f"{complement} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
+            if not node.plain:
+                rules.append(f"{{ alc_appl({instance}) }} :- {applied}, not alc_ab({instance})"
+                             + "".join(f", {c}" for c in at0) + ".")
+                rules.append(f"{complement} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
         else:
             rules.append(_rule(f"{{ alc_appl({instance}) }}", body + at0, inner))
             rules.append(f"{head} :- alc_appl({instance})" + "".join(f", {c}" for c in at0) + ".")
@@ -1194,7 +1195,10 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
                 rules.append(_rule(f"alc_defaulted({term_text(node.head.atom)})", body + at0, inner))
         target = out.restore_initial if initial else out.restore_static
         target.append(Block(node.span, quote(text, node.span), tuple(rules)))
-        domain = [f"{sort}({name})" for name, sorts in checked.sorts if name in names for sort in sorts]
+        if getattr(node, "plain", False):
+            continue   # nothing applied, nothing to minimise
+        domain = [f"{sort}({name})" for name, sorts in checked.sorts
+                  if name in names and not ast.is_anonymous(name) for sort in sorts]
         # One ground statement per instance: under t = 0, whether its atoms are in base or step(0).
         condition = ", ".join([f"alc_appl({instance})", f"{NOW} = 0"])
         out.minimize.append(Block(node.span, quote(text, node.span),
@@ -1205,6 +1209,14 @@ def _restorable(model: Model, document: ast.Document, out: Lowered, words: Vocab
                                      + (f" : {heuristic_condition}" if heuristic_condition else "")
                                      + ". [1, false]",)))
     defaults = {c.node.name.name: c.node for c in model.defaults}
+    for checked in filter(ours, model.exceptions):
+        # The textbook's `ab(d(t..)) :- body.`, beside the default's own alc_ab rules.
+        node = checked.node
+        initial = defaults[node.instance.name].initially
+        body = conditions(node.body, NOW if initial else None, words) + ([f"{NOW} = 0"] if initial else [])
+        rule = _rule(f"alc_ab({term_text(node.instance)})", body, checked.guards)
+        target = out.restore_initial if initial else out.restore_static
+        target.append(Block(node.span, quote(text, node.span), (rule,)))
     for checked in filter(ours, model.preferences):
         node = checked.node
         better, worse = defaults[node.preferred.name], defaults[node.over.name]
@@ -1276,6 +1288,8 @@ def conditions(body, step: str | None, words: Vocabulary, absent: frozenset[str]
     for condition in body:
         if isinstance(condition, ast.Comparison):
             out.append(f"{term_text(condition.left)} {condition.op} {term_text(condition.right)}")
+        elif isinstance(condition, ast.Naf):   # on a static or a sort: the checks rewrote a fluent's
+            out.append("not " + conditions((condition.literal,), step, words)[0])
         elif step is not None and condition.negated and condition.atom.name in absent:
             out.append(f"not {words.holds(ast.Literal(condition.span, condition.atom, False), step)}")
         elif step is not None and condition.atom.name in words.fluents:

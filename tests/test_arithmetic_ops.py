@@ -139,6 +139,6 @@ def test_the_clock_agrees_with_the_textbook_program(tmp_path, fluent):
 
 def test_the_operators_reach_the_program_as_clingo_writes_them(tmp_path):
     program = compile_text(tmp_path, CLOCK).domain.text
-    assert "alc_holds_time(((H+5)\\12), t) :- alc_occurs_tick(t-1), alc_holds_time(H, t-1), t > 0, " \
+    assert "alc_holds_time(((H+5)\\12), alc_t) :- alc_occurs_tick(alc_t-1), alc_holds_time(H, alc_t-1), alc_t > 0, " \
            "hour(((H+5)\\12))." in program
-    assert "alc_holds_far(t) :- alc_holds_time(H, t), (|(H-6)|/3) >= 1." in program
+    assert "alc_holds_far(alc_t) :- alc_holds_time(H, alc_t), (|(H-6)|/3) >= 1." in program

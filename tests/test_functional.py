@@ -137,7 +137,7 @@ def test_the_belief_schema_is_categorical_as_for_the_written_law(tmp_path, files
 
 def test_the_program_says_some_value_holds(files):
     program = compile_files(*files()).domain.text.splitlines()
-    assert ":- block(X1), #count { Y : alc_holds_loc(X1, Y, t) } = 0." in program
+    assert ":- block(X1), #count { Y : alc_holds_loc(X1, Y, alc_t) } = 0." in program
 
 
 @pytest.mark.parametrize("declaration, code, column", [

@@ -430,3 +430,24 @@ def test_a_linter_that_does_not_import_stops_the_server_at_start(monkeypatch):
     monkeypatch.setitem(sys.modules, "alc.lint", None)   # `import alc.lint` raises ImportError
     with pytest.raises(ImportError):
         server.serve()
+
+
+def test_an_exception_is_checked_with_the_defaults_and_leads_to_its_default(lsp, tmp_path):
+    path = tmp_path / "tea.al"
+    path.write_text(dedent("""
+        sorts
+          person.
+        objects
+          mary : person.
+        statics
+          likes_tea(person).
+        defaults
+          plain tea: likes_tea(P) if person(P).
+          except tea(mary).
+          except coffee(mary).
+    """), encoding="utf-8")
+    found = lsp.open(path)
+    assert [(d.code, d.range.start.line) for d in found] == [("C142", where(path, "except coffee")[0])]
+    line, character = where(path, "except tea(mary)")
+    location = lsp.definition(path, line, character + len("except "))
+    assert location.range.start.line == where(path, "plain tea:")[0]

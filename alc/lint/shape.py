@@ -224,7 +224,7 @@ def _occurrences(item):
     for condition in item.body:
         if isinstance(condition, ast.Comparison):
             where = "comparison"
-        elif condition.negated:
+        elif isinstance(condition, ast.Naf) or condition.negated:
             where = "negative"
         else:
             where = "positive"
@@ -238,7 +238,7 @@ def _singletons(item, signature: Signature, diagnostics: Diagnostics) -> None:
     for variable, where in _occurrences(item):
         seen.setdefault(variable.name, []).append((variable, where))
     for name, found in seen.items():
-        if len(found) != 1:
+        if len(found) != 1 or ast.is_anonymous(name):   # `_` says it occurs once
             continue
         variable, where = found[0]
         kind, condition = where if isinstance(where, tuple) else (where, None)
@@ -263,5 +263,7 @@ def _singletons(item, signature: Signature, diagnostics: Diagnostics) -> None:
                            help=suggest(name, others) or "if it is a typo, write the variable meant")
 
 
-def _text(literal: ast.Literal) -> str:
+def _text(literal) -> str:
+    if isinstance(literal, ast.Naf):
+        return "not " + _text(literal.literal)
     return ("-" if literal.negated else "") + term_text(literal.atom)
