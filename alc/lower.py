@@ -837,6 +837,14 @@ def _required(model: Model, words: Vocabulary) -> dict[str, list[str]]:
             continue
         if not all(v.name in rename for v in ast.variables(fluents[0])):
             continue
+        # The fluent's arguments may narrow a's: in `impossible go(R, P) if -door_open(P).`
+        # with door_open over rooms, P is a room, and going to a corridor is executable.
+        # The condition would forbid it, so it is taken only where the law's sorts for
+        # its variables are those a's declaration implies.
+        sorts = dict(checked.sorts)
+        if not all(_implied(sort, v, known, sig) for v in ast.variables(fluents[0])
+                   for sort in sorts.get(v.name, ())):
+            continue
         needed = _substitute(fluents[0], rename)
         needed = ast.Literal(needed.span, needed.atom, False)
         found.setdefault(action.name, []).append(words.holds(needed, BEFORE))

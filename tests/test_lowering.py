@@ -651,3 +651,24 @@ def test_actions_no_state_makes_executable_are_left_out_of_the_planning_choice(t
                         "goal\n  rang.\n", encoding="utf-8")
     compiled = compile_files(domain, happened)
     assert plan(compiled.programs(), 1, compiled.model.signature.agent_actions(), 3).status == "inconsistent"
+
+
+def test_a_precondition_whose_fluent_narrows_the_actions_sorts_stays_out_of_the_planning_choice(tmp_path):
+    # `impossible go(R, P) if -open(P).` with open over rooms holds only of rooms:
+    # going to the hall, which is no room, stays executable, so the planning choice
+    # may not ask that open(hall) hold (no atom of it exists). The office example
+    # of docs/language.md, reduced.
+    domain = tmp_path / "doors.al"
+    domain.write_text("sorts\n  place.\n  room, corridor :: place.\n  robot.\nobjects\n  rob : robot.\n"
+                      "  office : room.\n  hall : corridor.\nfluents\n  basic at(robot, place).\n"
+                      "  basic open(room).\nactions\n  agent go(robot, place).\n  agent unlatch(room).\n"
+                      "laws\n  go(R, P) causes at(R, P).\n  unlatch(M) causes open(M).\n"
+                      "  -at(R, P2) if at(R, P1), P1 != P2.\n  impossible go(R, P) if at(R, P).\n"
+                      "  impossible go(R, M) if -open(M).\n", encoding="utf-8")
+    scenario = tmp_path / "out.al"
+    scenario.write_text("initially\n  at(rob, office). -open(office).\ngoal\n  at(rob, hall).\n", encoding="utf-8")
+    compiled = compile_files(domain, scenario)
+    program = compiled.programs()[0]
+    assert "alc_holds_open(X2" not in program
+    found = plan(compiled.programs(), 0, compiled.model.signature.agent_actions(), 3)
+    assert found.status == "found" and found.length == 1
