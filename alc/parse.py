@@ -215,7 +215,9 @@ def _describe(expected: set[str]) -> str:
         "PLUS": "`+`", "STAR": "`*`", "EQUAL": "`=`",
     }
     words = sorted({names.get(e) or _terminal_text(e) for e in expected if e != "$END"})
-    if len(words) > 6:
+    # Seven: what may start a condition (`(`, `-`, `not`, `|`, a name, a variable,
+    # an integer) is still listed; more is a statement's start, said as such.
+    if len(words) > 7:
         return "a statement of this section"
     return ", ".join(words) if words else "the end of the file"
 
