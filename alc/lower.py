@@ -859,10 +859,14 @@ def _settling(model: Model, unique: dict[int, Uniqueness]) -> dict[int, Uniquene
     known would otherwise be an atom that may hold at step 0, carried on by
     inertia to every later step: the map times the things, at every step. Left
     out: laws over more than one value sort, and fluents that a default or CR
-    rule reads at step 0 (it may read their falsity as an atom)."""
+    rule, or an exception to an `initially` default, reads at step 0 (it may read
+    their falsity as an atom)."""
     read = {literal.atom.name for checked in model.defaults + model.cr_rules if checked.node.initially
             for literal in (*checked.node.body, *getattr(checked.node, "unless", ()))
             if isinstance(literal, ast.Literal)}
+    initially = {c.node.name.name for c in model.defaults if c.node.initially}
+    read |= {literal.atom.name for checked in model.exceptions if checked.node.instance.name in initially
+             for literal in checked.node.body if isinstance(literal, ast.Literal)}
     return {number: law for number, law in unique.items() if len(law.sorts) == 1 and law.fluent not in read}
 
 

@@ -290,6 +290,24 @@ def test_a_default_on_a_keyed_fluent_still_makes_its_other_values_false_at_step_
     assert len(found) == 1 and all("holds(happy,0)" in answer for answer in found)
 
 
+def test_an_exception_that_reads_a_keyed_fluent_at_step_0_sees_its_other_values_false(tmp_path):
+    # at(b, p2) is known, so the keyed law makes at(b, p1) false; settling it would
+    # leave no atom of that falsity, which the exception to the initial default
+    # reads: d must be blocked, and lit(b) left open, as in the textbook lowering.
+    domain = tmp_path / "lamp.al"
+    domain.write_text(
+        "sorts\n  thing.\n  place.\nobjects\n  b : thing.\n  p1, p2 : place.\n"
+        "fluents\n  basic at(thing, place).\n  basic lit(thing).\nactions\n  agent go(thing, place).\n"
+        "laws\n  go(T, P) causes at(T, P).\n  -at(T, P2) if at(T, P1), P1 != P2.\n"
+        "defaults\n  d: initially lit(X) if thing(X).\n  except d(X) if -at(X, p1).\n", encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text("initially\n  at(b, p2).\n", encoding="utf-8")
+    programs, compiled = encodings(domain, scenario)
+    assert "alc_settled_" not in compiled.domain.text
+    found = assert_same_answer_sets(programs, 1, parts=("step", "cardinality"))
+    assert len(found) == 2
+
+
 def test_a_falsity_that_could_support_itself_keeps_the_textbook_lowering(tmp_path):
     # Read as absence, -f and -g would support each other: a new answer set in
     # which both turn false at step 1 with nothing to cause it.
