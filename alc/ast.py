@@ -466,7 +466,7 @@ def variables(node: Any) -> list[Variable]:
     return [n for n in walk(node) if type(n) is Variable]
 
 
-def operands(term) -> tuple:
+def operands(term: Any) -> tuple[Term, ...]:
     """The terms an operation applies to: both sides of a BinaryOp, the one of an
     Absolute; none for anything else."""
     if isinstance(term, BinaryOp):
@@ -539,7 +539,7 @@ def _layout(kind: type) -> _Layout:
     return layout
 
 
-def instance_variables(node) -> list[str]:
+def instance_variables(node: Any) -> list[str]:
     """The variables that name one ground instance of a default or CR rule: those
     of its head and body, in order, but not the anonymous ones, whose values the
     instance leaves open (one instance of `d: p(X) if q(X, _).` for each X, as the
@@ -551,7 +551,7 @@ def instance_variables(node) -> list[str]:
                               if not is_anonymous(v.name)))
 
 
-def named_apart(item):
+def named_apart(item: Any) -> Any:
     """The statement with each anonymous variable `_` renamed `_V1`, `_V2`, ...
     in order: the checks then infer a sort for each, and the program has a
     variable for each. The statement itself where it has none."""
@@ -559,7 +559,7 @@ def named_apart(item):
         return item
     count = 0
 
-    def rename(node):
+    def rename(node: Any) -> Any:
         nonlocal count
         if type(node) is not Variable or node.name != ANONYMOUS:
             return node
