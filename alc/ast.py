@@ -5,7 +5,8 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
 
     Document      -> path, items: Item*
     Item          -> SortDecl | RangeSort | ObjectDecl | SignatureDecl
-                   | CausalLaw | StateConstraint | Impossible
+                   | CausalLaw | StateConstraint | Impossible | Constraint
+                   | CrRule | Default | Preference | DefaultException
                    | InitialFact | Observation | Happening | Goal
     SortDecl      -> names: Ident+, parents: Ident*       (no parents: root sorts)
     RangeSort     -> name: Ident, low: int, high: int, parents: Ident*
@@ -16,21 +17,26 @@ Nodes are frozen, slotted dataclasses with the span first; change one with
     StateConstraint -> head: Literal, body: Condition*    (also static facts and rules)
     Impossible    -> actions: Atom+, body: Condition*
     Constraint    -> body: Condition+                     (`false if body.`)
-    CrRule        -> name: Ident, initially: bool, head: Literal, body: Condition*
+    CrRule        -> name: Ident, initially: bool, head: Literal, body: Condition*,
+                     params: Term*            (`name(X, Y): ...`: its instances' names)
     Default       -> name: Ident, initially: bool, head: Literal, body: Condition*,
-                     unless: Literal*
+                     unless: Literal*, plain: bool, params: Term*
+                     (plain: no CR rule of its own)
     Preference    -> preferred: Ident, over: Ident
+    DefaultException -> instance: Atom, body: Condition*  (`except d(a) if body.`)
     InitialFact   -> literal: Literal
     Observation   -> atom: Atom, value: bool, step: int
     Happening     -> atom: Atom, step: int
     Goal          -> body: Condition+
-    Condition     -> Literal | Comparison
+    Condition     -> Literal | Naf | Comparison
     Literal       -> atom: Atom, negated: bool
+    Naf           -> literal: Literal                     (`not l`: default negation)
     Comparison    -> op, left: Term, right: Term
     Atom          -> name, args: Term*
-    Term          -> Variable | Constant | Integer | BinaryOp | Absolute
+    Term          -> Variable | Constant | Integer | BinaryOp | Absolute | FunctionTerm
     BinaryOp      -> op: + - * / \\, left: Term, right: Term
     Absolute      -> term: Term                          (`|t|`)
+    FunctionTerm  -> name, args: Term*                   (parsed for the checks to refuse, C157)
 
 ``walk`` (every node below one, in order) and ``transform`` (a node rebuilt
 bottom up) are the one traversal: passes filter ``walk`` by node type, or give
@@ -128,6 +134,23 @@ class Variable:
     name: str
 
 
+# `_` in a statement, each occurrence a variable of its own: the checks name them
+# apart (``named_apart``) as `_V1`, `_V2`, ..., which clingo reads as variables and
+# no AL variable can be (they start with an upper-case letter).
+ANONYMOUS = "_"
+ANONYMOUS_PREFIX = "_V"
+
+
+def is_anonymous(name: str) -> bool:
+    """Whether a variable's name is an anonymous variable's, named apart or not."""
+    return name.startswith("_")
+
+
+def shown(name: str) -> str:
+    """A variable's name as its statement writes it: `_` for an anonymous one."""
+    return ANONYMOUS if is_anonymous(name) else name
+
+
 @dataclass(frozen=True, slots=True)
 class Constant:
     span: Span
@@ -156,7 +179,19 @@ class Absolute:
     term: Term
 
 
-Term = Union[Variable, Constant, Integer, BinaryOp, Absolute]
+
+
+@dataclass(frozen=True, slots=True)
+class FunctionTerm:
+    """`f(t1, .., tn)` where an argument belongs: parsed only for the checks to
+    refuse it (C157), as AL's arguments are objects, integers and variables."""
+
+    span: Span
+    name: str
+    args: tuple[Term, ...]
+
+
+Term = Union[Variable, Constant, Integer, BinaryOp, Absolute, FunctionTerm]
 
 
 @dataclass(frozen=True, slots=True)
@@ -181,7 +216,17 @@ class Comparison:
     right: Term
 
 
-Condition = Union[Literal, Comparison]
+@dataclass(frozen=True, slots=True)
+class Naf:
+    """`not l`, default negation: the condition holds where ``l`` is not known to
+    hold. Only statics and sorts keep it after the checks; on a fluent it is the
+    complement of ``l`` (every state is complete), as ``alc.check`` rewrites it."""
+
+    span: Span
+    literal: Literal
+
+
+Condition = Union[Literal, Naf, Comparison]
 
 
 @dataclass(frozen=True, slots=True)
@@ -254,12 +299,15 @@ class CrRule:
     initially: bool
     head: Literal
     body: tuple[Condition, ...]
+    params: tuple[Term, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
 class Default:
     """`name: head if body unless e1 unless e2.`: the head holds when the body does,
-    unless its complement is known or an exception may hold."""
+    unless its complement is known or an exception may hold; it may also be
+    assumed not to hold, at a cost (its CR rule). `plain name: ...` is the
+    textbook's default, defeated by its exceptions only."""
 
     span: Span
     name: Ident
@@ -267,6 +315,8 @@ class Default:
     head: Literal
     body: tuple[Condition, ...]
     unless: tuple[Literal, ...]
+    plain: bool = False
+    params: tuple[Term, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -274,6 +324,17 @@ class Preference:
     span: Span
     preferred: Ident
     over: Ident
+
+
+@dataclass(frozen=True, slots=True)
+class DefaultException:
+    """`except d(t1, .., tn) if body.`: the default d does not apply to the instance
+    (its name over the variables of its head and body, in order) where the body
+    holds: the textbook's `ab(d(t1, .., tn)) :- body.`"""
+
+    span: Span
+    instance: Atom
+    body: tuple[Condition, ...]
 
 
 @dataclass(frozen=True, slots=True)
@@ -303,11 +364,12 @@ class Goal:
     body: tuple[Condition, ...]
 
 
-Law = Union[CausalLaw, StateConstraint, Impossible, Constraint, CrRule, Default, Preference]
+Law = Union[CausalLaw, StateConstraint, Impossible, Constraint, CrRule, Default, Preference,
+            DefaultException]
 Item = Union[
     SortDecl, RangeSort, ObjectDecl, SignatureDecl, CausalLaw, StateConstraint,
-    Impossible, Constraint, CrRule, Default, Preference, InitialFact, Observation,
-    Happening, Goal,
+    Impossible, Constraint, CrRule, Default, Preference, DefaultException, InitialFact,
+    Observation, Happening, Goal,
 ]
 
 SCENARIO_ITEMS = (InitialFact, Observation, Happening, Goal)
@@ -404,7 +466,7 @@ def variables(node: Any) -> list[Variable]:
     return [n for n in walk(node) if type(n) is Variable]
 
 
-def operands(term) -> tuple:
+def operands(term: Any) -> tuple[Term, ...]:
     """The terms an operation applies to: both sides of a BinaryOp, the one of an
     Absolute; none for anything else."""
     if isinstance(term, BinaryOp):
@@ -475,6 +537,36 @@ def _layout(kind: type) -> _Layout:
                             if f.name not in holding and isinstance(f.type, str) and "Span" in f.type))
         _LAYOUT[kind] = layout
     return layout
+
+
+def instance_variables(node: Any) -> list[str]:
+    """The variables that name one ground instance of a default or CR rule: those
+    of its head and body, in order, but not the anonymous ones, whose values the
+    instance leaves open (one instance of `d: p(X) if q(X, _).` for each X, as the
+    textbook's d(X)). A rule named `d(Y, X): ...` gives them in its own order (the
+    checks see that they are the same variables)."""
+    if node.params:
+        return [p.name for p in node.params]
+    return list(dict.fromkeys(v.name for part in (node.head, *node.body) for v in variables(part)
+                              if not is_anonymous(v.name)))
+
+
+def named_apart(item: Any) -> Any:
+    """The statement with each anonymous variable `_` renamed `_V1`, `_V2`, ...
+    in order: the checks then infer a sort for each, and the program has a
+    variable for each. The statement itself where it has none."""
+    if not any(type(n) is Variable and n.name == ANONYMOUS for n in walk(item)):
+        return item
+    count = 0
+
+    def rename(node: Any) -> Any:
+        nonlocal count
+        if type(node) is not Variable or node.name != ANONYMOUS:
+            return node
+        count += 1
+        return Variable(node.span, f"{ANONYMOUS_PREFIX}{count}")
+
+    return transform(item, rename)
 
 
 def depth(term: Any) -> int:

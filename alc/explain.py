@@ -18,7 +18,7 @@ import clingo
 
 from alc import ast, history
 from alc.lower import instance_variables, literal_text, term_text
-from alc.names import SETTLING
+from alc.names import SETTLING, STEP
 from alc.pipeline import Compiled
 from alc.signature import EXOGENOUS
 from alc.history import PROJECTION, Problem, plan_problem
@@ -182,7 +182,7 @@ def query(compiled: Compiled, literal: ast.Literal, step: int | None,
         now = compiled.lowered_scenario.current_step
         at = step if step is not None else now
         positive = f"holds({atom}, {at})"
-        extra = f"#program step(t).\n#project {positive} : t = {at}.\n"
+        extra = f"#program step({STEP}).\n#project {positive} : {STEP} = {at}.\n"
         if at > now:
             # Projection: after the history nothing happens that it does not record
             # (the closed world for actions), so no agent action is chosen either,

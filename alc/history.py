@@ -17,11 +17,12 @@ from typing import Mapping
 
 import clingo
 
-from alc.names import APPLICATION, EXOGENOUS_APPLICATION
+from alc.names import APPLICATION, EXOGENOUS_APPLICATION, STEP
 from alc.solve import (CARDINALITY, EVERY, MINIMAL, PROJECT_APPLICATIONS, SUBSET, Mode, PlanResult, Session,
                        Timing, plan)
 
-PROJECTION = PROJECT_APPLICATIONS + "#program step(t).\n#project expl(A, t-1) : expl(A, t-1), t > 0.\n"
+PROJECTION = (PROJECT_APPLICATIONS + f"#program step({STEP}).\n"
+              f"#project expl(A, {STEP}-1) : expl(A, {STEP}-1), {STEP} > 0.\n")
 
 
 @dataclass(frozen=True)
@@ -120,7 +121,7 @@ def certain(problem: Problem, semantics: str = CARDINALITY, deadline: float | No
 
 # A program that rules out the answer sets in which the goal holds now: a plan
 # from what the history leaves possible but not certain.
-DOUBT = "#program step(t).\n:- goal(t), alc_now(t).\n"
+DOUBT = f"#program step({STEP}).\n:- goal({STEP}), alc_now({STEP}).\n"
 
 
 @dataclass(frozen=True)

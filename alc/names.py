@@ -14,3 +14,7 @@ APPLICATION = "alc_appl"      # alc_appl(R): CR rule or default instance R is ap
 EXOGENOUS_APPLICATION = "alc_exogenous"   # alc_appl(alc_exogenous(A, I)): A assumed at I
 NOW = "alc_now"               # alc_now(N): the history's current step
 SETTLING = "alc_settling"     # while true, the planner chooses no agent action
+# The step parameter of the compiled program's parts, `#program step(alc_t).`:
+# gringo puts the step for every constant of that name in the part, so it is
+# one that no AL name can be.
+STEP = "alc_t"

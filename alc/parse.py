@@ -31,7 +31,7 @@ SECTION_KEYWORDS = ("sorts", "objects", "statics", "fluents", "actions", "laws",
                     "defaults", "initially", "history", "goal")
 KEYWORDS = frozenset(SECTION_KEYWORDS + (
     "causes", "if", "impossible", "basic", "defined", "agent", "exogenous",
-    "obs", "hpd", "true", "false", "unless", "prefer", "over",
+    "obs", "hpd", "true", "false", "unless", "prefer", "over", "not", "plain", "except",
 ))
 MAX_SYNTAX_ERRORS = 50
 
@@ -209,13 +209,15 @@ def _token_span(path: str, token: Token) -> ast.Span:
 
 def _describe(expected: set[str]) -> str:
     names = {
-        "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "INT": "an integer",
+        "DOT": "`.`", "NAME": "a name", "VARIABLE": "a variable", "ANONYMOUS": "a variable", "INT": "an integer",
         "LPAR": "`(`", "RPAR": "`)`", "COMMA": "`,`", "IF": "`if`", "CAUSES": "`causes`",
         "_IF": "`if`", "COLON": "`:`", "COMPARE": "a comparison", "MINUS": "`-`",
         "PLUS": "`+`", "STAR": "`*`", "EQUAL": "`=`",
     }
     words = sorted({names.get(e) or _terminal_text(e) for e in expected if e != "$END"})
-    if len(words) > 6:
+    # Seven: what may start a condition (`(`, `-`, `not`, `|`, a name, a variable,
+    # an integer) is still listed; more is a statement's start, said as such.
+    if len(words) > 7:
         return "a statement of this section"
     return ", ".join(words) if words else "the end of the file"
 
@@ -516,15 +518,33 @@ class _Builder:
         keyword, body, dot = children
         return ast.Constraint(self._span(keyword, dot), body)
 
+    def rule_name(self, children):
+        return children[0]
+
+    def _rule_ident(self, atom: ast.Atom) -> ast.Ident:
+        """The name of a rule written `d(X, Y)`: the name alone, its span its own."""
+        s = atom.span
+        return ast.Ident(ast.Span(s.path, s.line, s.column, s.line, s.column + len(atom.name)), atom.name)
+
     def cr_rule(self, children):
         name, initially, head, body, dot = children
-        return ast.CrRule(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
-                          initially is not None, head, body or ())
+        return ast.CrRule(self._span(name, dot), self._rule_ident(name),
+                          initially is not None, head, body or (), name.args)
 
     def default_rule(self, children):
         name, initially, head, body, *unless, dot = children
-        return ast.Default(self._span(name, dot), ast.Ident(self._tok(name), str(name)),
-                           initially is not None, head, body or (), tuple(unless))
+        return ast.Default(self._span(name, dot), self._rule_ident(name),
+                           initially is not None, head, body or (), tuple(unless), params=name.args)
+
+    def plain_default(self, children):
+        keyword, name, initially, head, body, *unless, dot = children
+        return ast.Default(self._span(keyword, dot), self._rule_ident(name),
+                           initially is not None, head, body or (), tuple(unless), plain=True,
+                           params=name.args)
+
+    def exception(self, children):
+        keyword, instance, body, dot = children
+        return ast.DefaultException(self._span(keyword, dot), instance, body or ())
 
     def unless(self, children):
         return children[0]
@@ -545,6 +565,10 @@ class _Builder:
     def negative(self, children):
         minus, atom = children
         return ast.Literal(self._span(minus, atom), atom, True)
+
+    def naf(self, children):
+        keyword, literal = children
+        return ast.Naf(self._span(keyword, literal), literal)
 
     def atom(self, children):
         """``name`` with no arguments comes with two placeholders for the missing
@@ -582,6 +606,14 @@ class _Builder:
     def variable(self, children):
         token = children[0]
         return ast.Variable(self._tok(token), str(token))
+
+    def function_term(self, children):
+        name, *args, close = children
+        return ast.FunctionTerm(self._span(name, close), str(name), tuple(_term(a) for a in args))
+
+    def anonymous(self, children):
+        token = children[0]
+        return ast.Variable(self._tok(token), ast.ANONYMOUS)
 
     def constant(self, children):
         token = children[0]

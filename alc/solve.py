@@ -28,15 +28,15 @@ import clingo.ast
 
 from alc import guard
 from alc.errors import HistoryMismatch, SolveError, TimeLimit, Unfinished  # noqa: F401 (alc.solve's own)
-from alc.names import OCCURS
+from alc.names import OCCURS, STEP
 
 MESSAGE_LIMIT = 20
 # Projection onto the applications of CR rules (in base, and in initial(t) for
 # the initial state): answer sets that differ elsewhere count once.
 PROJECT_APPLICATIONS = (
     "#project alc_appl(X) : alc_appl(X).\n"
-    "#program initial(t).\n"
-    "#project alc_appl(X) : alc_appl(X), t = 0.\n"
+    f"#program initial({STEP}).\n"
+    f"#project alc_appl(X) : alc_appl(X), {STEP} = 0.\n"
 )
 CARDINALITY, SUBSET = "cardinality", "subset"
 MINIMAL, EVERY = "minimal", "all"
@@ -341,7 +341,7 @@ class Session:
         """Subset-minimal explanations: the plan keeps to one of them."""
         probe = Session(self.programs, self.mode, every_model=True, project=True,
                         extra=PROJECT_APPLICATIONS
-                        + "#program step(t).\n#project alc_appl(X) : alc_appl(X), t > 0.\n", only_mode=True,
+                        + f"#program step({STEP}).\n#project alc_appl(X) : alc_appl(X), {STEP} > 0.\n", only_mode=True,
                         deadline=self.deadline)
         probe.as_recorded = self.as_recorded
         probe._hold_actions()
@@ -629,7 +629,7 @@ def plan(programs: list[str], start: int, agent_actions: Mapping[str, int], max_
             result.status = "found"
             result.length = horizon - start
             result.plans = sorted(plans, key=lambda p: [(s.step, s.actions) for s in p])
-            result.assumed = sorted({str(a) for a in models[0] if a.name == "expl"})
+            result.assumed = sorted({str(a) for a in models[0] if a.name == "expl" and len(a.arguments) == 2})
             break
     result.timing = session.timing
     return result
@@ -640,10 +640,10 @@ def only_these_actions(actions: Iterable[tuple[str, int]]) -> str:
     rules out every other agent action, so that every answer set follows this one
     plan (the runtime's transitions and alc's ground relevance read one plan)."""
     facts = "".join(f"hpd({action}, {step}).\n" for action, step in actions)
-    return ("#program base.\n" + facts + "#program step(t).\n"
+    return ("#program base.\n" + facts + f"#program step({STEP}).\n"
             # Not action/2, which is in the signature part: an occurrence neither
             # recorded nor explained (expl: an exogenous action assumed) is an agent's.
-            ":- occurs(A, t-1), not hpd(A, t-1), not expl(A, t-1), t > 0.\n")
+            f":- occurs(A, {STEP}-1), not hpd(A, {STEP}-1), not expl(A, {STEP}-1), {STEP} > 0.\n")
 
 
 def _projection(agent_actions: Mapping[str, int]) -> str:
@@ -651,10 +651,11 @@ def _projection(agent_actions: Mapping[str, int]) -> str:
     step on, so that each plan comes once."""
     # occurs/2 after the current step is an agent's action (exogenous ones are
     # assumed before it only): a textbook program's actions.
-    text = "#program step(t).\n#project occurs(A, t-1) : occurs(A, t-1), alc_now(N), t-1 >= N.\n"
+    before = f"{STEP}-1"
+    text = f"#program step({STEP}).\n#project occurs(A, {before}) : occurs(A, {before}), alc_now(N), {before} >= N.\n"
     for name, arity in sorted(agent_actions.items()):
-        atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}t-1)"
-        text += f"#project {atom} : {atom}, alc_now(N), t-1 >= N.\n"
+        atom = f"{OCCURS}{name}({''.join(f'X{i}, ' for i in range(arity))}{before})"
+        text += f"#project {atom} : {atom}, alc_now(N), {before} >= N.\n"
     return text
 
 

@@ -290,6 +290,24 @@ def test_a_default_on_a_keyed_fluent_still_makes_its_other_values_false_at_step_
     assert len(found) == 1 and all("holds(happy,0)" in answer for answer in found)
 
 
+def test_an_exception_that_reads_a_keyed_fluent_at_step_0_sees_its_other_values_false(tmp_path):
+    # at(b, p2) is known, so the keyed law makes at(b, p1) false; settling it would
+    # leave no atom of that falsity, which the exception to the initial default
+    # reads: d must be blocked, and lit(b) left open, as in the textbook lowering.
+    domain = tmp_path / "lamp.al"
+    domain.write_text(
+        "sorts\n  thing.\n  place.\nobjects\n  b : thing.\n  p1, p2 : place.\n"
+        "fluents\n  basic at(thing, place).\n  basic lit(thing).\nactions\n  agent go(thing, place).\n"
+        "laws\n  go(T, P) causes at(T, P).\n  -at(T, P2) if at(T, P1), P1 != P2.\n"
+        "defaults\n  d: initially lit(X) if thing(X).\n  except d(X) if -at(X, p1).\n", encoding="utf-8")
+    scenario = tmp_path / "s.al"
+    scenario.write_text("initially\n  at(b, p2).\n", encoding="utf-8")
+    programs, compiled = encodings(domain, scenario)
+    assert "alc_settled_" not in compiled.domain.text
+    found = assert_same_answer_sets(programs, 1, parts=("step", "cardinality"))
+    assert len(found) == 2
+
+
 def test_a_falsity_that_could_support_itself_keeps_the_textbook_lowering(tmp_path):
     # Read as absence, -f and -g would support each other: a new answer set in
     # which both turn false at step 1 with nothing to cause it.
@@ -325,7 +343,7 @@ def test_a_variable_named_only_by_a_negated_defined_fluent_gets_a_sort_guard(tmp
     scenario = tmp_path / "s.al"
     scenario.write_text("initially\n  -g(a). g(b). -f(b).\nhistory\n  hpd(act(a), 0).\n", encoding="utf-8")
     compiled = compile_files(domain, scenario)
-    assert "holds(f(X), t) :- not holds(d(X), t), thing(X)." in compiled.domain.text
+    assert "holds(f(X), alc_t) :- not holds(d(X), alc_t), thing(X)." in compiled.domain.text
     found = {frozenset(a for a in answer if not a.startswith("-"))
              for answer in answer_sets([compiled.domain.text, compiled.scenario.text], 1)}
     assert found == {frozenset({"holds(g(b),0)", "holds(d(b),0)", "holds(f(a),0)",
@@ -651,3 +669,24 @@ def test_actions_no_state_makes_executable_are_left_out_of_the_planning_choice(t
                         "goal\n  rang.\n", encoding="utf-8")
     compiled = compile_files(domain, happened)
     assert plan(compiled.programs(), 1, compiled.model.signature.agent_actions(), 3).status == "inconsistent"
+
+
+def test_a_precondition_whose_fluent_narrows_the_actions_sorts_stays_out_of_the_planning_choice(tmp_path):
+    # `impossible go(R, P) if -open(P).` with open over rooms holds only of rooms:
+    # going to the hall, which is no room, stays executable, so the planning choice
+    # may not ask that open(hall) hold (no atom of it exists). The office example
+    # of docs/language.md, reduced.
+    domain = tmp_path / "doors.al"
+    domain.write_text("sorts\n  place.\n  room, corridor :: place.\n  robot.\nobjects\n  rob : robot.\n"
+                      "  office : room.\n  hall : corridor.\nfluents\n  basic at(robot, place).\n"
+                      "  basic open(room).\nactions\n  agent go(robot, place).\n  agent unlatch(room).\n"
+                      "laws\n  go(R, P) causes at(R, P).\n  unlatch(M) causes open(M).\n"
+                      "  -at(R, P2) if at(R, P1), P1 != P2.\n  impossible go(R, P) if at(R, P).\n"
+                      "  impossible go(R, M) if -open(M).\n", encoding="utf-8")
+    scenario = tmp_path / "out.al"
+    scenario.write_text("initially\n  at(rob, office). -open(office).\ngoal\n  at(rob, hall).\n", encoding="utf-8")
+    compiled = compile_files(domain, scenario)
+    program = compiled.programs()[0]
+    assert "alc_holds_open(X2" not in program
+    found = plan(compiled.programs(), 0, compiled.model.signature.agent_actions(), 3)
+    assert found.status == "found" and found.length == 1
