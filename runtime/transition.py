@@ -30,7 +30,7 @@ import clingo
 
 from alc import guard
 from alc.errors import NoAnswerSet, SolveError
-from alc.names import HOLDS
+from alc.names import HOLDS, OCCURS, STEP
 from alc.runtime.history import Record
 from alc.runtime.manifest import Manifest
 from alc.solve import ground_within, only_these_actions, solve_within
@@ -167,6 +167,27 @@ def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
     return [_transition(manifest, models, step) for step in range(horizon)]
 
 
+INTERFACE = "alc_runtime_interface"
+
+
+def _positive_interface(manifest: Manifest) -> str:
+    """holds/2 and occurs/2 from each fluent's and action's predicate, and nothing
+    of the compiled interface(t)'s closed worlds (-holds, -occurs: an atom for
+    every ground fluent and action that does not hold or occur, persons x tables
+    x steps in a large map), which neither the relevance part nor the readout reads."""
+    lines = [f"#program {INTERFACE}({STEP})."]
+    for predicate in sorted(manifest.signature.fluents.values(), key=lambda p: p.name):
+        args = [f"X{i}" for i in range(len(predicate.args))]
+        term = f"{predicate.name}({', '.join(args)})" if args else predicate.name
+        lines.append(f"holds({term}, {STEP}) :- {HOLDS}{predicate.name}({', '.join(args + [STEP])}).")
+    for predicate in sorted(manifest.signature.actions.values(), key=lambda p: p.name):
+        args = [f"X{i}" for i in range(len(predicate.args))]
+        term = f"{predicate.name}({', '.join(args)})" if args else predicate.name
+        lines.append(f"occurs({term}, {STEP}-1) :- {OCCURS}{predicate.name}({', '.join(args + [f'{STEP}-1'])}), "
+                     f"{STEP} > 0.")
+    return "\n".join(lines) + "\n"
+
+
 class HistorySession:
     """``from_history`` for a run: one control over the history, grown a step at a
     time, where ``from_history`` grounds the whole history again for each action.
@@ -187,7 +208,7 @@ class HistorySession:
         self.records = list(records)      # what the session knows of the history's records
         self.assumed = list(assumed)
         self._calls = 0
-        texts = list(programs) + [_readout(manifest, _schema_sorts(manifest))]
+        texts = list(programs) + [_readout(manifest, _schema_sorts(manifest)), _positive_interface(manifest)]
         self.control, self._errors = _control(["--models=0", "--opt-mode=optN", "--enum-mode=brave"], texts)
         _ground(self.control, [("base", [])], self._errors, deadline)
         for t in range(now + 1):
@@ -195,9 +216,9 @@ class HistorySession:
 
     def _parts(self, t: int) -> list:
         number = [clingo.Number(t)]
-        wanted = ("initial", "history", "cardinality", "interface") if t == 0 else \
-            ("history", "cardinality", "interface")
-        parts = [("step", number)] + [(part, number) for part in wanted if part in self.manifest.parts]
+        wanted = ("initial", "history", "cardinality") if t == 0 else ("history", "cardinality")
+        parts = [("step", number), (INTERFACE, number)]
+        parts += [(part, number) for part in wanted if part in self.manifest.parts]
         if t > 0:
             parts.append((self.manifest.relevance.part, number))
         return parts
