@@ -1,0 +1,29 @@
+% Sokoban, as one writes it for clingo. Facts: cell/1, adj/2, inline/3,
+% init(F), goal(F) (F as in sokoban.al).
+
+#program base.
+player(C, 0) :- init(player(C)).
+box(C, 0) :- init(box(C)).
+
+#program step(t).
+1 { occurs(walk(C), t) : cell(C);
+    occurs(push(C, D), t) : inline(_, C, D) } 1 :- t > 0.
+
+player(C, t) :- occurs(walk(C), t).
+player(C, t) :- occurs(push(C, _), t).
+player(C, t) :- player(C, t-1), t > 0, not stepped(t).
+stepped(t) :- occurs(walk(_), t).
+stepped(t) :- occurs(push(_, _), t).
+box(D, t) :- occurs(push(_, D), t).
+box(C, t) :- box(C, t-1), t > 0, not occurs(push(C, _), t).
+
+:- occurs(walk(C), t), player(P, t-1), not adj(P, C).
+:- occurs(walk(C), t), box(C, t-1).
+:- occurs(push(C, D), t), player(P, t-1), not inline(P, C, D).
+:- occurs(push(C, _), t), not box(C, t-1).
+:- occurs(push(_, D), t), box(D, t-1).
+
+#program check(t).
+#external query(t).
+:- query(t), goal(box(C)), not box(C, t).
+:- query(t), goal(player(C)), not player(C, t).
