@@ -2,6 +2,7 @@
 domains of the planning literature that alc does not ship.
 
     python bench/bench_suite.py [--json FILE] [--repeats N] [--only NAME] [--stats]
+    python bench/bench_suite.py --instance DOMAIN SCENARIO   # another scenario of a suite domain
 
 The instances are bench/suite/generate.py's INSTANCES: each domain's folder
 holds its AL domain, its hand-written incremental encoding (hand.lp) and its
@@ -68,15 +69,12 @@ ARGUMENTS = tuple(Mode().arguments(every_model=False, project=False))
 @dataclass(frozen=True)
 class Instance:
     name: str
-    domain: str
+    domain: str             # its folder under bench/suite, and its model in bench/suite/bfs.py
+    scenario: Path
 
     @property
     def al(self) -> Path:
         return SUITE / self.domain / f"{self.domain}.al"
-
-    @property
-    def scenario(self) -> Path:
-        return SUITE / self.domain / f"{self.name}.al"
 
     @property
     def hand(self) -> Path:
@@ -84,7 +82,7 @@ class Instance:
 
 
 def instances() -> list[Instance]:
-    return [Instance(name, domain) for name, (domain, _) in generate.INSTANCES.items()]
+    return [Instance(name, domain, generate.path(name)) for name, (domain, _) in generate.INSTANCES.items()]
 
 
 @dataclass
@@ -253,12 +251,25 @@ def main(argv: list[str] | None = None) -> int:
     options.add_argument("--repeats", type=int, default=5, metavar="N",
                          help="timed pairs per instance; medians are reported (default 5)")
     options.add_argument("--only", metavar="NAME", help="only the instances whose name holds NAME")
+    options.add_argument("--instance", nargs=2, action="append", metavar=("DOMAIN", "SCENARIO"),
+                         help="run this scenario of a suite domain (its folder's name) instead of the"
+                              " suite's; repeatable")
     options.add_argument("--stats", action="store_true",
                          help="also each side's ground program size at the plan's horizon (untimed)")
     args = options.parse_args(argv)
     if args.repeats < 1:
         options.error("--repeats must be at least 1")
-    chosen = [i for i in instances() if args.only is None or args.only in i.name]
+    if args.instance:
+        unknown = sorted({domain for domain, _ in args.instance} - set(bfs.MODELS))
+        if unknown:
+            options.error(f"no suite domain {', '.join(unknown)} (the domains: {', '.join(sorted(bfs.MODELS))})")
+        missing = [path for _, path in args.instance if not Path(path).is_file()]
+        if missing:
+            options.error(f"no scenario file {', '.join(missing)}")
+        found = [Instance(Path(path).stem, domain, Path(path)) for domain, path in args.instance]
+    else:
+        found = instances()
+    chosen = [i for i in found if args.only is None or args.only in i.name]
     if not chosen:
         options.error(f"no instance's name holds {args.only!r}")
     where = provenance(clingo)

@@ -69,3 +69,26 @@ def test_hand_written_blocks_facts_follow_the_scenario():
     assert "block(b1)." in facts and "block(b5)." in facts
     assert "init(on(b1,b2))." in facts and "init(on(b5,tab))." in facts
     assert "goal(on(b1,tab))." in facts and "goal(on(b5,b4))." in facts
+
+
+def test_bench_suite_on_a_small_instance(tmp_path):
+    from bench.suite.generate import jugs
+
+    scenario, results = tmp_path / "jugs_3_5.al", tmp_path / "suite.json"
+    scenario.write_text(jugs((3, 5), {2: 4}), encoding="utf-8")
+    result = subprocess.run([sys.executable, "bench/bench_suite.py", "--instance", "jugs", str(scenario),
+                             "--repeats", "2", "--stats", "--json", str(results)],
+                            capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert result.returncode == 0, f"bench_suite failed:\n{result.stdout}\n{result.stderr}"
+    assert re.search(rf"^jugs_3_5\s+\d+\s+6\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}x", result.stdout, re.M), result.stdout
+    assert re.search(rf"geometric mean of alc/hand over 1 instance\(s\): {NUMBER}x", result.stdout)
+    import json
+    row = json.loads(results.read_text(encoding="utf-8"))["rows"][0]
+    assert row["length"] == 6 and len(row["alc_cpu_runs"]) == len(row["hand_cpu_runs"]) == 2
+    assert row["ratio"] == row["alc_cpu"] / row["hand_cpu"] and row["alc_size"]["rules"] > 0
+
+
+def test_bench_suite_refuses_an_unknown_domain(tmp_path):
+    result = subprocess.run([sys.executable, "bench/bench_suite.py", "--instance", "nosuch", "x.al"],
+                            capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert result.returncode == 2 and "no suite domain nosuch" in result.stderr
