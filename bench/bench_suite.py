@@ -1,7 +1,7 @@
 """The planning suite: alc's plan() against expert hand-written encodings, on
 domains of the planning literature that alc does not ship.
 
-    python bench/bench_suite.py [--json FILE] [--repeats N] [--only NAME] [--stats]
+    python bench/bench_suite.py [--json FILE] [--repeats N] [--only NAME] [--program] [--stats]
     python bench/bench_suite.py --instance DOMAIN SCENARIO   # another scenario of a suite domain
 
 The instances are bench/suite/generate.py's INSTANCES: each domain's folder
@@ -30,6 +30,9 @@ scenario files. For each instance, in one process:
 Printed per instance: the median CPU seconds of each side, the ratio alc/hand of
 the medians, and each side's median wall seconds of grounding and of solving
 (clingo's ground and solve calls); at the end the geometric mean of the ratios.
+``--program`` adds a third side to the pairs: the compiled alc program solved
+as the hand-written side is, one step a ground call (the difference to alc's
+figure is plan()'s driving: grounding ahead, settling the history first).
 ``--stats`` adds, untimed, the size of each side's ground program at the plan's
 horizon (rules, atoms) from clingo's statistics.
 """
@@ -117,6 +120,14 @@ def hand_programs(instance: Instance) -> list[str]:
 def run_hand(programs: list[str], stats: bool = False) -> tuple[Run, dict]:
     """Solve the hand-written encoding incrementally to its first satisfiable
     horizon; with ``stats``, also clingo's statistics of its ground program."""
+    return solve_incrementally(programs, lambda t: [("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])],
+                               stats)
+
+
+def solve_incrementally(programs: list[str], parts, stats: bool = False) -> tuple[Run, dict]:
+    """Ground base, then the parts ``parts(t)`` for t = 0, 1, ..., one step a
+    call, solving under query(t) after each until the first satisfiable
+    horizon; the plan is read off occurs/2 (the hand-written side's actions)."""
     gc.collect()
     run = Run()
     started = time.process_time()
@@ -127,11 +138,10 @@ def run_hand(programs: list[str], stats: bool = False) -> tuple[Run, dict]:
     control.ground([("base", [])])
     run.ground += time.perf_counter() - mark
     for t in range(MAX_STEPS + 1):
-        number = [clingo.Number(t)]
         mark = time.perf_counter()
-        control.ground([("step", number), ("check", number)])
+        control.ground(parts(t))
         run.ground += time.perf_counter() - mark
-        query = clingo.Function("query", number)
+        query = clingo.Function("query", [clingo.Number(t)])
         control.assign_external(query, True)
         found: list[list[tuple[int, str]]] = []
         mark = time.perf_counter()
@@ -149,6 +159,19 @@ def run_hand(programs: list[str], stats: bool = False) -> tuple[Run, dict]:
     return run, sizes
 
 
+def run_program(compiled) -> Run:
+    """The compiled alc program solved as the hand-written side is, one step a
+    ground call, with the parts plan() grounds: what the program costs apart
+    from plan()'s way of driving it (grounding ahead, settling the history)."""
+    mode = _plan_mode(compiled)
+    return solve_incrementally(compiled.programs(), mode.parts)[0]
+
+
+def _plan_mode(compiled) -> Mode:
+    return Mode(sequential=True, restoring=compiled.model.restoring, interface=False,
+                records=compiled.lowered_scenario.current_step)
+
+
 def _sizes(control: clingo.Control) -> dict:
     """Rules and atoms of the ground program: clingo's statistics of the last
     solve (a solve with every query false, if none has run)."""
@@ -162,8 +185,7 @@ def alc_sizes(instance: Instance, horizon: int) -> dict:
     """The compiled program's ground size with plan()'s parts for steps 0 to
     ``horizon`` (plan() itself grounds further ahead)."""
     compiled = compile_files(instance.al, instance.scenario)
-    mode = Mode(sequential=True, restoring=compiled.model.restoring, interface=False,
-                records=compiled.lowered_scenario.current_step)
+    mode = _plan_mode(compiled)
     control = clingo.Control(list(ARGUMENTS) + ["--stats"], logger=lambda code, message: None)
     for text in compiled.programs():
         control.add("base", [], text)
@@ -197,17 +219,23 @@ def check(instance: Instance, alc: Run, hand: Run) -> tuple[int, int]:
     return length, states
 
 
-def measure(instance: Instance, repeats: int, stats: bool) -> dict:
+def measure(instance: Instance, repeats: int, stats: bool, program: bool) -> dict:
     programs = hand_programs(instance)
     _, alc_first = run_alc(instance)
     hand_first, _ = run_hand(programs)
     length, states = check(instance, alc_first, hand_first)
-    compiles, alc_runs, hand_runs = [], [], []
+    compiles, alc_runs, hand_runs, program_runs = [], [], [], []
+    compiled = compile_files(instance.al, instance.scenario) if program else None
     for _ in range(repeats):
         compile_seconds, run = run_alc(instance)
         compiles.append(compile_seconds)
         alc_runs.append(run)
         hand_runs.append(run_hand(programs)[0])
+        if program:
+            program_runs.append(run_program(compiled))
+            if program_runs[-1].length != length:
+                raise SystemExit(f"{instance.name}: the compiled program in the step-by-step loop finds"
+                                 f" length {program_runs[-1].length}, not {length}")
     median = statistics.median
     row = {
         "name": instance.name, "domain": instance.domain, "length": length, "bfs_states": states,
@@ -219,6 +247,10 @@ def measure(instance: Instance, repeats: int, stats: bool) -> dict:
         "alc_cpu_runs": [r.cpu for r in alc_runs], "hand_cpu_runs": [r.cpu for r in hand_runs],
     }
     row["ratio"] = row["alc_cpu"] / row["hand_cpu"]
+    if program:
+        row["program_cpu"] = median(r.cpu for r in program_runs)
+        row["program_ground"] = median(r.ground for r in program_runs)
+        row["program_solve"] = median(r.solve for r in program_runs)
     if stats:
         row["alc_size"] = alc_sizes(instance, length)
         row["hand_size"] = hand_sizes(instance, length)
@@ -233,6 +265,8 @@ def line(row: dict) -> str:
     text = (f"{row['name']:<14}{row['objects']:>5}{row['length']:>5}{row['alc_cpu']:>9.3f}{row['hand_cpu']:>9.3f}"
             f"{row['ratio']:>7.2f}x{row['alc_ground']:>9.3f}{row['alc_solve']:>9.3f}"
             f"{row['hand_ground']:>9.3f}{row['hand_solve']:>9.3f}")
+    if "program_cpu" in row:
+        text += f"   step by step: {row['program_cpu']:.3f} s, {row['program_cpu'] / row['hand_cpu']:.2f}x hand"
     if "alc_size" in row:
         a, h = row["alc_size"], row["hand_size"]
         text += (f"   rules {a['rules']}/{h['rules']} = {a['rules'] / h['rules']:.2f}x,"
@@ -254,6 +288,9 @@ def main(argv: list[str] | None = None) -> int:
     options.add_argument("--instance", nargs=2, action="append", metavar=("DOMAIN", "SCENARIO"),
                          help="run this scenario of a suite domain (its folder's name) instead of the"
                               " suite's; repeatable")
+    options.add_argument("--program", action="store_true",
+                         help="also time, interleaved, the compiled alc program solved step by step as the"
+                              " hand-written side is (without plan()'s grounding ahead)")
     options.add_argument("--stats", action="store_true",
                          help="also each side's ground program size at the plan's horizon (untimed)")
     args = options.parse_args(argv)
@@ -279,7 +316,7 @@ def main(argv: list[str] | None = None) -> int:
     print(HEADER)
     rows = []
     for instance in chosen:
-        row = measure(instance, args.repeats, args.stats)
+        row = measure(instance, args.repeats, args.stats, args.program)
         rows.append(row)
         print(line(row), flush=True)
     mean = geometric_mean(r["ratio"] for r in rows)
