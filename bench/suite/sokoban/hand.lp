@@ -17,9 +17,11 @@ stepped(t) :- occurs(push(_, _), t).
 box(D, t) :- occurs(push(_, D), t).
 box(C, t) :- box(C, t-1), t > 0, not occurs(push(C, _), t).
 
-:- occurs(walk(C), t), player(P, t-1), not adj(P, C).
+:- occurs(walk(C), t), not reach(C, t-1).
+reach(C, t) :- player(P, t), adj(P, C).
 :- occurs(walk(C), t), box(C, t-1).
-:- occurs(push(C, D), t), player(P, t-1), not inline(P, C, D).
+:- occurs(push(C, D), t), not can_push(C, D, t-1).
+can_push(C, D, t) :- player(P, t), inline(P, C, D).
 :- occurs(push(C, _), t), not box(C, t-1).
 :- occurs(push(_, D), t), box(D, t-1).
 

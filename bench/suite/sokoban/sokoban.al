@@ -18,6 +18,8 @@ statics
 fluents
   basic player(cell).
   basic box(cell).
+  defined reach(cell).            % the player stands beside the cell
+  defined can_push(cell, cell).   % the player stands in line before the two cells
 
 actions
   agent walk(cell).
@@ -32,10 +34,12 @@ laws
   push(C, D) causes box(D).
 
   -player(C2) if player(C1), C1 != C2.
+  reach(C) if player(P), adj(P, C).
+  can_push(C, D) if player(P), inline(P, C, D).
 
-  impossible walk(C) if player(P), -adj(P, C).
+  impossible walk(C) if -reach(C).
   impossible walk(C) if box(C).
   impossible push(C, D) if -pushable(C, D).
-  impossible push(C, D) if player(P), -inline(P, C, D).
+  impossible push(C, D) if -can_push(C, D).
   impossible push(C, D) if -box(C).
   impossible push(C, D) if box(D).

@@ -15,7 +15,8 @@ moved(t) :- occurs(move(_), t).
 visited(C, t) :- occurs(move(C), t), target(C).
 visited(C, t) :- visited(C, t-1), t > 0.
 
-:- occurs(move(C), t), at(P, t-1), not adj(P, C).
+:- occurs(move(C), t), not near(C, t-1).
+near(C, t) :- at(P, t), adj(P, C).
 
 #program check(t).
 #external query(t).

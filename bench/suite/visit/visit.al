@@ -14,6 +14,7 @@ statics
 fluents
   basic at(cell).
   basic visited(cell).
+  defined near(cell).            % the robot is on a neighbour of the cell
 
 actions
   agent move(cell).
@@ -23,4 +24,6 @@ laws
   move(C) causes visited(C).
   -at(C2) if at(C1), C1 != C2.
 
-  impossible move(C) if at(P), -adj(P, C).
+  near(C) if at(P), adj(P, C).
+
+  impossible move(C) if -near(C).
