@@ -21,13 +21,17 @@ def _header(text: str) -> str:
     return "".join(f"% {line}\n" if line else "%\n" for line in text.split("\n")) + "\n"
 
 
-def gripper(balls: int) -> str:
+def gripper(balls: int, rooms: int = 2) -> str:
+    """The balls spread in turn over every room but the last, the robot in the
+    first; the goal: every ball in the last room."""
     names = [f"b{i}" for i in range(1, balls + 1)]
-    text = _header(f"{balls} balls from rooma to roomb (bench/suite/generate.py).")
-    text += "objects\n" + _objects("room", ["rooma", "roomb"]) + _objects("gripper", ["left", "right"])
+    room = [f"room{chr(ord('a') + i)}" for i in range(rooms)]
+    start = {b: room[i % (rooms - 1)] for i, b in enumerate(names)}
+    text = _header(f"{balls} balls from {', '.join(room[:-1])} to {room[-1]} (bench/suite/generate.py).")
+    text += "objects\n" + _objects("room", room) + _objects("gripper", ["left", "right"])
     text += _objects("ball", names)
-    text += "\ninitially\n  robby(rooma).\n" + "".join(f"  loc({b}, rooma).\n" for b in names)
-    text += "\ngoal\n" + "".join(f"  loc({b}, roomb).\n" for b in names)
+    text += f"\ninitially\n  robby({room[0]}).\n" + "".join(f"  loc({b}, {start[b]}).\n" for b in names)
+    text += "\ngoal\n" + "".join(f"  loc({b}, {room[-1]}).\n" for b in names)
     return text
 
 
@@ -171,18 +175,18 @@ VISIT_B = """
 
 # name -> (domain, scenario text); the domain's folder holds its AL file and hand.lp.
 INSTANCES = {
-    "gripper_5": ("gripper", lambda: gripper(5)),
     "gripper_6": ("gripper", lambda: gripper(6)),
-    "miconic_7_6": ("miconic", lambda: miconic(7, 6, 3)),
+    "gripper_5_3": ("gripper", lambda: gripper(5, rooms=3)),
     "miconic_6_7": ("miconic", lambda: miconic(6, 7, 5)),
+    "miconic_8_7": ("miconic", lambda: miconic(8, 7, 2)),
     "hanoi_3_6": ("hanoi", lambda: hanoi(3, 6)),
     "hanoi_4_7": ("hanoi", lambda: hanoi(4, 7)),
     "sokoban_a": ("sokoban", lambda: sokoban(SOKOBAN_A)),
     "sokoban_b": ("sokoban", lambda: sokoban(SOKOBAN_B)),
     "visit_a": ("visit", lambda: visit(VISIT_A)),
     "visit_b": ("visit", lambda: visit(VISIT_B)),
-    "jugs_13_19_2": ("jugs", lambda: jugs((13, 19), {2: 2})),
-    "jugs_13_19_4": ("jugs", lambda: jugs((13, 19), {2: 4})),
+    "jugs_13_19_3": ("jugs", lambda: jugs((13, 19), {2: 3})),
+    "jugs_13_19_9": ("jugs", lambda: jugs((13, 19), {2: 9})),
 }
 
 

@@ -1,7 +1,8 @@
 %* Gripper (the IPC-1998 domain): a robot with two grippers carries balls from
-   one room to another. The instances (gripper_N.al, written by
-   bench/suite/generate.py) put N balls in room rooma, the robot there too, and
-   ask for every ball in roomb.
+   one room to another. The instances (gripper_N.al and
+   gripper_N_R.al, written by bench/suite/generate.py) spread N balls over every
+   room but the last of R rooms (2 unless given), the robot in the first, and
+   ask for every ball in the last.
 
    A ball is at one place: a room, or a gripper that holds it. The hand-written
    encoding is hand.lp beside this file.

@@ -19,6 +19,10 @@ covered(P, t) :- on(_, P, t).
 :- occurs(move(_, P), t), covered(P, t-1).
 :- occurs(move(D, P), t), on(D, P, t-1).
 
+% at most one disc on a place: redundant, but it prunes the search (hanoi_4_7
+% 4.0 s without, 1.0 s with; the same count for the place of a disc does not pay)
+:- place(P), #count { D : on(D, P, t) } > 1.
+
 #program check(t).
 #external query(t).
 :- query(t), goal(on(D, P)), not on(D, P, t).

@@ -27,6 +27,10 @@ water(J, A, t) :- water(J, A, t-1), t > 0, not changed(J, t).
 :- occurs(pour(J1, _), t), water(J1, 0, t-1).
 :- occurs(pour(_, J2), t), water(J2, C, t-1), cap(J2, C).
 
+% one amount per jug: redundant, but it prunes the search (jugs_13_19_4 3.5 s
+% without, 0.7 s with)
+:- jug(J), #count { A : water(J, A, t) } > 1.
+
 #program check(t).
 #external query(t).
 :- query(t), goal(water(J, A)), not water(J, A, t).

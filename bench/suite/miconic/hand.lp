@@ -26,6 +26,10 @@ served(P, t) :- served(P, t-1), t > 0.
 :- occurs(depart(P), t), not boarded(P, t-1).
 :- occurs(depart(P), t), destin(P, F), not lift(F, t-1).
 
+% at most one floor: redundant, but it prunes the search (miconic_6_7 7.2 s
+% without, 0.8 s with)
+:- #count { F : lift(F, t) } > 1.
+
 #program check(t).
 #external query(t).
 :- query(t), goal(served(P)), not served(P, t).

@@ -25,6 +25,9 @@ can_push(C, D, t) :- player(P, t), inline(P, C, D).
 :- occurs(push(C, _), t), not box(C, t-1).
 :- occurs(push(_, D), t), box(D, t-1).
 
+% No count for "at most one position": it is redundant here too, and it does
+% not pay (sokoban_a 3.6 s without, 33 s with).
+
 #program check(t).
 #external query(t).
 :- query(t), goal(box(C)), not box(C, t).

@@ -18,6 +18,9 @@ visited(C, t) :- visited(C, t-1), t > 0.
 :- occurs(move(C), t), not near(C, t-1).
 near(C, t) :- at(P, t), adj(P, C).
 
+% No count for "at most one position": it is redundant here too, and it does
+% not pay (visit_b 3.0 s without, 7.9 s with).
+
 #program check(t).
 #external query(t).
 :- query(t), target(C), not visited(C, t).

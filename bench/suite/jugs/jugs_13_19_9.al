@@ -1,4 +1,4 @@
-% Jugs of 13, 19 litres, empty; wanted: 2 in j2 (bench/suite/generate.py).
+% Jugs of 13, 19 litres, empty; wanted: 9 in j2 (bench/suite/generate.py).
 
 objects
   j1, j2 : jug.
@@ -12,4 +12,4 @@ initially
   water(j2, 0).
 
 goal
-  water(j2, 2).
+  water(j2, 9).
