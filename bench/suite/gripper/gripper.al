@@ -29,7 +29,8 @@ laws
   drop(B, G) causes loc(B, R) if robby(R).
 
   -robby(R2) if robby(R1), R1 != R2.
-  -loc(B, P2) if loc(B, P1), P1 != P2.
+  -loc(B, P2) if loc(B, P1), P1 != P2.                 % a ball is at one place ...
+  -loc(B2, G) if loc(B1, G), B1 != B2, gripper(G).     % ... and a gripper holds one ball
   busy(G) if loc(B, G).
 
   impossible move(R) if robby(R).

@@ -23,7 +23,8 @@ laws
   fits(D, P) if peg(P).
 
   move(D, P) causes on(D, P).
-  -on(D, P2) if on(D, P1), P1 != P2.
+  -on(D, P2) if on(D, P1), P1 != P2.     % a disc stands on one place ...
+  -on(D2, P) if on(D1, P), D1 != D2.     % ... and at most one disc on a place
   covered(P) if on(D, P).
 
   impossible move(D, P) if covered(D).
