@@ -3,6 +3,7 @@ domains of the planning literature that alc does not ship.
 
     python bench/bench_suite.py [--json FILE] [--repeats N] [--only NAME] [--program] [--stats]
     python bench/bench_suite.py --instance DOMAIN SCENARIO   # another scenario of a suite domain
+    python bench/bench_suite.py --table FILE                 # a --json file as a Markdown table
 
 The instances are bench/suite/generate.py's INSTANCES: each domain's folder
 holds its AL domain, its hand-written incremental encoding (hand.lp) and its
@@ -274,6 +275,29 @@ def line(row: dict) -> str:
     return text
 
 
+def markdown(results: dict) -> str:
+    """The table of docs/performance.md, from a --json file's contents."""
+    program = all("program_cpu" in r for r in results["rows"])
+    sizes = all("alc_size" in r for r in results["rows"])
+    head = ["instance", "objects", "length (BFS states)", "alc s", "hand s", "alc/hand",
+            "alc ground / solve s", "hand ground / solve s"]
+    head += ["step by step / hand"] * program + ["ground rules alc/hand"] * sizes
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for r in results["rows"]:
+        cells = [r["name"], str(r["objects"]), f"{r['length']} ({r['bfs_states']:,})", f"{r['alc_cpu']:.3f}",
+                 f"{r['hand_cpu']:.3f}", f"**{r['ratio']:.2f}x**", f"{r['alc_ground']:.3f} / {r['alc_solve']:.3f}",
+                 f"{r['hand_ground']:.3f} / {r['hand_solve']:.3f}"]
+        if program:
+            cells.append(f"{r['program_cpu'] / r['hand_cpu']:.2f}x")
+        if sizes:
+            cells.append(f"{r['alc_size']['rules'] / r['hand_size']['rules']:.2f}x")
+        lines.append("| " + " | ".join(cells) + " |")
+    worst = max(results["rows"], key=lambda r: r["ratio"])
+    lines.append(f"\nGeometric mean of alc/hand: **{results['geometric_mean']:.2f}x**; worst"
+                 f" {worst['ratio']:.2f}x ({worst['name']}).")
+    return "\n".join(lines)
+
+
 def geometric_mean(values) -> float:
     values = list(values)
     return math.exp(sum(math.log(v) for v in values) / len(values))
@@ -291,9 +315,17 @@ def main(argv: list[str] | None = None) -> int:
     options.add_argument("--program", action="store_true",
                          help="also time, interleaved, the compiled alc program solved step by step as the"
                               " hand-written side is (without plan()'s grounding ahead)")
+    options.add_argument("--table", type=Path, metavar="FILE",
+                         help="print the results of a --json FILE as a Markdown table, and exit")
     options.add_argument("--stats", action="store_true",
                          help="also each side's ground program size at the plan's horizon (untimed)")
     args = options.parse_args(argv)
+    if args.table:
+        try:
+            print(markdown(json.loads(args.table.read_text(encoding="utf-8"))))
+        except (OSError, ValueError, KeyError) as error:
+            options.error(f"{args.table}: not a results file of this benchmark ({error})")
+        return 0
     if args.repeats < 1:
         options.error("--repeats must be at least 1")
     if args.instance:

@@ -86,6 +86,9 @@ def test_bench_suite_on_a_small_instance(tmp_path):
     row = json.loads(results.read_text(encoding="utf-8"))["rows"][0]
     assert row["length"] == 6 and len(row["alc_cpu_runs"]) == len(row["hand_cpu_runs"]) == 2
     assert row["ratio"] == row["alc_cpu"] / row["hand_cpu"] and row["alc_size"]["rules"] > 0
+    table = subprocess.run([sys.executable, "bench/bench_suite.py", "--table", str(results)],
+                           capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert table.returncode == 0 and re.search(r"^\| jugs_3_5 \| 2 \| 6 \(", table.stdout, re.M), table.stdout
 
 
 def test_bench_suite_refuses_an_unknown_domain(tmp_path):
