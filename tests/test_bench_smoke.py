@@ -101,3 +101,29 @@ def test_interleave_alternates_the_order_of_the_sides():
     order = []
     harness.interleave({"a": lambda: order.append("a"), "b": lambda: order.append("b")}, 3)
     assert order == ["a", "b", "b", "a", "a", "b"]
+
+
+def test_bench_suite_on_a_small_instance(tmp_path):
+    from bench.suite.generate import jugs
+
+    scenario, results = tmp_path / "jugs_3_5.al", tmp_path / "suite.json"
+    scenario.write_text(jugs((3, 5), {2: 4}), encoding="utf-8")
+    result = subprocess.run([sys.executable, "bench/bench_suite.py", "--instance", "jugs", str(scenario),
+                             "--repeats", "2", "--stats", "--json", str(results)],
+                            capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert result.returncode == 0, f"bench_suite failed:\n{result.stdout}\n{result.stderr}"
+    assert re.search(rf"^jugs_3_5\s+\d+\s+6\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}x", result.stdout, re.M), result.stdout
+    assert re.search(rf"geometric mean of alc/hand over 1 instance\(s\): {NUMBER}x", result.stdout)
+    import json
+    row = json.loads(results.read_text(encoding="utf-8"))["rows"][0]
+    assert row["length"] == 6 and len(row["alc_cpu_runs"]) == len(row["hand_cpu_runs"]) == 2
+    assert row["ratio"] == row["alc_cpu"] / row["hand_cpu"] and row["alc_size"]["rules"] > 0
+    table = subprocess.run([sys.executable, "bench/bench_suite.py", "--table", str(results)],
+                           capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert table.returncode == 0 and re.search(r"^\| jugs_3_5 \| 2 \| 6 \(", table.stdout, re.M), table.stdout
+
+
+def test_bench_suite_refuses_an_unknown_domain(tmp_path):
+    result = subprocess.run([sys.executable, "bench/bench_suite.py", "--instance", "nosuch", "x.al"],
+                            capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert result.returncode == 2 and "no suite domain nosuch" in result.stderr
