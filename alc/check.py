@@ -13,14 +13,11 @@ from dataclasses import dataclass, field
 from alc import ast
 from alc.declare import DOMAIN, RESERVED_NAMES, RESERVED_PREFIX, SCENARIO, Declarations
 from alc.diagnostics import Diagnostics, suggest
+from alc.limits import MAX_STEPS
 from alc.signature import AGENT, BASIC, DEFINED, EXOGENOUS, INTEGERS, STATIC, Predicate, Signature
 
 __all__ = ["Checked", "Guard", "Model", "check", "check_query", "RESERVED_NAMES", "RESERVED_PREFIX"]
 
-# The most steps a history may run to (H103), and a plan may take (`--max-steps`,
-# lint's max-steps): every step is grounded, and an observation at step
-# 1,000,000,000 ran out of memory, one at step 1,000 took over 120 s to explain.
-MAX_STEPS = 1000
 # The deepest nesting of operations in a term (C138): the stages after the checks
 # walk terms by recursion, a few of Python's frames a level.
 MAX_TERM_DEPTH = 100

@@ -15,16 +15,20 @@ import time
 from contextlib import contextmanager
 from enum import Enum
 from pathlib import Path
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 import typer
 
-from alc.check import MAX_STEPS
-from alc.diagnostics import CompileFailed, Diagnostics, dumps, render_all
-from alc.parse import collector_paused
-from alc.pipeline import Compiled, compile_files
 from alc.experiment.command import experiment_command
+from alc.limits import MAX_STEPS
 from alc.run_command import run_command
+
+# Each command imports the compiler, the solver, lint, the language server or the
+# runtime when it runs, not when the command line is read: `alc --help`, or a
+# command line typer refuses, then costs the interpreter, typer and this file
+# (tests/test_cli.py checks which modules `import alc.cli` brings in).
+if TYPE_CHECKING:
+    from alc.pipeline import Compiled
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Compile AL system descriptions to clingo ASP, plan, and explain.")
@@ -54,6 +58,8 @@ def _deadline(seconds: Optional[float]) -> Optional[float]:
 
 
 def _fail(diagnostics, sources: dict[str, str], format: Format, code: int = 1) -> None:
+    from alc.diagnostics import Diagnostics, dumps, render_all
+
     items = diagnostics.sorted() if isinstance(diagnostics, Diagnostics) else list(diagnostics)
     if format is Format.json:
         typer.echo(dumps(items))
@@ -71,6 +77,7 @@ def _clingo_errors(compiled: Compiled, format: Format):
     a program that holds what alc never writes (alc.guard) is P104, with exit code
     2: no AL file can make the compiler write that, so it is alc's fault (a bug,
     or an altered install), not the input's."""
+    from alc.diagnostics import Diagnostics
     from alc.guard import Refused
     from alc.solve import SolveError, TimeLimit
 
@@ -98,6 +105,14 @@ def _time_up() -> None:
     raise typer.Exit(TIME_LIMIT)
 
 
+def compile_files(domain: Path, scenario: Optional[Path] = None,
+                  calibration: Optional[Path] = None) -> Compiled:
+    """``alc.pipeline.compile_files``, imported by the first command that compiles."""
+    from alc.pipeline import compile_files
+
+    return compile_files(domain, scenario, calibration)
+
+
 def _compile(domain: Path, scenario: Optional[Path], format: Format,
              calibration: Optional[Path] = None) -> Compiled:
     """The compiled files. In a process that runs one command (``main``), the cycle
@@ -105,6 +120,9 @@ def _compile(domain: Path, scenario: Optional[Path], format: Format,
     until the command ends. compile_files keeps the collector off while it runs,
     so its first collection after would walk every object the compile made (0.08
     to 0.16 s after 10,000 laws), to free none."""
+    from alc.diagnostics import CompileFailed
+    from alc.parse import collector_paused
+
     try:
         with collector_paused():
             compiled = compile_files(domain, scenario, calibration)
@@ -139,6 +157,7 @@ def compile_command(
 
 def _write(compiled: Compiled, folder: Path | None, format: Format) -> list[Path]:
     """Write the programs, then the manifest, each atomically (alc/output.py)."""
+    from alc.diagnostics import Diagnostics
     from alc.output import check_names, write_files
 
     if compiled.scenario is not None and compiled.scenario_name == compiled.name:
@@ -185,6 +204,7 @@ def plan_command(
 ) -> None:
     """Find a shortest plan from the scenario's current step to its goal, after
     explaining the history if it needs it."""
+    from alc.diagnostics import Diagnostics
     from alc.explain import plan_scenario
 
     deadline = _deadline(time_limit)
@@ -218,6 +238,7 @@ def _expl_text(atom: str) -> str:
 
 def _unexplainable(compiled: Compiled, scenario: Path, format: Format,
                    deadline: Optional[float] = None) -> None:
+    from alc.diagnostics import Diagnostics
     from alc.explain import conflicts
 
     diagnostics = Diagnostics()
@@ -297,6 +318,7 @@ def query_command(
     """Whether LITERAL holds in every answer set (true), in none (false), or in
     some (unknown), after explaining the history if it needs it."""
     from alc.check import check_query
+    from alc.diagnostics import Diagnostics
     from alc.explain import query
     from alc.parse import parse_literal
 
@@ -359,7 +381,7 @@ def schema_command(
     schemas = fields["schemas"]
     if action is not None:
         if action not in schemas:
-            from alc.diagnostics import suggest
+            from alc.diagnostics import Diagnostics, suggest
 
             diagnostics = Diagnostics()
             diagnostics.report("unknown-schema-action", None, f"`{action}` is not an action of {domain.name}",

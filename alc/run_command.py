@@ -14,8 +14,6 @@ from typing import Optional
 
 import typer
 
-from alc.diagnostics import Diagnostics, dumps, render_all
-
 # Exit codes beyond the CLI's 0, 1 and 2.
 EXIT_TIME_LIMIT = 3
 
@@ -53,6 +51,7 @@ def run_command(
     explain, replan. Exit 0 when the goal is reached (and holds in the world),
     1 otherwise or on bad input, 3 when a solver call reaches --time-limit."""
     from alc import runtime
+    from alc.diagnostics import Diagnostics
     from alc.runtime.agent import REACHED, TIME_LIMIT, make_agent
     from alc.runtime.report import describe
     from alc.runtime.run import JournalError
@@ -104,6 +103,7 @@ def run_command(
 def _world(manifest, path: Optional[Path], seed: int, format: Format):
     """The simulated world of ``path`` (or of the scenario alone); a world file's
     mistakes are diagnostics with their lines and columns."""
+    from alc.diagnostics import Diagnostics
     from alc.runtime.world import SimulatedWorld, WorldError
 
     if manifest.current_step > 0:
@@ -137,6 +137,8 @@ def _world(manifest, path: Optional[Path], seed: int, format: Format):
 
 def _print(items, sources: dict, format: Format) -> None:
     """Diagnostics as every alc command prints them (alc.cli._fail's form)."""
+    from alc.diagnostics import dumps, render_all
+
     if format is Format.json:
         typer.echo(dumps(items))
     else:

@@ -22,8 +22,6 @@ from typing import List, Optional
 
 import typer
 
-from alc.diagnostics import render_all
-
 SYSTEMS = ("mixed", "asp", "prob")
 
 
@@ -141,7 +139,7 @@ def _sweep_values(item: str) -> tuple[str, list]:
 
 
 def _prepare(domain: Path, tasks_path: Path, trials: int, seed: int, systems: list[str], sweep: list[str]):
-    from alc.diagnostics import CompileFailed
+    from alc.diagnostics import CompileFailed, render_all
     from alc.experiment import maps, tasks as tasks_module
     from alc.pipeline import compile_files
     from alc.schema import find_calibration
