@@ -30,8 +30,10 @@ from alc.run_command import run_command
 if TYPE_CHECKING:
     from alc.pipeline import Compiled
 
+# Help and usage errors in click's plain form: typer's rich panels import rich and
+# markdown-it, which made `alc --help` cost 2.5 times what the plain form does.
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Compile AL system descriptions to clingo ASP, plan, and explain.")
+                  rich_markup_mode=None, help="Compile AL system descriptions to clingo ASP, plan, and explain.")
 
 
 class Format(str, Enum):
