@@ -38,8 +38,13 @@ _hard_stop: float | None = None     # time.monotonic() at which the watcher ends
 
 def main() -> None:
     """The `alc` command: Ctrl-C is heard from before alc.cli is imported (a
-    Ctrl-C while Python imports typer and Lark printed a traceback)."""
+    Ctrl-C while Python imports typer and Lark printed a traceback). `alc --help`
+    is answered without typer (alc/usage.py)."""
     watch()
+    from alc import usage
+
+    if usage.answers(sys.argv[1:]):
+        usage.show()
     from alc.cli import main as run
 
     run()

@@ -10,7 +10,6 @@ folder of another experiment; 2 usage, or an optional extra that is missing.
 
 from __future__ import annotations
 
-import hashlib
 import itertools
 import json
 import os
@@ -39,6 +38,8 @@ def experiment_command(
 ) -> None:
     """Run paired trials of mixed, asp and prob on tasks drawn from a task file;
     write runs.csv, config.json, table1.md/json and plots."""
+    import hashlib
+
     from alc.experiment import store
 
     if report is not None:
@@ -111,6 +112,7 @@ def _version(name: str) -> str:
 def _sweep_values(item: str) -> tuple[str, list]:
     from alc.experiment import tasks as tasks_module
 
+    tomllib = _toml_reader()
     if tomllib is None:  # pragma: no cover
         raise ValueError("no TOML reader")
     key, _, text = item.partition("=")
@@ -139,6 +141,8 @@ def _sweep_values(item: str) -> tuple[str, list]:
 
 
 def _prepare(domain: Path, tasks_path: Path, trials: int, seed: int, systems: list[str], sweep: list[str]):
+    import hashlib
+
     from alc.diagnostics import CompileFailed, render_all
     from alc.experiment import maps, tasks as tasks_module
     from alc.pipeline import compile_files
@@ -263,10 +267,13 @@ def _report(folder: Path, rows: list[dict], config: dict) -> None:
         _usage(f"table1.md/json are written; the plots need matplotlib: {error}")
 
 
-try:
-    import tomllib
-except ImportError:  # pragma: no cover - Python 3.10
+def _toml_reader():
+    """tomllib (tomli before Python 3.11), or None; imported by --sweep alone."""
     try:
-        import tomli as tomllib
-    except ImportError:
-        tomllib = None
+        import tomllib
+    except ImportError:  # pragma: no cover - Python 3.10
+        try:
+            import tomli as tomllib
+        except ImportError:
+            return None
+    return tomllib
