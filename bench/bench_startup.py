@@ -3,6 +3,7 @@
     python -m bench.bench_startup                  # 21 interleaved rounds
     python -m bench.bench_startup --instructions   # and each process's instruction count
     python -m bench.bench_startup --quick --json   # 3 rounds, the figures as JSON
+    python -m bench.bench_startup --against ../base  # and the alc of another checkout
 
 Each round starts, one after another and in an order that rotates from round to
 round, a new process for each of:
@@ -22,10 +23,11 @@ instruction counts (``--instructions``: one run of each under
 ``valgrind --tool=callgrind``, which counts the instructions the process
 executes whatever else runs) do not move at all.
 
-Every process runs from cached bytecode, as an installed alc does: the
-benchmark gives them a private ``PYTHONPYCACHEPREFIX`` (and lifts
-``PYTHONDONTWRITEBYTECODE``) and starts each once, untimed, to fill it;
-``--as-is`` keeps the environment as it is instead. The targets (issue 19):
+Every process runs from cached bytecode and alc from its kept parser tables, as
+an installed alc does: the benchmark gives them a private ``PYTHONPYCACHEPREFIX``
+(and lifts ``PYTHONDONTWRITEBYTECODE``) and a private ``XDG_CACHE_HOME``, and
+starts each once, untimed, to fill them; ``--as-is`` keeps the environment as it
+is instead. The targets (issue 19):
 plan within 1.6x of clingo, help within 1.3x.
 """
 
@@ -52,30 +54,48 @@ REFERENCE = "clingo"
 TARGETS = {"help": 1.3, "plan": 1.6}
 
 
-def commands() -> dict[str, list[str]]:
-    """The processes timed, by name."""
-    alc = alc_command()
-    return {
-        "floor": [sys.executable, "-c", "pass"],
-        REFERENCE: [sys.executable, "-c", "import clingo"],
-        "help": [*alc, "--help"],
-        "plan": [*alc, "plan", str(RESTAURANT / "restaurant.al"), str(RESTAURANT / "return_dish.al")],
+def commands(against: Path | None = None) -> dict[str, tuple[list[str], dict[str, str]]]:
+    """The processes timed, by name, each with what it adds to the environment.
+    With ``against`` (another checkout of alc, e.g. a git worktree of main), alc
+    runs as `python -m alc` from this checkout and from that one (help@base,
+    plan@base), both first on PYTHONPATH."""
+    alc, here = alc_command(), {}
+    if against is not None:
+        alc, here = [sys.executable, "-m", "alc"], {"PYTHONPATH": str(ROOT)}
+    plan = ["plan", str(RESTAURANT / "restaurant.al"), str(RESTAURANT / "return_dish.al")]
+    named = {
+        "floor": ([sys.executable, "-c", "pass"], {}),
+        REFERENCE: ([sys.executable, "-c", "import clingo"], {}),
+        "help": ([*alc, "--help"], here),
+        "plan": ([*alc, *plan], here),
     }
+    if against is not None:
+        there = {"PYTHONPATH": str(against)}
+        named["help@base"] = ([*alc, "--help"], there)
+        named["plan@base"] = ([*alc, *plan], there)
+    return named
 
 
 def environment(as_is: bool, cache: str) -> dict[str, str]:
+    """The processes' environment: unless ``as_is``, a bytecode cache and an
+    XDG cache (where alc keeps its parser tables) of their own, so that another
+    alc on the machine, with another grammar, does not rewrite the tables between
+    two runs (a rebuild cost about 540M instructions, a quarter of `alc plan`)."""
     env = dict(os.environ)
     if not as_is:
         env.pop("PYTHONDONTWRITEBYTECODE", None)
-        env["PYTHONPYCACHEPREFIX"] = cache
+        env["PYTHONPYCACHEPREFIX"] = os.path.join(cache, "bytecode")
+        env["XDG_CACHE_HOME"] = os.path.join(cache, "xdg")
     return env
 
 
 def run_once(command: list[str], env: dict[str, str]) -> tuple[float, float]:
-    """Wall and CPU seconds of one process; it must exit 0."""
+    """Wall and CPU seconds of one process, started in the checkout its
+    PYTHONPATH names (`python -m` puts that folder first); it must exit 0."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     started = time.perf_counter()
-    done = subprocess.run(command, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    done = subprocess.run(command, env=env, cwd=env.get("PYTHONPATH", ROOT), stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE)
     wall = time.perf_counter() - started
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode != 0:
@@ -91,7 +111,8 @@ def instructions(command: list[str], env: dict[str, str]) -> int | None:
     if valgrind is None:
         return None
     done = subprocess.run([valgrind, "--tool=callgrind", "--callgrind-out-file=/dev/null", *command],
-                          env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                          env=env, cwd=env.get("PYTHONPATH", ROOT), stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE, text=True)
     found = re.search(r"Collected : (\d+)", done.stderr)
     if done.returncode != 0 or found is None:
         sys.exit(f"valgrind {' '.join(command)} exited {done.returncode}:\n{done.stderr}")
@@ -102,24 +123,25 @@ def summary(values: list[float]) -> dict[str, float]:
     return {"median": statistics.median(values), "min": min(values), "max": max(values)}
 
 
-def measure(rounds: int, env: dict[str, str], count_instructions: bool) -> dict:
-    named = commands()
+def measure(rounds: int, base_env: dict[str, str], count_instructions: bool, against: Path | None) -> dict:
+    named = commands(against)
     names = list(named)
-    for command in named.values():   # fills the bytecode cache, warms the file cache
-        run_once(command, env)
+    envs = {name: dict(base_env, **extra) for name, (_, extra) in named.items()}
+    for name, (command, _) in named.items():   # fills the bytecode cache, warms the file cache
+        run_once(command, envs[name])
     walls: dict[str, list[float]] = {name: [] for name in names}
     cpus: dict[str, list[float]] = {name: [] for name in names}
     loads = [os.getloadavg()[0]]
     for number in range(rounds):
         shift = number % len(names)
         for name in names[shift:] + names[:shift]:
-            wall, cpu = run_once(named[name], env)
+            wall, cpu = run_once(named[name][0], envs[name])
             walls[name].append(wall)
             cpus[name].append(cpu)
         loads.append(os.getloadavg()[0])
     result: dict = {"rounds": rounds, "load_average": summary(loads), "commands": {}}
     for name in names:
-        entry = {"argv": named[name], "wall": summary(walls[name]), "cpu": summary(cpus[name])}
+        entry = {"argv": named[name][0], "environment": named[name][1], "wall": summary(walls[name]), "cpu": summary(cpus[name])}
         if name != REFERENCE:
             for kind, series in (("wall", walls), ("cpu", cpus)):
                 entry[f"{kind}_ratio"] = entry[kind]["median"] / statistics.median(series[REFERENCE])
@@ -127,7 +149,7 @@ def measure(rounds: int, env: dict[str, str], count_instructions: bool) -> dict:
                     a / b for a, b in zip(series[name], series[REFERENCE]))
         result["commands"][name] = entry
     if count_instructions:
-        counts = {name: instructions(named[name], env) for name in names}
+        counts = {name: instructions(named[name][0], envs[name]) for name in names}
         for name in names:
             result["commands"][name]["instructions"] = counts[name]
             if counts[name] is not None and counts[REFERENCE] and name != REFERENCE:
@@ -138,11 +160,11 @@ def measure(rounds: int, env: dict[str, str], count_instructions: bool) -> dict:
 def report(result: dict) -> str:
     lines = [f"{result['rounds']} interleaved rounds; load average {result['load_average']['median']:.2f} "
              f"(from {result['load_average']['min']:.2f} to {result['load_average']['max']:.2f})",
-             f"{'':8} {'wall ms':>8} {'(min':>6} {'max)':>6} {'cpu ms':>8} {'(min':>6} {'max)':>6}"
+             f"{'':9} {'wall ms':>8} {'(min':>6} {'max)':>6} {'cpu ms':>8} {'(min':>6} {'max)':>6}"
              f" {'wall x':>7} {'paired':>7} {'cpu x':>6} {'paired':>7} {'instructions':>15} {'x':>6}"]
     for name, entry in result["commands"].items():
         wall, cpu = entry["wall"], entry["cpu"]
-        row = (f"{name:8} {wall['median'] * 1e3:8.1f} {wall['min'] * 1e3:6.0f} {wall['max'] * 1e3:6.0f}"
+        row = (f"{name:9} {wall['median'] * 1e3:8.1f} {wall['min'] * 1e3:6.0f} {wall['max'] * 1e3:6.0f}"
                f" {cpu['median'] * 1e3:8.1f} {cpu['min'] * 1e3:6.0f} {cpu['max'] * 1e3:6.0f}")
         if name == REFERENCE:
             row += f" {'1.00':>7} {'':>7} {'1.00':>6} {'':>7}"
@@ -172,20 +194,23 @@ def main() -> None:
                         help="also count each process's instructions under valgrind (callgrind)")
     parser.add_argument("--as-is", action="store_true",
                         help="the environment as it is (no private bytecode cache)")
+    parser.add_argument("--against", type=Path, metavar="DIR",
+                        help="also time the alc of another checkout (help@base, plan@base)")
     parser.add_argument("--json", action="store_true", help="the figures as JSON, with provenance")
     args = parser.parse_args()
     import clingo
 
     with tempfile.TemporaryDirectory(prefix="alc-bench-startup-") as cache:
         env = environment(args.as_is, cache)
-        result = measure(3 if args.quick else args.repeats, env, args.instructions)
-    result["bytecode"] = "as the environment has it" if args.as_is else "cached (private PYTHONPYCACHEPREFIX)"
+        result = measure(3 if args.quick else args.repeats, env, args.instructions, args.against)
+    result["caches"] = ("as the environment has them" if args.as_is else
+                        "private, filled before timing (PYTHONPYCACHEPREFIX, XDG_CACHE_HOME)")
     where = provenance(clingo)
     if args.json:
         print(json.dumps({"provenance": where, **result}, indent=2))
     else:
         print(where)
-        print(f"bytecode: {result['bytecode']}")
+        print(f"bytecode and parser tables: {result['caches']}")
         print(report(result))
 
 
