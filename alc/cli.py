@@ -455,7 +455,10 @@ def main() -> None:
     _ONE_SHOT = True
     _tune_collector()
     try:
-        app(standalone_mode=True)
+        from alc import fastcli   # a plain command line without typer's coercion (see there)
+
+        if not fastcli.run(app, sys.argv[1:]):
+            app(standalone_mode=True)
     except SystemExit as done:
         _leave(done.code)
     except KeyboardInterrupt:
