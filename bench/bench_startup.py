@@ -80,7 +80,7 @@ def environment(as_is: bool, cache: str) -> dict[str, str]:
     """The processes' environment: unless ``as_is``, a bytecode cache and an
     XDG cache (where alc keeps its parser tables) of their own, so that another
     alc on the machine, with another grammar, does not rewrite the tables between
-    two runs (a rebuild cost about 540M instructions, a quarter of `alc plan`)."""
+    two runs (a rebuild cost about 540M instructions, a third of `alc plan` then)."""
     env = dict(os.environ)
     if not as_is:
         env.pop("PYTHONDONTWRITEBYTECODE", None)
