@@ -100,9 +100,17 @@ def _parse(app, arguments: list[str]):
     options: dict[str, tuple[str, type, object]] = {}
     positional: list[tuple[str, type, object]] = []
     values: dict[str, object] = {}
+    listed = None   # the one argument that takes every word after the others (lint's paths)
     for parameter in inspect.signature(command).parameters.values():
         declared = parameter.default
-        kind, _ = _kind(hints.get(parameter.name))
+        annotation = hints.get(parameter.name)
+        if typing.get_origin(annotation) is list and isinstance(declared, typer.models.ArgumentInfo) \
+                and listed is None and declared.default is ...:
+            (annotation,) = typing.get_args(annotation)
+            listed = parameter.name
+        elif listed is not None and isinstance(declared, typer.models.ArgumentInfo):
+            raise _Defer   # an argument after the list one
+        kind, _ = _kind(annotation)
         if not isinstance(declared, typer.models.ParameterInfo):
             raise _Defer
         for key, plain in _PLAIN.items():
@@ -147,6 +155,12 @@ def _parse(app, arguments: list[str]):
             values[name] = _value(value, kind, declared)
         else:
             words.append(token)
+    if listed is not None:
+        *single, (name, kind, declared) = positional
+        if len(words) <= len(single):
+            raise _Defer
+        values[name] = [_value(word, kind, declared) for word in words[len(single):]]
+        words, positional = words[:len(single)], single
     if len(words) > len(positional):
         raise _Defer
     for (name, kind, declared), word in zip(positional, words):

@@ -137,6 +137,7 @@ def _typer_reads(arguments: list[str]) -> dict:
     ["compile", DOMAIN], ["compile", DOMAIN, SCENARIO, "-o", "build/x"], ["compile", DOMAIN, "--output", "o"],
     ["explain", DOMAIN, SCENARIO, "--all"], ["query", DOMAIN, SCENARIO, "is_open(d2)", "--at", "1"],
     ["schema", DOMAIN, "--action", "move"], ["run", "build/x/x.json", "--seed", "3", "--policy", "asp"],
+    ["lint", "domains"], ["lint", DOMAIN, SCENARIO, "--select", "W2", "--max-steps", "3", "--format", "github"],
 ])
 def test_plain_command_lines_are_read_as_typer_reads_them(arguments):
     parsed = fastcli.parse(app, arguments)
@@ -151,7 +152,8 @@ def test_plain_command_lines_are_read_as_typer_reads_them(arguments):
     ["plan", DOMAIN, SCENARIO, "--max-steps=3"], ["plan", DOMAIN, SCENARIO, "--all", "--all"],
     ["plan", DOMAIN, SCENARIO, "--max-steps", "1001"], ["plan", DOMAIN, SCENARIO, "--format", "JSON"],
     ["plan", "nope.al", SCENARIO], ["plan", str(RESTAURANT.parent), SCENARIO],
-    ["query", DOMAIN, SCENARIO, "--", "-in_hand(rob1, ds1)"], ["lint", "domains"], ["experiment"], ["lsp"],
+    ["query", DOMAIN, SCENARIO, "--", "-in_hand(rob1, ds1)"], ["lint"], ["lint", "nope"], ["experiment"],
+    ["experiment", DOMAIN, "--sweep", "threshold=0.5"], ["lsp"],
     ["nope"], ["--help"],
 ])
 def test_anything_else_goes_to_typer(arguments):
