@@ -1,8 +1,8 @@
 """Start-up of the `alc` command, as whole processes, against `python -c "import clingo"`.
 
-    python -m bench.bench_startup                  # 21 interleaved rounds
+    python -m bench.bench_startup                  # 21 interleaved rounds (--repeat N)
     python -m bench.bench_startup --instructions   # and each process's instruction count
-    python -m bench.bench_startup --quick --json   # 3 rounds, the figures as JSON
+    python -m bench.bench_startup --quick --json   # 3 rounds, the report as JSON
     python -m bench.bench_startup --against ../base  # and the alc of another checkout
 
 Each round starts, one after another and in an order that rotates from round to
@@ -33,8 +33,6 @@ plan within 1.6x of clingo, help within 1.3x.
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import re
 import resource
@@ -46,12 +44,14 @@ import tempfile
 import time
 from pathlib import Path
 
-from bench.common import alc_command, provenance
+from bench import harness
+from bench.harness import alc_command
 
 ROOT = Path(__file__).resolve().parent.parent
 RESTAURANT = ROOT / "domains" / "restaurant"
 REFERENCE = "clingo"
 TARGETS = {"help": 1.3, "plan": 1.6}
+NAMES = {"help": "`alc --help`", "plan": "`alc plan` on Example 1"}
 
 
 def commands(against: Path | None = None) -> dict[str, tuple[list[str], dict[str, str]]]:
@@ -186,33 +186,36 @@ def report(result: dict) -> str:
     return "\n".join(lines)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=21, help="interleaved rounds (default 21)")
-    parser.add_argument("--quick", action="store_true", help="3 rounds")
+def main(argv=None) -> int:
+    parser = harness.options(__doc__.splitlines()[0])
     parser.add_argument("--instructions", action="store_true",
                         help="also count each process's instructions under valgrind (callgrind)")
     parser.add_argument("--as-is", action="store_true",
-                        help="the environment as it is (no private bytecode cache)")
+                        help="the environment as it is (no private bytecode and parser-table caches)")
     parser.add_argument("--against", type=Path, metavar="DIR",
                         help="also time the alc of another checkout (help@base, plan@base)")
-    parser.add_argument("--json", action="store_true", help="the figures as JSON, with provenance")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     import clingo
 
-    with tempfile.TemporaryDirectory(prefix="alc-bench-startup-") as cache:
-        env = environment(args.as_is, cache)
-        result = measure(3 if args.quick else args.repeats, env, args.instructions, args.against)
-    result["caches"] = ("as the environment has them" if args.as_is else
-                        "private, filled before timing (PYTHONPYCACHEPREFIX, XDG_CACHE_HOME)")
-    where = provenance(clingo)
-    if args.json:
-        print(json.dumps({"provenance": where, **result}, indent=2))
-    else:
-        print(where)
+    rounds = 3 if args.quick else args.repeat or 21
+    with harness.reporting("bench_startup", args, clingo) as out:
+        with tempfile.TemporaryDirectory(prefix="alc-bench-startup-") as cache:
+            result = measure(rounds, environment(args.as_is, cache), args.instructions, args.against)
+        result["caches"] = ("as the environment has them" if args.as_is else
+                            "private, filled before timing (PYTHONPYCACHEPREFIX, XDG_CACHE_HOME)")
         print(f"bytecode and parser tables: {result['caches']}")
         print(report(result))
+        for name, limit in TARGETS.items():
+            entry = result["commands"][name]
+            target = f"{NAMES[name]} within {limit}x of `python -c \"import clingo\"`"
+            out.figure(target, "CPU time, paired ratio", entry["cpu_paired_ratio"], "x", limit,
+                       samples=[entry["cpu"]["median"]])
+            out.figure(target, "wall time, paired ratio", entry["wall_paired_ratio"], "x", limit)
+            if "instructions_ratio" in entry:
+                out.figure(target, "instructions, ratio", entry["instructions_ratio"], "x", limit)
+        out.details.update(result)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main(sys.argv[1:]))

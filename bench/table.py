@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-BENCHMARKS = ("compile", "plan", "lint", "lsp", "run", "belief", "world", "diagnosis")
+BENCHMARKS = ("compile", "plan", "lint", "lsp", "run", "belief", "world", "diagnosis", "startup")
 
 
 def run(name: str, quick: bool) -> dict:

@@ -99,14 +99,18 @@ def test_bench_startup_quick():
     done = subprocess.run([sys.executable, "-m", "bench.bench_startup", "--quick", "--json"], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)
     assert done.returncode == 0, done.stderr
-    result = json.loads(done.stdout)
-    assert result["rounds"] == 3 and "load average" in result["provenance"]
+    report = json.loads(done.stdout)
+    assert report["benchmark"] == "bench_startup" and report["quick"] and "load" in report["provenance"]
+    result = report["details"]
+    assert result["rounds"] == 3
     for name in ("floor", "clingo", "help", "plan"):
         entry = result["commands"][name]
         assert 0 < entry["wall"]["min"] <= entry["wall"]["median"] <= entry["wall"]["max"]
         assert entry["cpu"]["median"] > 0
-    for name in ("help", "plan"):
-        assert result["commands"][name]["cpu_paired_ratio"] > 0
+    figures = {(f["target"], f["name"]): f for f in report["figures"]}
+    for target, limit in (("`alc --help` within 1.3x", 1.3), ("`alc plan` on Example 1 within 1.6x", 1.6)):
+        [cpu] = [f for (t, n), f in figures.items() if t.startswith(target) and n.startswith("CPU")]
+        assert cpu["limit"] == limit and cpu["value"] > 0 and cpu["unit"] == "x"
 
 
 # --- a plain command line without typer's coercion (alc/fastcli.py) -----------------------
