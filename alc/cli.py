@@ -26,7 +26,7 @@ from alc.run_command import run_command
 # Each command imports the compiler, the solver, lint, the language server or the
 # runtime when it runs, not when the command line is read: `alc --help`, or a
 # command line typer refuses, then costs the interpreter, typer and this file
-# (tests/test_cli.py checks which modules `import alc.cli` brings in).
+# (tests/test_startup.py checks which modules `import alc.cli` brings in).
 if TYPE_CHECKING:
     from alc.pipeline import Compiled
 
