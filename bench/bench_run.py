@@ -119,7 +119,8 @@ def main(argv=None) -> int:
             out.figure("reasoning per action under 100 ms at 10 areas", "mixed agent, 10 areas",
                        base["reasoning_ms_per_action"] / 1000, "s", 0.1)
         largest = next((r for r in rows if r["areas"] == 1000), None)
-        if base is not None and largest is not None:
+        # Against the 10 areas measured in the same run only (not 1,000 against itself).
+        if base is not None and base["areas"] == 10 and largest is not None:
             value = (largest["reasoning_ms_per_action"] / base["reasoning_ms_per_action"]
                      if "error" not in largest else float("inf"))
             out.figure("reasoning per action at 1,000 areas within 3x of 10 areas",
