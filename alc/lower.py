@@ -111,6 +111,9 @@ class Lowered:
     occurs_interface: list[Block] = field(default_factory=list)  # interface(t): occurs/2, -occurs/2 from alc_occurs_a
     exogenous: list[Block] = field(default_factory=list)         # diagnose(t)
     agent_choices: list[str] = field(default_factory=list)       # elements of the planning choice
+    # the same without the preconditions of ``_required``: a relaxation, which may
+    # drop the executability condition a precondition comes from, chooses from these
+    unconditional_choices: list[str] = field(default_factory=list)
     never: list[Block] = field(default_factory=list)             # base: agent actions no state makes executable
     exogenous_choices: list[str] = field(default_factory=list)   # elements of diagnose_all(t)'s choice
     exogenous_heuristics: list[Block] = field(default_factory=list)  # subset(t): assumed actions false first
@@ -330,8 +333,10 @@ def _action_axioms(predicate: Predicate, term: str, guards: list[str], before: s
                                       f"-occurs({term}, {BEFORE}) :- {later}."))
     element = f"{before} : {', '.join(guards)}" if guards else before
     if predicate.kind == AGENT:
-        conditions = guards + ([f"not {NEVER}{term}"] if never else []) + list(dict.fromkeys(required or ()))
+        plain = guards + ([f"not {NEVER}{term}"] if never else [])
+        conditions = plain + list(dict.fromkeys(required or ()))
         out.agent_choices.append(f"{before} : {', '.join(conditions)}" if conditions else before)
+        out.unconditional_choices.append(f"{before} : {', '.join(plain)}" if plain else before)
         return
     out.exogenous_choices.append(element)
     out.explained.append(block(f"expl({term}, {BEFORE}) :- {before}, not hpd({term}, {BEFORE}), {NOW} > 0."))
@@ -515,8 +520,14 @@ def relax_domain(lowered: Lowered) -> tuple[Lowered, dict[str, ast.Span]]:
     conditions and `false if` constraints on fluents (one on statics alone is
     among the statics' rules, which are not). Returns the new rules and the span
     of each key."""
+    from dataclasses import replace
+
     spans: dict[str, ast.Span] = {}
-    return relax_laws(lowered, LAWS, spans), spans
+    # The planning choice's preconditions come from executability conditions that
+    # the relaxation may drop (``_required``): with them, a dropped condition would
+    # still rule its action out.
+    unconditional = replace(lowered, agent_choices=list(lowered.unconditional_choices))
+    return relax_laws(unconditional, LAWS, spans), spans
 
 
 @dataclass(frozen=True, slots=True)

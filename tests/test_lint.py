@@ -245,6 +245,30 @@ def test_no_plan_blames_the_one_law_whose_rules_all_go_with_it(tmp_path, kind):
     assert [(Path(d.span.path).name, d.span.line) for d in found] == [("domain.al", law)], found
 
 
+def test_no_plan_blames_an_executability_condition_that_is_a_precondition_of_the_choice(tmp_path):
+    # alc.lower._required makes `-open(R)`'s condition a condition of the planning
+    # choice; a relaxation that drops the law must choose without it, else the law
+    # could never be the culprit and a record and the goal were blamed instead.
+    domain = """
+        sorts
+          room.
+        fluents
+          basic at(room).
+          basic open(room).
+        actions
+          agent go(room).
+        laws
+          go(R) causes at(R).
+          -at(R2) if at(R1), R1 != R2.
+          impossible go(R) if -open(R).
+    """
+    scenario = ("objects\n  r1, r2 : room.\ninitially\n  at(r1).\n  -at(r2).\n  -open(r2).\n  open(r1).\n"
+                "history\n  obs(open(r2), false, 0).\n  obs(at(r2), false, 0).\ngoal\n  at(r2), -at(r1).\n")
+    law = next(n for n, line in enumerate(dedent(domain).splitlines(), start=1) if "impossible" in line)
+    found = [d for d in lint_folder(tmp_path, dedent(domain), scenario) if d.code == "W501"]
+    assert [(Path(d.span.path).name, d.span.line) for d in found] == [("domain.al", law)], found
+
+
 def test_no_plan_does_not_blame_a_causal_law_whose_removal_leaves_no_plan(tmp_path):
     # The keyed uniqueness law's alc_moved rule comes from the causal law too: with
     # the causal law dropped, go no longer stops the old location's inertia, and
