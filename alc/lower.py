@@ -799,13 +799,10 @@ def _never_executable(model: Model, words: Vocabulary, text: str) -> dict[str, l
     stays, for what the history says happened."""
     sig = model.signature
     found: dict[str, list[Block]] = {}
-    for checked in model.impossibles:
+    for checked, action in _on_one_agent_action(model):
         node = checked.node
-        if len(node.actions) != 1 or sig.predicates[node.actions[0].name].kind != AGENT:
-            continue
         if any(isinstance(c, ast.Literal) and c.atom.name in words.fluents for c in node.body):
             continue
-        action = node.actions[0]
         head = NEVER + (f"{action.name}({', '.join(term_text(a) for a in action.args)})" if action.args
                         else action.name)
         # The action's atom bound its variables in the constraint; here its sorts do.
@@ -815,6 +812,14 @@ def _never_executable(model: Model, words: Vocabulary, text: str) -> dict[str, l
         found.setdefault(action.name, []).append(_block(checked, text, _rule(
             head, body, _safe_guards(checked, node.body, words.absent, sig, node.actions))))
     return found
+
+
+def _on_one_agent_action(model: Model):
+    """The executability conditions on a single agent action: (checked, its action)."""
+    for checked in model.impossibles:
+        actions = checked.node.actions
+        if len(actions) == 1 and model.signature.predicates[actions[0].name].kind == AGENT:
+            yield checked, actions[0]
 
 
 def _required(model: Model, words: Vocabulary) -> dict[str, list[str]]:
@@ -829,11 +834,8 @@ def _required(model: Model, words: Vocabulary) -> dict[str, list[str]]:
     step, and grounding grows as the map times the things on it."""
     sig = model.signature
     found: dict[str, list[str]] = {}
-    for checked in model.impossibles:
+    for checked, action in _on_one_agent_action(model):
         node = checked.node
-        if len(node.actions) != 1 or sig.predicates[node.actions[0].name].kind != AGENT:
-            continue
-        action = node.actions[0]
         declared = sig.predicates[action.name].args
         if not all(isinstance(a, ast.Variable) for a in action.args) \
                 or len({a.name for a in action.args}) != len(action.args):
