@@ -33,7 +33,7 @@ from alc.errors import NoAnswerSet, SolveError
 from alc.names import HOLDS, OCCURS, STEP
 from alc.runtime.history import Record
 from alc.runtime.manifest import Manifest
-from alc.solve import ground_within, only_these_actions, solve_within
+from alc.solve import _sections, ground_within, only_these_actions, solve_within
 
 VALUE, CANDIDATE = "alc_runtime_value", "alc_runtime_candidate"
 MESSAGE_LIMIT = 20
@@ -168,6 +168,7 @@ def from_history(manifest: Manifest, actions: Iterable[tuple[str, int]] = (),
 
 
 INTERFACE = "alc_runtime_interface"
+WINDOW, SHOWN = "alc_runtime_window", "alc_runtime_shown"   # the states a transition is read from
 
 
 def _positive_interface(manifest: Manifest) -> str:
@@ -208,20 +209,29 @@ class HistorySession:
         self.records = list(records)      # what the session knows of the history's records
         self.assumed = list(assumed)
         self._calls = 0
-        texts = list(programs) + [_readout(manifest, _schema_sorts(manifest)), _positive_interface(manifest)]
+        names = manifest.relevance
+        # What a model is copied out with: no sorts (their members come from the
+        # relevance control's base, ``_members``) and holds/2 only in the window of
+        # the transition read (``SHOWN``, under externals of the call's own).
+        readout = "".join(f"#show {name}.\n" for name in (f"{names.object}/2", f"{names.fluent}/2", f"{VALUE}/4",
+                                                            "occurs/2"))
+        texts = list(programs) + [readout, _positive_interface(manifest)]
+        self._programs = list(programs)
+        self._relevance: clingo.Control | None = None
+        self._relevance_errors: list[str] = []
+        self.read_off_states = 0          # transitions whose relevant part came from the states as facts
+        self._sort_members: dict[str, frozenset[str]] | None = None
         self.control, self._errors = _control(["--models=0", "--opt-mode=optN", "--enum-mode=brave"], texts)
         _ground(self.control, [("base", [])], self._errors, deadline)
         for t in range(now + 1):
             _ground(self.control, self._parts(t), self._errors, deadline)
 
     def _parts(self, t: int) -> list:
+        """The parts of step ``t``; the relevance part apart (``transition``)."""
         number = [clingo.Number(t)]
         wanted = ("initial", "history", "cardinality") if t == 0 else ("history", "cardinality")
         parts = [("step", number), (INTERFACE, number)]
-        parts += [(part, number) for part in wanted if part in self.manifest.parts]
-        if t > 0:
-            parts.append((self.manifest.relevance.part, number))
-        return parts
+        return parts + [(part, number) for part in wanted if part in self.manifest.parts]
 
     def follows(self, records: list, assumed: list, now: int) -> bool:
         """Whether the session is of this history: the records it knows, then only
@@ -260,15 +270,103 @@ class HistorySession:
         self._add(f"hpd({action}, {step}).\n", self._parts(step + 1), deadline)
         self.now = step + 1
         self.records.append(Record(action, step))
-        models = _preferred_models(self.control, deadline)
-        if not models:
-            raise NoAnswerSet("no answer set executes these actions from the history")
+        # Where every preferred answer set has the same two states, the relevant
+        # part is read off them as facts (``_relevant_of_states``): the relevance
+        # rules ground over what holds, not over every atom that may hold, which at
+        # a thousand places made every object a candidate (objects x places).
+        # Externals of this call's own (one released is false for good, and cannot be
+        # declared again): the window's holds atoms are shown while they are true.
+        # An atom defined in one ground call takes no rules in a later one: the
+        # predicate is the call's own too, shown only while its externals are true.
+        at = [clingo.Function(WINDOW, [clingo.Number(self._calls + 1), clingo.Number(t)]) for t in (step, step + 1)]
+        shown = f"{SHOWN}_{self._calls + 1}"
+        self._add(f"#show {shown}/2.\n" + "".join(f"#external {a}.\n{shown}(F, {t}) :- holds(F, {t}), {a}.\n"
+                                                   for t, a in zip((step, step + 1), at)), [], deadline)
+        for a in at:
+            self.control.assign_external(a, True)
+        try:
+            models = _preferred_models(self.control, deadline)
+            if not models:
+                raise NoAnswerSet("no answer set executes these actions from the history")
+            brave = {s for s in models[0] if s.name == shown}
+            self.control.configuration.solve.enum_mode = "cautious"
+            try:
+                sure = _preferred_models(self.control, deadline)
+            finally:
+                self.control.configuration.solve.enum_mode = "brave"
+        finally:
+            for a in at:
+                self.control.release_external(a)
+        if brave == {s for s in (sure[0] if sure else ()) if s.name == shown}:
+            self.read_off_states += 1
+            return self._relevant_of_states(step, models[0], brave, deadline)
+        self._add("", [(self.manifest.relevance.part, [clingo.Number(step + 1)])], deadline)
+        models = _preferred_models(self.control, deadline) + [self._member_symbols()]
         candidate = f"{CANDIDATE}_{self._calls}"
         facts = "".join(f"{candidate}({s.arguments[0]}, {s.arguments[1]}).\n" for s in models[0]
                         if s.name == self.manifest.relevance.fluent and s.arguments[1] == clingo.Number(step))
         self._add(facts + _value_rules(candidate), [], deadline)
         models += _preferred_models(self.control, deadline)
         return _transition(self.manifest, models, step)
+
+    def _relevance_control(self, deadline: float | None = None) -> clingo.Control:
+        """The session's control for relevance over given states: the domain's and
+        scenario's base and relevance parts, base ground once."""
+        if self._relevance is None:
+            wanted = frozenset({"base", self.manifest.relevance.part})
+            texts = [_sections(text, wanted) for text in self._programs[:2]]
+            self._relevance, self._relevance_errors = _control(["--warn=none"], texts)
+            _ground(self._relevance, [("base", [])], self._relevance_errors, deadline)
+        return self._relevance
+
+    def _members(self) -> dict[str, frozenset[str]]:
+        """The members of the sorts the belief schemas name (base facts)."""
+        if self._sort_members is None:
+            control = self._relevance_control()
+            self._sort_members = {sort: frozenset(str(a.symbol.arguments[0]) for a in
+                                                  control.symbolic_atoms.by_signature(sort, 1))
+                                  for sort in _schema_sorts(self.manifest)}
+        return self._sort_members
+
+    def _member_symbols(self) -> list[clingo.Symbol]:
+        """``_members`` as the sort atoms ``_transition`` reads from a model."""
+        return [clingo.Function(sort, [clingo.parse_term(m)]) for sort, found in self._members().items()
+                for m in sorted(found)]
+
+    def _relevant_of_states(self, step: int, shown: list[clingo.Symbol], states: set[clingo.Symbol],
+                            deadline: float | None) -> Transition:
+        """The transition from ``step`` when the preferred answer sets agree on the
+        states at ``step`` and after (``states``: their holds/2 atoms): the compiled
+        relevance part ground over those states as facts, in a control of the
+        session's own with the domain's base ground once. Call n puts its two states
+        at steps 2n and 2n+1 there, so that calls never meet."""
+        self._relevance_control(deadline)
+        before, after = 2 * self._calls, 2 * self._calls + 1
+        at = {clingo.Number(step): before, clingo.Number(step + 1): after}
+        facts = [f"holds({s.arguments[0]}, {at[s.arguments[1]]})." for s in states]
+        occurring = [s.arguments[0] for s in shown if s.name == "occurs" and len(s.arguments) == 2
+                     and s.arguments[1] == clingo.Number(step)]
+        facts += [f"occurs({a}, {before})." for a in occurring] + [f"step({after})."]
+        name = f"alc_runtime_states_{self._calls}"
+        text = "\n".join(facts) + "\n"
+        guard.check(text)
+        self._relevance.add(name, [], text)
+        _ground(self._relevance, [(name, []), (self.manifest.relevance.part, [clingo.Number(after)])],
+                self._relevance_errors, deadline)
+        names = self.manifest.relevance
+        read = {names.object: set(), names.fluent: set()}
+        for signature in read:
+            for atom in self._relevance.symbolic_atoms.by_signature(signature, 2):
+                if atom.symbol.arguments[1] == clingo.Number(before):
+                    read[signature].add(str(atom.symbol.arguments[0]))
+        held = {(str(s.arguments[0]), s.arguments[1].number) for s in states}
+        fluents = read[names.fluent]
+        values = {"before": {f: (f, step) in held for f in fluents}, "after": {f: (f, step + 1) in held for f in fluents}}
+        objects = read[names.object]
+        members = self._members()
+        return Transition(step, tuple(sorted(str(a) for a in occurring)), frozenset(objects), tuple(sorted(fluents)),
+                          MappingProxyType(values["before"]), MappingProxyType(values["after"]),
+                          MappingProxyType({sort: frozenset(m & objects) for sort, m in members.items()}))
 
 
 def from_states(manifest: Manifest, before: Iterable[str], actions: Iterable[str],

@@ -156,6 +156,10 @@ def test_a_run_s_one_session_reads_each_transition_as_the_whole_history_does(man
         if step < 2:
             assert got == transitions[step]
     assert session.now == len(PLAN)
+    # Until the commit, located(rob1, p1) is open: the answer sets differ and the
+    # relevance part is ground in the session; from it on they agree, and the
+    # relevant part is read off the two states as facts. Both ways were compared.
+    assert session.read_off_states == len(PLAN) - 2
     with pytest.raises(runtime.NoAnswerSet):
         HistorySession(manifest, manifest.programs(), 0).transition("move(rob1,a4)")
     # A commit the history contradicts (the robot holds ds1 from the start) leaves
