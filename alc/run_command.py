@@ -51,15 +51,19 @@ def run_command(
     explain, replan. Exit 0 when the goal is reached (and holds in the world),
     1 otherwise or on bad input, 3 when a solver call reaches --time-limit."""
     from alc import runtime
+    from alc.ast import Span
     from alc.diagnostics import Diagnostics
     from alc.runtime.agent import REACHED, TIME_LIMIT, make_agent
     from alc.runtime.report import describe
     from alc.runtime.run import JournalError
     from alc.runtime.worldfile import WorldError
 
-    def fail(name: str, path: Path, message: str) -> None:
+    def fail(name: str, path: Path, message: str, line: int | None = None) -> None:
         diagnostics = Diagnostics()
-        diagnostics.report(name, None, f"{path}: {message}")
+        if line is None:
+            diagnostics.report(name, None, f"{path}: {message}")
+        else:   # located at the start of the line it is about
+            diagnostics.report(name, Span(str(path), line, 1, line, 1), message)
         _print(diagnostics.sorted(), {}, format)
         raise typer.Exit(1)
 
@@ -87,7 +91,7 @@ def run_command(
         trace = runtime.run(agent, simulated, max_steps=max_steps, on_event=show, journal=journal,
                             resume=resume, header=header)
     except JournalError as error:
-        fail("invalid-journal", resume or journal, str(error))
+        fail("invalid-journal", resume or journal, str(error), error.line)
     except WorldError as error:   # an action or atom the world does not know
         fail("invalid-world-file", world or artifact, str(error))
     except runtime.ManifestError as error:

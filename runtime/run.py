@@ -38,7 +38,12 @@ OUTCOMES = (REACHED, NO_PLAN, STEP_LIMIT, UNEXPLAINED, TIME_LIMIT)
 
 
 class JournalError(AlcError):
-    """A journal that cannot be resumed: the message says why, with the line."""
+    """A journal that cannot be resumed or written: the message says why; ``line``
+    is the journal's line it is about, where there is one."""
+
+    def __init__(self, message: str, line: int | None = None):
+        super().__init__(message)
+        self.line = line
 
 
 @dataclass(frozen=True)
@@ -135,12 +140,12 @@ def run(agent: Agent, world: World, max_steps: int = 60, on_event: Callable[[Eve
         state, kept = _read_journal(Path(resume), header)
         if journal is not None and Path(journal) != Path(resume) and Path(journal).exists() \
                 and Path(journal).stat().st_size:
-            raise JournalError(f"{journal}: the journal to continue into holds a run already")
+            raise JournalError(f"the journal to continue into holds a run already")
         journal = journal or resume
     elif journal is not None and Path(journal).is_dir():
-        raise JournalError(f"{journal}: is a folder, not a journal file")
+        raise JournalError(f"it is a folder, not a journal file")
     elif journal is not None and Path(journal).exists() and Path(journal).stat().st_size:
-        raise JournalError(f"{journal}: the journal holds a run already: resume it with --resume, "
+        raise JournalError(f"the journal holds a run already: resume it with --resume, "
                            "or journal to a new file")
     if state is not None:
         # The agent takes up the checkpoint and the world answers its calls again
@@ -151,7 +156,7 @@ def run(agent: Agent, world: World, max_steps: int = 60, on_event: Callable[[Eve
     try:
         handle = open(journal, "a", encoding="utf-8") if journal is not None else None
     except OSError as error:
-        raise JournalError(f"{journal}: cannot write the journal: {error.strerror or error}") from None
+        raise JournalError(f"cannot write the journal: {error.strerror or error}") from None
     try:
         recorder = _Recorder(agent, on_event, handle, started)
         truth = getattr(world, "holds", None)
@@ -230,42 +235,42 @@ def _read_journal(path: Path, header: dict) -> tuple[dict | None, list[str]]:
     try:
         lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
     except (OSError, UnicodeDecodeError) as error:
-        raise JournalError(f"cannot read the journal {path}: {getattr(error, 'strerror', None) or error}") \
+        raise JournalError(f"cannot read the journal: {getattr(error, 'strerror', None) or error}") \
             from None
     last, kept, calls, started = None, 0, [], False
     for number, line in enumerate(lines, 1):
         try:
             event = json.loads(line)
         except json.JSONDecodeError:
-            if number == len(lines):
+            if number == len(lines) and number > 1:
                 break   # the last line, cut short by the crash
-            raise JournalError(f"{path}:{number}:1: not a journal line (not JSON)") from None
+            raise JournalError(line=number, message="not a journal line (not JSON)") from None
         if not isinstance(event, dict):
-            raise JournalError(f"{path}:{number}:1: not a journal event")
+            raise JournalError(line=number, message="not a journal event")
         kind = event.get("event")
         if number == 1:
             if kind != "start" or event.get("format") != JOURNAL_FORMAT:
-                raise JournalError(f"{path}:1:1: not an alc journal (no start event)")
+                raise JournalError(line=1, message="not an alc journal (no start event)")
             if event.get("version") != JOURNAL_VERSION:
-                raise JournalError(f"{path}:1:1: journal version {event.get('version')!r}; this alc reads "
+                raise JournalError(line=1, message=f"journal version {event.get('version')!r}; this alc reads "
                                    f"{JOURNAL_VERSION}")
             differs = sorted(k for k in header if k in event and event[k] != header[k])
             if differs:
-                raise JournalError(f"{path}:1:1: the journal is of another run: its "
+                raise JournalError(line=1, message=f"the journal is of another run: its "
                                    + ", ".join(f"{k} {event[k]!r} (now {header[k]!r})" for k in differs))
             kept, started = 1, True
         elif kind == "start":
-            raise JournalError(f"{path}:{number}:1: the journal holds a second run")
+            raise JournalError(line=number, message="the journal holds a second run")
         elif kind == "stop":
-            raise JournalError(f"{path}:{number}:1: the run in this journal has ended; nothing to resume")
+            raise JournalError(line=number, message="the run in this journal has ended; nothing to resume")
         elif kind in ("execute", "look", "scene"):
             calls.append(event)
         elif kind == "checkpoint":
             last, kept = {"state": event.get("state"), "calls": list(calls)}, number
     if not lines or not started:
-        raise JournalError(f"{path}:1:1: the journal is empty")
+        raise JournalError(line=1, message="the journal is empty")
     if last is None:
-        raise JournalError(f"{path}:1:1: the journal has no checkpoint yet (the run was cut off before its "
+        raise JournalError(line=1, message=f"the journal has no checkpoint yet (the run was cut off before its "
                            "first action was committed): run it again from the start")
     return last, lines[:kept]
 
