@@ -903,11 +903,10 @@ def _settled(unique: Uniqueness, number: int) -> str:
 def _settled_rule(unique: Uniqueness, number: int, words: Vocabulary) -> tuple[str, ...]:
     """At step 0, the keys for which a value of the law's sort is known to hold."""
     y1, _ = unique.distinct
-    head, seen = unique.checked.node.head.atom, unique.held.atom
+    seen = unique.held.atom
     keys = [term_text(a) for i, a in enumerate(seen.args) if i != unique.position]
     body = [f"{KNOWN}({term_text(seen)}, {NOW})"] + [f"{sort}({y1})" for sort in unique.sorts]
     body += conditions(_key_narrowing(unique), NOW, words) + [f"{NOW} = 0"]
-    del head
     return (f"{indexed_atom(SETTLED, str(number), keys, NOW)} :- {', '.join(body)}.",)
 
 

@@ -209,13 +209,10 @@ class HistorySession:
         self.records = list(records)      # what the session knows of the history's records
         self.assumed = list(assumed)
         self._calls = 0
-        names = manifest.relevance
-        # What a model is copied out with: no sorts (their members come from the
-        # relevance control's base, ``_members``) and holds/2 only in the window of
-        # the transition read (``SHOWN``, under externals of the call's own).
-        readout = "".join(f"#show {name}.\n" for name in (f"{names.object}/2", f"{names.fluent}/2", f"{VALUE}/4",
-                                                            "occurs/2"))
-        texts = list(programs) + [readout, _positive_interface(manifest)]
+        # A model is copied out without the sorts' members (they come from the
+        # relevance control's base, ``_members``); holds/2 is shown only in the
+        # window of the transition read (``transition``).
+        texts = list(programs) + [_readout(manifest, ()), _positive_interface(manifest)]
         self._programs = list(programs)
         self._relevance: clingo.Control | None = None
         self._relevance_errors: list[str] = []
@@ -273,11 +270,10 @@ class HistorySession:
         # Where every preferred answer set has the same two states, the relevant
         # part is read off them as facts (``_relevant_of_states``): the relevance
         # rules ground over what holds, not over every atom that may hold, which at
-        # a thousand places made every object a candidate (objects x places).
-        # Externals of this call's own (one released is false for good, and cannot be
-        # declared again): the window's holds atoms are shown while they are true.
-        # An atom defined in one ground call takes no rules in a later one: the
-        # predicate is the call's own too, shown only while its externals are true.
+        # a thousand places made every object a candidate (objects x places). The
+        # two states are shown through a predicate and externals of this call's own
+        # (a released external is false for good, and an atom defined in one ground
+        # call takes no rules in a later one), true only while this call solves.
         at = [clingo.Function(WINDOW, [clingo.Number(self._calls + 1), clingo.Number(t)]) for t in (step, step + 1)]
         shown = f"{SHOWN}_{self._calls + 1}"
         self._add(f"#show {shown}/2.\n" + "".join(f"#external {a}.\n{shown}(F, {t}) :- holds(F, {t}), {a}.\n"
@@ -333,10 +329,11 @@ class HistorySession:
         return [clingo.Function(sort, [clingo.parse_term(m)]) for sort, found in self._members().items()
                 for m in sorted(found)]
 
-    def _relevant_of_states(self, step: int, shown: list[clingo.Symbol], states: set[clingo.Symbol],
+    def _relevant_of_states(self, step: int, model: list[clingo.Symbol], states: set[clingo.Symbol],
                             deadline: float | None) -> Transition:
         """The transition from ``step`` when the preferred answer sets agree on the
-        states at ``step`` and after (``states``: their holds/2 atoms): the compiled
+        states at ``step`` and after (``states``, from one preferred answer set's shown
+        atoms ``model``): the compiled
         relevance part ground over those states as facts, in a control of the
         session's own with the domain's base ground once. Call n puts its two states
         at steps 2n and 2n+1 there, so that calls never meet."""
@@ -344,7 +341,7 @@ class HistorySession:
         before, after = 2 * self._calls, 2 * self._calls + 1
         at = {clingo.Number(step): before, clingo.Number(step + 1): after}
         facts = [f"holds({s.arguments[0]}, {at[s.arguments[1]]})." for s in states]
-        occurring = [s.arguments[0] for s in shown if s.name == "occurs" and len(s.arguments) == 2
+        occurring = [s.arguments[0] for s in model if s.name == "occurs" and len(s.arguments) == 2
                      and s.arguments[1] == clingo.Number(step)]
         facts += [f"occurs({a}, {before})." for a in occurring] + [f"step({after})."]
         name = f"alc_runtime_states_{self._calls}"

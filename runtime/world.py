@@ -441,7 +441,7 @@ class SimulatedWorld:
             return self._control
         lines = ["#program base.",
                  "#external alc_world_holds(F) : fluent(basic, F).",
-                 "#external hpd(A, 0) : action(K, A).", self._transition_rules()]
+                 "#external hpd(A, 0) : action(K, A).", self._transition_rules]
         control, messages = self._program.control(["--models=1"], "\n".join(lines) + "\n")
         # fluent/2 and action/2 are in signature (manifest 1.5), in base before.
         signature = [("signature", [])] if "signature" in self.manifest.parts else []
@@ -453,10 +453,11 @@ class SimulatedWorld:
         self._assigned: frozenset[str] | None = None
         return control
 
+    @functools.cached_property
     def _transition_rules(self) -> str:
         """The rules of a transition from the state ``alc_world_holds(F)`` and the
         statics ``alc_world_static(S)``: the state's basic atoms at step 0, nothing
-        else at 0, the world's statics exactly."""
+        else at 0, the world's statics exactly (made once: the statics do not change)."""
         sig = self._program.signature
         lines = []
         for name, (kind, args) in sorted(sig.fluents.items()):
@@ -490,7 +491,7 @@ class SimulatedWorld:
         facts = [f"alc_world_holds({atom})." for atom in sorted(self._fluents)
                  if atom.split("(", 1)[0] in self._basic_names]
         facts += [f"hpd({action}, 0)." for action in actions]
-        text = "\n".join(["#program base.", self._transition_rules(), *facts]) + "\n"
+        text = "\n".join(["#program base.", self._transition_rules, *facts]) + "\n"
         control, messages = self._program.control(["--models=1"], text)
         _ground(control, messages, [("base", [])] + TRANSITION_STEPS)
         found: list = []
