@@ -474,27 +474,25 @@ class _Checker(Declarations):
     def _naf(self, literal: ast.Literal, scope: "_Scope"):
         """The literal under `not`: it binds no variable (the rule's guards give
         each its sort)."""
-        name = literal.atom.name
-        sig = self.signature
-        if name in sig.sorts:
-            if literal.negated or len(literal.atom.args) != 1:
-                self.diagnostics.report("wrong-arity", literal.span,
-                                        f"the sort `{name}` stands in a body as `{name}(X)`, with one argument and no `-`")
-                return None
-            self._term(literal.atom.args[0], name, scope, binding=False)
-            return Predicate(name, "sort", (name,), sig.sorts[name].span)
+        if literal.atom.name in self.signature.sorts:
+            return self._sort_condition(literal, scope, binding=False)
         return self._atom(literal.atom, "condition", scope, binding=False)
+
+    def _sort_condition(self, literal: ast.Literal, scope: "_Scope", binding: bool):
+        """A sort as a condition, `s(X)`: one argument, no `-`."""
+        name = literal.atom.name
+        if literal.negated or len(literal.atom.args) != 1:
+            self.diagnostics.report("wrong-arity", literal.span,
+                                    f"the sort `{name}` stands in a body as `{name}(X)`, with one argument and no `-`")
+            return None
+        self._term(literal.atom.args[0], name, scope, binding=binding)
+        return Predicate(name, "sort", (name,), self.signature.sorts[name].span)
 
     def _literal(self, literal: ast.Literal, place: str, scope: "_Scope", binding: bool):
         sig = self.signature
         name = literal.atom.name
         if place == "body" and name in sig.sorts:
-            if literal.negated or len(literal.atom.args) != 1:
-                self.diagnostics.report("wrong-arity", literal.span,
-                                        f"the sort `{name}` stands in a body as `{name}(X)`, with one argument and no `-`")
-                return None
-            self._term(literal.atom.args[0], name, scope, binding=True)
-            return Predicate(name, "sort", (name,), sig.sorts[name].span)
+            return self._sort_condition(literal, scope, binding=True)
         if place in ("head", "effect") and name in sig.sorts:
             self.diagnostics.report("misplaced-statement", literal.span,
                                     f"`{name}` is a sort; objects are declared in the `objects` section",

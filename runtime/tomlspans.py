@@ -18,6 +18,8 @@ already accepted, so it does not diagnose TOML syntax itself.
 
 from __future__ import annotations
 
+import pathlib
+
 from alc.ast import Span
 from alc.errors import AlcError
 
@@ -32,6 +34,19 @@ class Unsupported(AlcError):
     def __init__(self, message: str, span: Span):
         super().__init__(message)
         self.span = span
+
+
+def read_text(path: pathlib.Path, code: str, error: type) -> str:
+    """The text of a TOML file an input names; where it cannot be read, ``error``
+    (an exception taking a message and diagnostics) with one diagnostic ``code``."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as failure:
+        from alc.diagnostics import Diagnostics
+
+        found = Diagnostics()
+        found.report(code, None, f"cannot read {path}: {getattr(failure, 'strerror', None) or failure}")
+        raise error(f"cannot read {path}", found.items) from None
 
 
 class _Scanner:

@@ -30,7 +30,7 @@ from alc.ast import Span
 from alc.diagnostics import Diagnostic, Diagnostics, suggest
 from alc.errors import AlcError
 from alc.runtime.manifest import Manifest
-from alc.runtime.tomlspans import Unsupported, scan
+from alc.runtime.tomlspans import Unsupported, read_text, scan
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -257,12 +257,7 @@ def _dotted(path: tuple) -> str:
 def read(path: str | Path, signature: Signature) -> WorldConfig:
     """Read and check a world file against a signature; raise ``WorldError``."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        found = Diagnostics()
-        found.report("invalid-world-file", None, f"cannot read {path}: {getattr(error, 'strerror', None) or error}")
-        raise WorldError(f"cannot read {path}", found.items) from None
+    text = read_text(path, "invalid-world-file", WorldError)
     return parse(text, path.name, signature)
 
 

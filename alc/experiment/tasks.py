@@ -30,7 +30,7 @@ from alc.ast import Span
 from alc.diagnostics import Diagnostic, Diagnostics, suggest
 from alc.errors import AlcError
 from alc.experiment.maps import ROOM
-from alc.runtime.tomlspans import Unsupported, scan
+from alc.runtime.tomlspans import Unsupported, read_text, scan
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -135,12 +135,7 @@ def check_value(kind: str, value, areas: tuple[str, ...] | None = None) -> str |
 def read(path: str | Path) -> TaskConfig:
     """Read and check a task file; raise ``TaskError``."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        found = Diagnostics()
-        found.report("invalid-task-file", None, f"cannot read {path}: {getattr(error, 'strerror', None) or error}")
-        raise TaskError(f"cannot read {path}", found.items) from None
+    text = read_text(path, "invalid-task-file", TaskError)
     return parse(text, str(path))
 
 
